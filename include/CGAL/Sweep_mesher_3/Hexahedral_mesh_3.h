@@ -1,0 +1,71 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_HEXAHEDRAL_MESH_3_H
+#define CGAL_SWEEP_MESHER_3_HEXAHEDRAL_MESH_3_H
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// Where a boundary quadrilateral of a swept mesh lies.
+enum class Boundary_tag : unsigned char
+{
+  SOURCE_CAP = 1,   ///< on the source cap (level 0)
+  TARGET_CAP = 2,   ///< on the target cap (level m)
+  LINKING_SIDE = 3  ///< on a linking side
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// An all-hexahedral mesh: points, 8-node cells and tagged boundary quadrilaterals.
+///
+/// Cells use the VTK_HEXAHEDRON node order: nodes 0-3 are the bottom face, ordered so that
+/// its right-hand normal points into the cell, and node `i+4` lies above node `i`.
+/// Boundary quadrilaterals are ordered so that their right-hand normal points out of the mesh.
+template <class Point_3_>
+class Hexahedral_mesh_3
+{
+public:
+  typedef Point_3_ Point_3;
+  typedef std::array<std::size_t, 8> Hexahedron;
+
+  struct Boundary_quad
+  {
+    std::array<std::size_t, 4> vertices; ///< outward oriented
+    Boundary_tag tag;
+    std::size_t patch;      ///< linking side index for sides, 0 for the caps
+    std::size_t hexahedron; ///< the cell this face belongs to
+  };
+
+  std::vector<Point_3>& points() { return points_; }
+  const std::vector<Point_3>& points() const { return points_; }
+  std::vector<Hexahedron>& hexahedra() { return hexahedra_; }
+  const std::vector<Hexahedron>& hexahedra() const { return hexahedra_; }
+  std::vector<Boundary_quad>& boundary_quads() { return boundary_quads_; }
+  const std::vector<Boundary_quad>& boundary_quads() const { return boundary_quads_; }
+
+  std::size_t number_of_vertices() const { return points_.size(); }
+  std::size_t number_of_hexahedra() const { return hexahedra_.size(); }
+
+  const Point_3& point(std::size_t v) const { return points_[v]; }
+
+  void clear()
+  {
+    points_.clear();
+    hexahedra_.clear();
+    boundary_quads_.clear();
+  }
+
+private:
+  std::vector<Point_3> points_;
+  std::vector<Hexahedron> hexahedra_;
+  std::vector<Boundary_quad> boundary_quads_;
+};
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_HEXAHEDRAL_MESH_3_H

@@ -1,0 +1,45 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_SWEEP_ERROR_H
+#define CGAL_SWEEP_MESHER_3_SWEEP_ERROR_H
+
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// What went wrong, for callers that branch on the kind of failure.
+enum class Error_code
+{
+  TOO_FEW_BOUNDARY_NODES,   ///< fewer than 3 boundary nodes
+  COLLINEAR_BOUNDARY_UV,    ///< the cap boundary nodes are (nearly) collinear in uv
+  DEGENERATE_LOOPS_3,       ///< the 3D loops do not determine an affine map
+  LOOP_SIZE_MISMATCH,       ///< source and target (or level) loops differ in size
+  LOOP_MISMATCH,            ///< a loop of the linking sides matches no cap boundary loop
+  UNEQUAL_OPPOSITE_SIDES,   ///< opposite logical sides of a linking side differ in node count
+  TOO_FEW_LEVELS,           ///< fewer than one layer of hexahedra (m < 1)
+  INVALID_SOURCE_MESH,      ///< the source cap mesh is not a valid quadrilateral mesh
+  NON_FINITE_RESULT,        ///< a computed coordinate is not finite
+  IO_ERROR                  ///< a file could not be written
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// The exception thrown on invalid or degenerate input; `what()` is a message a user can act on.
+class Sweep_error : public std::runtime_error
+{
+public:
+  Sweep_error(Error_code code, const std::string& message)
+    : std::runtime_error(message), code_(code)
+  {}
+  Error_code code() const { return code_; }
+
+private:
+  Error_code code_;
+};
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_SWEEP_ERROR_H

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the build, the tests and the examples need, if missing.
+set -euo pipefail
+needed=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev ccache
+        python3 python3-numpy python3-meshio python3-vtk9 python3-gmsh gmsh)
+if [[ "${1:-}" == "--with-benchmarks" ]]; then needed+=(libbenchmark-dev); fi
+if [[ "${1:-}" == "--with-doc" ]]; then needed+=(doxygen); fi
+missing=()
+for p in "${needed[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if (( ${#missing[@]} )); then
+  echo "installing: ${missing[*]}"
+  SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

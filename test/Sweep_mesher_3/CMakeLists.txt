@@ -1,0 +1,40 @@
+# Test suite of Sweep_mesher_3, on CGAL's harness: every test_*.cpp becomes
+# compilation_of__X and execution___of__X. Build with assertions enabled (no NDEBUG).
+cmake_minimum_required(VERSION 3.14)
+project(Sweep_mesher_3_Tests CXX)
+
+if(NOT TARGET CGAL::Sweep_mesher_3)
+  message(FATAL_ERROR "Configure the tests from the package root with -DBUILD_TESTING=ON")
+endif()
+find_package(CGAL REQUIRED)
+
+foreach(flags_var CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_FLAGS_MINSIZEREL)
+  if(${flags_var} MATCHES "-DNDEBUG")
+    message(WARNING "Sweep_mesher_3 tests: removing -DNDEBUG from ${flags_var} so that assertions stay active")
+    string(REPLACE "-DNDEBUG" "" ${flags_var} "${${flags_var}}")
+  endif()
+endforeach()
+
+# Python with Debian's meshio, VTK and gmsh modules, for reading our files back.
+find_program(SWEEP_MESHER_3_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+set(sweep_tests
+  test_affine_maps
+  test_linking_sides
+  test_sweep_mesher
+  test_concepts
+  test_quality
+  test_io)
+foreach(t ${sweep_tests})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
+    create_single_source_cgal_program(${t}.cpp)
+    target_link_libraries(${t} PRIVATE CGAL::Sweep_mesher_3)
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  endif()
+endforeach()
+
+# Cross-checks with independent readers (meshio, gmsh, VTK's Verdict): tests/*.cmake add them.
+file(GLOB sweep_python_checks ${CMAKE_CURRENT_SOURCE_DIR}/checks/*.cmake)
+foreach(f ${sweep_python_checks})
+  include(${f})
+endforeach()
