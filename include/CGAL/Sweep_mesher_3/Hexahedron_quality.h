@@ -1,0 +1,347 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_HEXAHEDRON_QUALITY_H
+#define CGAL_SWEEP_MESHER_3_HEXAHEDRON_QUALITY_H
+
+// Quality of hexahedra with the definitions of Sandia's Verdict library as shipped in VTK 9.1
+// (vtkMeshQuality::HexScaledJacobian, vtkMeshQuality::HexCondition), so that the numbers we
+// print are the numbers ParaView shows. The metrics are computed in double precision whatever
+// the kernel. The test suite cross-checks every value against vtkMeshQuality.
+
+#include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <ios>
+#include <iomanip>
+#include <limits>
+#include <ostream>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// The value Verdict returns where a metric is undefined (`VERDICT_DBL_MAX`, 1e30).
+/// `hexahedron_scaled_jacobian()` returns it for a hexahedron with a zero-length edge (or a
+/// zero principal axis); `hexahedron_condition_number()` returns one third of it (as
+/// VTK 9.1 does) for a hexahedron with a non-positive corner Jacobian.
+constexpr double verdict_huge_value = 1.0e30;
+
+namespace internal {
+
+// Verdict's thresholds (VERDICT_DBL_MIN / VERDICT_DBL_MAX).
+constexpr double verdict_tiny = 1.0e-30;
+
+struct Hex_quality_values
+{
+  double scaled_jacobian;
+  double condition_number;
+  bool degenerate; // a zero-length edge or principal axis: scaled_jacobian is the huge value
+};
+
+// The 8 corner frames of Verdict: at corner i, the edges to the nodes listed, in that order
+// (right-handed for a valid VTK_HEXAHEDRON).
+constexpr int hex_corner_frames[8][4] = {
+  { 0, 1, 3, 4 }, { 1, 2, 0, 5 }, { 2, 3, 1, 6 }, { 3, 0, 2, 7 },
+  { 4, 7, 5, 0 }, { 5, 4, 6, 1 }, { 6, 5, 7, 2 }, { 7, 6, 4, 3 } };
+
+// c: 8 nodes x 3 coordinates in VTK_HEXAHEDRON order.
+inline Hex_quality_values hex_quality_values(const double (&c)[8][3])
+{
+  Hex_quality_values out{ 0., 0., false };
+  double min_sj = verdict_huge_value;
+  double max_cond = 0.;
+
+  // One frame: the columns u, v, w of a Jacobian matrix.
+  auto frame = [&](const double* u, const double* v, const double* w, bool with_condition) {
+    const double vxw[3] = { v[1] * w[2] - v[2] * w[1], v[2] * w[0] - v[0] * w[2],
+                            v[0] * w[1] - v[1] * w[0] };
+    const double det = u[0] * vxw[0] + u[1] * vxw[1] + u[2] * vxw[2];
+    const double lu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    const double lv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    const double lw = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    if(lu <= verdict_tiny || lv <= verdict_tiny || lw <= verdict_tiny)
+      out.degenerate = true;
+    else
+      min_sj = (std::min)(min_sj, det / std::sqrt(lu * lv * lw));
+    if(!with_condition)
+      return;
+    double cond = verdict_huge_value;
+    if(det > verdict_tiny)
+    {
+      const double uxv[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                              u[0] * v[1] - u[1] * v[0] };
+      const double wxu[3] = { w[1] * u[2] - w[2] * u[1], w[2] * u[0] - w[0] * u[2],
+                              w[0] * u[1] - w[1] * u[0] };
+      // |A|_F^2 and |adj A|_F^2 = sum of the squared cross products of the columns.
+      const double adj2 = uxv[0] * uxv[0] + uxv[1] * uxv[1] + uxv[2] * uxv[2] +
+                          vxw[0] * vxw[0] + vxw[1] * vxw[1] + vxw[2] * vxw[2] +
+                          wxu[0] * wxu[0] + wxu[1] * wxu[1] + wxu[2] * wxu[2];
+      cond = std::sqrt((lu + lv + lw) * adj2) / det;
+    }
+    max_cond = (std::max)(max_cond, cond);
+  };
+
+  // Centre: principal axes, each the sum of one face's nodes minus the opposite face's.
+  double axes[3][3];
+  for(int d = 0; d < 3; ++d)
+  {
+    axes[0][d] = (c[1][d] + c[2][d] + c[5][d] + c[6][d]) - (c[0][d] + c[3][d] + c[4][d] + c[7][d]);
+    axes[1][d] = (c[2][d] + c[3][d] + c[6][d] + c[7][d]) - (c[0][d] + c[1][d] + c[4][d] + c[5][d]);
+    axes[2][d] = (c[4][d] + c[5][d] + c[6][d] + c[7][d]) - (c[0][d] + c[1][d] + c[2][d] + c[3][d]);
+  }
+  frame(axes[0], axes[1], axes[2], false); // Verdict's hex condition ignores the centre
+
+  for(int i = 0; i < 8; ++i)
+  {
+    const int* f = hex_corner_frames[i];
+    double e[3][3];
+    for(int k = 0; k < 3; ++k)
+      for(int d = 0; d < 3; ++d)
+        e[k][d] = c[f[k + 1]][d] - c[f[0]][d];
+    frame(e[0], e[1], e[2], true);
+  }
+
+  out.scaled_jacobian = out.degenerate ? verdict_huge_value : min_sj;
+  out.condition_number = (std::min)(max_cond / 3., verdict_huge_value);
+  return out;
+}
+
+template <class Point_3, class Traits>
+inline void hex_coordinates(const Point_3& p, const Traits& traits, double* out)
+{
+  out[0] = CGAL::to_double(traits.compute_x_3_object()(p));
+  out[1] = CGAL::to_double(traits.compute_y_3_object()(p));
+  out[2] = CGAL::to_double(traits.compute_z_3_object()(p));
+}
+
+template <class Point_3, class Traits>
+Hex_quality_values hex_quality_values(const std::array<Point_3, 8>& p, const Traits& traits)
+{
+  double c[8][3];
+  for(int i = 0; i < 8; ++i)
+    hex_coordinates(p[i], traits, c[i]);
+  return hex_quality_values(c);
+}
+
+template <class Point_3, class Traits>
+Hex_quality_values hex_quality_values(const Hexahedral_mesh_3<Point_3>& mesh, std::size_t h,
+                                      const Traits& traits)
+{
+  double c[8][3];
+  const typename Hexahedral_mesh_3<Point_3>::Hexahedron& hex = mesh.hexahedra()[h];
+  for(int i = 0; i < 8; ++i)
+    hex_coordinates(mesh.points()[hex[i]], traits, c[i]);
+  return hex_quality_values(c);
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// The scaled Jacobian of a hexahedron, as Verdict (VTK 9.1 `vtkMeshQuality`,
+/// `HexScaledJacobian`) defines it.
+///
+/// Nine 3x3 matrices are examined: at each corner, the three edge vectors leaving it in
+/// Verdict's fixed order (corner 0: edges to 1, 3, 4; corner 1: to 2, 0, 5; corner 2: to 3,
+/// 1, 6; corner 3: to 0, 2, 7; corner 4: to 7, 5, 0; corner 5: to 4, 6, 1; corner 6: to 5, 7,
+/// 2; corner 7: to 6, 4, 3), and at the centre the three principal axes (the sum of the nodes
+/// of one face minus the sum of the nodes of the opposite face). For each matrix
+/// `[u v w]` the normalized triple product `u.(v x w) / (|u||v||w|)` is taken; the result is
+/// the minimum of the nine, in [-1, 1], 1 for a rectangular box.
+///
+/// If any of the 27 vectors has a squared length not above 1e-30 the result is
+/// `verdict_huge_value` (1e30), as in Verdict: such a value means *degenerate*, not *good*.
+/// `compute_quality_summary()` counts these hexahedra as degenerate and inverted.
+///
+/// \tparam Point_3 a point type; `Traits` provides `Compute_x_3`, `Compute_y_3`,
+///         `Compute_z_3` functors for it (every CGAL kernel does).
+/// \param p the nodes in VTK_HEXAHEDRON order (see `Hexahedral_mesh_3`).
+template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
+double hexahedron_scaled_jacobian(const std::array<Point_3, 8>& p, const Traits& traits = Traits())
+{
+  return internal::hex_quality_values(p, traits).scaled_jacobian;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// The condition number of a hexahedron, as Verdict (VTK 9.1 `vtkMeshQuality`,
+/// `HexCondition`, a.k.a. maximum aspect Frobenius) defines it: the maximum over the
+/// 8 corner matrices `A` of `hexahedron_scaled_jacobian()` (the centre matrix is *not* used)
+/// of `|A|_F |A^-1|_F`, divided by 3. It is 1 for a cube, larger otherwise.
+///
+/// If the determinant of a corner matrix is not above 1e-30 (inverted or flat corner; note
+/// the absolute threshold) that corner contributes 1e30, so the result is
+/// `verdict_huge_value / 3` (3.33e29), exactly as VTK 9.1 reports it.
+template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
+double hexahedron_condition_number(const std::array<Point_3, 8>& p, const Traits& traits = Traits())
+{
+  return internal::hex_quality_values(p, traits).condition_number;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Aggregated quality of a hexahedral mesh, filled by `compute_quality_summary()`.
+///
+/// Conventions:
+/// - a hexahedron is *degenerate* if `hexahedron_scaled_jacobian()` returns
+///   `verdict_huge_value` (zero-length edge); its scaled Jacobian is taken as 0 in the
+///   statistics and the histogram;
+/// - a hexahedron is *inverted* if its scaled Jacobian is <= 0; degenerate ones included;
+/// - the condition number statistics cover the non-inverted hexahedra only;
+/// - statistics over an empty set are NaN.
+struct Quality_summary
+{
+  /// The number of bins of `scaled_jacobian_histogram`.
+  static constexpr std::size_t number_of_bins = 5;
+
+  /// Bin `i > 0` holds the scaled Jacobians `sj` with
+  /// `bin_lower_bounds[i] <= sj < bin_lower_bounds[i+1]` (the last bin is closed: [0.8, 1]);
+  /// bin 0 holds `sj <= 0` (inverted and degenerate hexahedra) and bin 1 is (0, 0.2).
+  /// Bins 3 and 4 together are the "good" hexahedra (>= 0.5).
+  static constexpr std::array<double, number_of_bins> bin_lower_bounds = { { -1., 0., 0.2, 0.5, 0.8 } };
+
+  std::size_t number_of_hexahedra = 0;
+  std::size_t number_of_inverted = 0;   ///< scaled Jacobian <= 0, degenerate ones included
+  std::size_t number_of_degenerate = 0; ///< zero-length edge or principal axis
+
+  double min_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
+  double max_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
+  double mean_scaled_jacobian = std::numeric_limits<double>::quiet_NaN();
+
+  double min_condition_number = std::numeric_limits<double>::quiet_NaN();  ///< non-inverted only
+  double max_condition_number = std::numeric_limits<double>::quiet_NaN();  ///< non-inverted only
+  double mean_condition_number = std::numeric_limits<double>::quiet_NaN(); ///< non-inverted only
+
+  /// Counts per bin: <= 0, (0, 0.2), [0.2, 0.5), [0.5, 0.8), [0.8, 1].
+  std::array<std::size_t, number_of_bins> scaled_jacobian_histogram = { { 0, 0, 0, 0, 0 } };
+
+  /// `true` if some hexahedron is inverted or degenerate: the mesh is not valid.
+  bool has_inverted() const { return number_of_inverted > 0; }
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// The scaled Jacobian of every hexahedron of `mesh`, in the order of `mesh.hexahedra()`,
+/// with the raw values of `hexahedron_scaled_jacobian()` (degenerate cells give 1e30).
+template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
+std::vector<double> scaled_jacobians(const Hexahedral_mesh_3<Point_3>& mesh,
+                                     const Traits& traits = Traits())
+{
+  std::vector<double> out(mesh.number_of_hexahedra());
+  for(std::size_t h = 0; h < out.size(); ++h)
+    out[h] = internal::hex_quality_values(mesh, h, traits).scaled_jacobian;
+  return out;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// The condition number of every hexahedron of `mesh` (`hexahedron_condition_number()`).
+template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
+std::vector<double> condition_numbers(const Hexahedral_mesh_3<Point_3>& mesh,
+                                      const Traits& traits = Traits())
+{
+  std::vector<double> out(mesh.number_of_hexahedra());
+  for(std::size_t h = 0; h < out.size(); ++h)
+    out[h] = internal::hex_quality_values(mesh, h, traits).condition_number;
+  return out;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Scaled Jacobian and condition number statistics of `mesh`, with the conventions of
+/// `Quality_summary`. One pass, no allocation.
+template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
+Quality_summary compute_quality_summary(const Hexahedral_mesh_3<Point_3>& mesh,
+                                        const Traits& traits = Traits())
+{
+  Quality_summary s;
+  const std::size_t n = mesh.number_of_hexahedra();
+  s.number_of_hexahedra = n;
+  if(n == 0)
+    return s;
+
+  double sj_min = std::numeric_limits<double>::infinity(), sj_max = -sj_min, sj_sum = 0.;
+  double c_min = std::numeric_limits<double>::infinity(), c_max = -c_min, c_sum = 0.;
+  std::size_t n_valid = 0;
+  for(std::size_t h = 0; h < n; ++h)
+  {
+    const internal::Hex_quality_values q = internal::hex_quality_values(mesh, h, traits);
+    double sj = q.scaled_jacobian;
+    if(q.degenerate)
+    {
+      ++s.number_of_degenerate;
+      sj = 0.;
+    }
+    sj_min = (std::min)(sj_min, sj);
+    sj_max = (std::max)(sj_max, sj);
+    sj_sum += sj;
+
+    std::size_t bin = 0;
+    if(sj > 0.)
+    {
+      bin = Quality_summary::number_of_bins - 1;
+      while(bin > 1 && sj < Quality_summary::bin_lower_bounds[bin])
+        --bin;
+    }
+    ++s.scaled_jacobian_histogram[bin];
+
+    if(!(sj > 0.))
+    {
+      ++s.number_of_inverted;
+      continue;
+    }
+    ++n_valid;
+    c_min = (std::min)(c_min, q.condition_number);
+    c_max = (std::max)(c_max, q.condition_number);
+    c_sum += q.condition_number;
+  }
+  s.min_scaled_jacobian = sj_min;
+  s.max_scaled_jacobian = sj_max;
+  s.mean_scaled_jacobian = sj_sum / double(n);
+  if(n_valid > 0)
+  {
+    s.min_condition_number = c_min;
+    s.max_condition_number = c_max;
+    s.mean_condition_number = c_sum / double(n_valid);
+  }
+  return s;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Writes a short human-readable block: number of hexahedra, scaled Jacobian min/mean/max,
+/// inverted and degenerate counts, condition number min/mean/max and the histogram.
+inline void print_quality_summary(std::ostream& os, const Quality_summary& s)
+{
+  const std::ios_base::fmtflags flags = os.flags();
+  const std::streamsize precision = os.precision();
+  os << std::setprecision(4);
+  auto value = [&os](double v) -> std::ostream& {
+    if(std::isnan(v))
+      return os << "n/a";
+    return os << v;
+  };
+  os << "Hexahedra:                   " << s.number_of_hexahedra << "\n";
+  os << "Scaled Jacobian:             min ";
+  value(s.min_scaled_jacobian) << "  mean ";
+  value(s.mean_scaled_jacobian) << "  max ";
+  value(s.max_scaled_jacobian) << "\n";
+  os << "Inverted (scaled Jac. <= 0): " << s.number_of_inverted
+     << " (of which degenerate: " << s.number_of_degenerate << ")\n";
+  os << "Condition number:            min ";
+  value(s.min_condition_number) << "  mean ";
+  value(s.mean_condition_number) << "  max ";
+  value(s.max_condition_number) << "  (non-inverted hexahedra)\n";
+  os << "Scaled Jacobian histogram:\n";
+  static const char* const labels[Quality_summary::number_of_bins] = {
+    "  <= 0       ", "  (0, 0.2)   ", "  [0.2, 0.5) ", "  [0.5, 0.8) ", "  [0.8, 1]   " };
+  for(std::size_t i = 0; i < Quality_summary::number_of_bins; ++i)
+    os << labels[i] << std::setw(10) << s.scaled_jacobian_histogram[i] << "\n";
+  os.flags(flags);
+  os.precision(precision);
+}
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_HEXAHEDRON_QUALITY_H
