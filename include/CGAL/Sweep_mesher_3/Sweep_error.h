@@ -19,6 +19,7 @@ enum class Error_code
   LOOP_SIZE_MISMATCH,       ///< source and target (or level) loops differ in size
   LOOP_MISMATCH,            ///< a loop of the linking sides matches no cap boundary loop
   UNEQUAL_OPPOSITE_SIDES,   ///< opposite logical sides of a linking side differ in node count
+  INVALID_LINKING_SIDE,     ///< the logical sides of a linking side do not meet at its corners
   TOO_FEW_LEVELS,           ///< fewer than one layer of hexahedra (m < 1)
   INVALID_SOURCE_MESH,      ///< the source cap mesh is not a valid quadrilateral mesh
   NON_FINITE_RESULT,        ///< a computed coordinate is not finite

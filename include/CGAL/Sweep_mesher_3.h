@@ -1,0 +1,190 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_H
+#define CGAL_SWEEP_MESHER_3_H
+
+// The entry point: one-to-one sweeping after Roca, Sarrate and Huerta, "Surface mesh projection
+// for hexahedral mesh generation by sweeping" (IMR 2004). Each stage lives in its own header
+// under CGAL/Sweep_mesher_3/; this class runs them in order.
+
+#include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
+#include <CGAL/Sweep_mesher_3/Hexahedra_from_layers.h>
+#include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
+#include <CGAL/Sweep_mesher_3/Inner_layers.h>
+#include <CGAL/Sweep_mesher_3/Linking_side_mesh.h>
+#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/Parametric_surfaces_3.h>
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/Sweep_levels_assembly.h>
+#include <CGAL/Sweep_mesher_3/Target_cap_projection.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Kernel_traits.h>
+
+#include <algorithm>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+
+/// \ingroup PkgSweepMesher3Ref
+/// Generates an all-hexahedral mesh of a one-to-one sweepable volume from
+/// - a quadrilateral mesh of the source cap, with the parameter of every node (step 1),
+/// - the target cap surface and its boundary loops in its parameter space,
+/// - the mappable linking sides, one band of sides per cap loop (step 3, meshed here by TFI).
+///
+/// The target cap mesh comes from the least-squares projection in parameter space (section 2.2)
+/// and the inner layers from the blended least-squares affine maps (section 2.4).
+///
+/// \tparam TargetSurface model of `ParametricSurface_3`, the target cap
+/// \tparam SideSurface model of `ParametricSurface_3`, the linking sides
+/// \tparam Traits_ model of `SweepMesherTraits_3`; defaults to the kernel of the surfaces' points
+template <class TargetSurface, class SideSurface = TargetSurface, class Traits_ = Default>
+class Sweep_mesher_3
+{
+public:
+  typedef typename Default::Get<
+    Traits_, typename Kernel_traits<typename TargetSurface::Point_3>::Kernel>::type Traits;
+  typedef typename Traits::Point_2 Point_2;
+  typedef typename Traits::Point_3 Point_3;
+  typedef Sweep_3::Linking_side<SideSurface> Linking_side;
+  typedef Sweep_3::Hexahedral_mesh_3<Point_3> Hexahedral_mesh;
+
+  explicit Sweep_mesher_3(const Traits& traits = Traits()) : traits_(traits) {}
+
+  /// Sets the source cap mesh: an all-quadrilateral `FaceGraph` with its points and the
+  /// parameter (`Point_2`) of every vertex.
+  template <class FaceGraph, class VertexPointMap, class VertexUVMap>
+  void set_source_cap(const FaceGraph& mesh, VertexPointMap point_map, VertexUVMap uv_map)
+  {
+    source_ = Sweep_3::make_cap_quad_mesh(mesh, point_map, uv_map, traits_);
+  }
+
+  /// Sets the source cap mesh from a `CGAL::Surface_mesh` and the name of its uv property.
+  template <class SurfaceMesh>
+  void set_source_cap(const SurfaceMesh& mesh, const std::string& uv_property = "v:uv")
+  {
+    typedef typename SurfaceMesh::Vertex_index Vertex_index;
+    const auto uv = mesh.template property_map<Vertex_index, Point_2>(uv_property);
+    if(!uv)
+      throw Sweep_3::Sweep_error(Sweep_3::Error_code::INVALID_SOURCE_MESH,
+                                 "invalid source cap mesh: it has no vertex property '" + uv_property + "' of Point_2");
+    set_source_cap(mesh, mesh.points(), uv.first);
+  }
+
+  /// Sets the target cap: its surface and its boundary loops as parameters, one loop per source
+  /// loop, with as many nodes. Loops may be given in any order, start and direction: they are
+  /// matched to the tops of the linking bands.
+  void set_target_cap(const TargetSurface& surface, const std::vector<std::vector<Point_2>>& boundary_loops_uv)
+  {
+    target_surface_.emplace(surface);
+    target_loops_uv_.clear();
+    for(const auto& loop : boundary_loops_uv)
+    {
+      target_loops_uv_.emplace_back();
+      for(const Point_2& p : loop) target_loops_uv_.back().push_back(Sweep_3::internal::to_eigen(p, traits_));
+    }
+  }
+
+  /// Adds the linking sides around one cap loop, in order along the loop.
+  void add_linking_band(const std::vector<Linking_side>& sides) { bands_.push_back(sides); }
+
+  /// Relative tolerance (times the source cap's bounding-box diagonal) within which the side
+  /// meshes must meet each other and the caps. Default 1e-7.
+  void set_matching_tolerance(double relative_tolerance) { relative_tolerance_ = relative_tolerance; }
+
+  /// Runs the stages and returns the hexahedral mesh.
+  /// \throws Sweep_3::Sweep_error with a message naming the problem when the input is invalid.
+  Hexahedral_mesh mesh()
+  {
+    if(!source_)
+      throw Sweep_3::Sweep_error(Sweep_3::Error_code::INVALID_SOURCE_MESH, "no source cap mesh was set");
+    if(!target_surface_)
+      throw Sweep_3::Sweep_error(Sweep_3::Error_code::LOOP_MISMATCH, "no target cap was set");
+
+    // Step 3: structured meshes of the linking sides (section 2.3).
+    std::vector<std::vector<Sweep_3::Structured_side_grid>> grids(bands_.size());
+    for(std::size_t b = 0; b < bands_.size(); ++b)
+      for(std::size_t s = 0; s < bands_[b].size(); ++s)
+      {
+        try { grids[b].push_back(Sweep_3::mesh_linking_side(bands_[b][s], traits_)); }
+        catch(const Sweep_3::Sweep_error& e)
+        {
+          std::ostringstream msg;
+          msg << "band " << b << ", linking side " << s << ": " << e.what();
+          throw Sweep_3::Sweep_error(e.code(), msg.str());
+        }
+      }
+
+    std::vector<std::vector<Eigen::Vector3d>> target_loops_points;
+    for(const auto& loop : target_loops_uv_)
+    {
+      target_loops_points.emplace_back();
+      for(const Eigen::Vector2d& uv : loop)
+        target_loops_points.back().push_back(
+          Sweep_3::internal::to_eigen(target_surface_->point(Sweep_3::internal::to_point_2(uv, traits_)), traits_));
+    }
+    boundary_ = Sweep_3::assemble_sweep_boundary(*source_, grids, target_loops_uv_, target_loops_points,
+                                                 relative_tolerance_ * source_diagonal());
+
+    // Step 2: the target cap mesh (section 2.2).
+    std::vector<Eigen::Vector2d> source_boundary_uv, target_boundary_uv;
+    for(std::size_t l = 0; l < source_->boundary_loops.size(); ++l)
+      for(std::size_t j = 0; j < source_->boundary_loops[l].size(); ++j)
+      {
+        source_boundary_uv.push_back(source_->uv[source_->boundary_loops[l][j]]);
+        target_boundary_uv.push_back(boundary_.target_uv[l][j]);
+      }
+    psi_ = Sweep_3::fit_parametric_affine_map(source_boundary_uv, target_boundary_uv); // eq. (4)-(14)
+    target_ = Sweep_3::project_onto_target_cap(*source_, boundary_.target_uv, psi_, *target_surface_, traits_); // eq. (15)
+
+    // Step 4: inner layers and hexahedra (section 2.4).
+    std::vector<std::size_t> loop_node_to_cap_node;
+    for(const auto& loop : source_->boundary_loops)
+      loop_node_to_cap_node.insert(loop_node_to_cap_node.end(), loop.begin(), loop.end());
+    Hexahedral_mesh hexahedra;
+    level_reports_ = Sweep_3::compute_layers(boundary_.levels, loop_node_to_cap_node, source_->points,
+                                             target_.points, hexahedra.points(), traits_); // eq. (27)-(28)
+    source_reversed_ = Sweep_3::assemble_hexahedra(*source_, boundary_.levels.intervals,
+                                                   boundary_.side_patch_of_edge, hexahedra, traits_);
+    return hexahedra;
+  }
+
+  /// \name Results of the stages, valid after `mesh()`
+  /// @{
+  const Sweep_3::Cap_quad_mesh& source_cap() const { return *source_; }
+  const Sweep_3::Target_cap_nodes& target_cap() const { return target_; }
+  const Sweep_3::Parametric_affine_map_2& parametric_map() const { return psi_; }
+  const std::vector<Sweep_3::Level_fit_report>& level_reports() const { return level_reports_; }
+  const Sweep_3::Sweep_boundary& sweep_boundary() const { return boundary_; }
+  std::size_t number_of_intervals() const { return boundary_.levels.intervals; }
+  /// `true` when the source quads were reversed to give positive Jacobians.
+  bool source_orientation_reversed() const { return source_reversed_; }
+  /// @}
+
+private:
+  double source_diagonal() const
+  {
+    Eigen::Vector3d lo = source_->points.front(), hi = lo;
+    for(const Eigen::Vector3d& p : source_->points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    return std::max((hi - lo).norm(), std::numeric_limits<double>::min());
+  }
+
+  Traits traits_;
+  std::optional<Sweep_3::Cap_quad_mesh> source_;
+  std::optional<TargetSurface> target_surface_;
+  std::vector<std::vector<Eigen::Vector2d>> target_loops_uv_;
+  std::vector<std::vector<Linking_side>> bands_;
+  double relative_tolerance_ = 1e-7;
+
+  Sweep_3::Sweep_boundary boundary_;
+  Sweep_3::Parametric_affine_map_2 psi_;
+  Sweep_3::Target_cap_nodes target_;
+  std::vector<Sweep_3::Level_fit_report> level_reports_;
+  bool source_reversed_ = false;
+};
+
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_H

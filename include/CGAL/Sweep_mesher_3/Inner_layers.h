@@ -1,0 +1,155 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_INNER_LAYERS_H
+#define CGAL_SWEEP_MESHER_3_INNER_LAYERS_H
+
+// Section 2.4, eq. (27)-(28): the nodes of layer k are the source mesh mapped to level k from
+// the source side and the target mesh mapped from the target side, blended by k/m.
+
+#include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
+
+#include <Eigen/Core>
+
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// The loops of every level: node `j` of all loops (outer and holes, concatenated in a fixed
+/// order) at level `k`, for `k = 0` (source cap) to `m` (target cap). Level-major storage.
+struct Sweep_levels
+{
+  std::size_t loop_nodes = 0;    ///< n, nodes per level
+  std::size_t intervals = 0;     ///< m, the number of hexahedra layers
+  std::vector<Eigen::Vector3d> nodes;
+
+  const Eigen::Vector3d& node(std::size_t level, std::size_t j) const { return nodes[level * loop_nodes + j]; }
+  Eigen::Vector3d& node(std::size_t level, std::size_t j) { return nodes[level * loop_nodes + j]; }
+  std::vector<Eigen::Vector3d> level(std::size_t k) const
+  {
+    return std::vector<Eigen::Vector3d>(nodes.begin() + k * loop_nodes, nodes.begin() + (k + 1) * loop_nodes);
+  }
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// How each inner level was computed.
+struct Level_fit_report
+{
+  double source_reciprocal_condition = 0; ///< of the fit from the source loops
+  double target_reciprocal_condition = 0; ///< of the fit from the target loops
+  double source_rms_residual = 0;
+  double target_rms_residual = 0;
+  /// Weight of the target-side map: k/m (eq. 27), or 0 or 1 when the other side's fit
+  /// was degenerate and the level relies on one cap alone.
+  double target_weight = 0;
+};
+
+namespace internal {
+
+// Eq. (27) written as one affine map of (source node, target node):
+// x_k = B_S x_S + B_T x_T + c with B_S = (1-w) A_0, B_T = w A_m.
+struct Blended_level_map
+{
+  Eigen::Matrix3d source_part, target_part;
+  Eigen::Vector3d translation;
+};
+
+inline Blended_level_map blend_level_maps(const Level_affine_map_3& from_source,
+                                          const Level_affine_map_3& from_target, double target_weight)
+{
+  Blended_level_map b;
+  b.source_part = (1 - target_weight) * from_source.linear_part;
+  b.target_part = target_weight * from_target.linear_part;
+  b.translation = (1 - target_weight) * from_source.translation() + target_weight * from_target.translation();
+  return b;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// Computes the layers \f$ M_k = \phi_k(M_S) \f$ (eq. 28), k = 0..m, into `layer_points`
+/// (node `i` of layer `k` at index `k * N + i`, N the number of cap nodes).
+///
+/// `source_nodes[i]` and `target_nodes[i]` are corresponding nodes of the cap meshes (the target
+/// mesh stored in source order, as section 2.4 suggests). Cap node `loop_node_to_cap_node[j]` is
+/// loop node `j` of `levels`: on every layer it takes the level's loop node exactly, so that the
+/// layers conform to the linking-side meshes.
+///
+/// Each inner level fits eq. (25) on the source loops and eq. (26) on the target loops. When one
+/// of the two systems is singular (for instance planar cap loops whose level centroid lies in the
+/// cap plane, as in a U-shaped sweep), the level uses the other map alone and the report says so.
+///
+/// \throws Sweep_error with `DEGENERATE_LOOPS_3` when both fits of a level are singular,
+/// `TOO_FEW_LEVELS` when m < 1, `NON_FINITE_RESULT` on a non-finite node.
+template <class Traits>
+std::vector<Level_fit_report>
+compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_node_to_cap_node,
+               const std::vector<Eigen::Vector3d>& source_nodes,
+               const std::vector<Eigen::Vector3d>& target_nodes,
+               std::vector<typename Traits::Point_3>& layer_points, const Traits& traits,
+               double min_reciprocal_condition = default_min_reciprocal_condition)
+{
+  const std::size_t m = levels.intervals, N = source_nodes.size(), n = levels.loop_nodes;
+  if(m < 1)
+    throw Sweep_error(Error_code::TOO_FEW_LEVELS, "the sweep has m = 0 intervals; at least one layer of hexahedra (m >= 1) is needed");
+  CGAL_precondition(target_nodes.size() == N && loop_node_to_cap_node.size() == n);
+  CGAL_precondition(levels.nodes.size() == (m + 1) * n);
+
+  layer_points.clear();
+  layer_points.reserve((m + 1) * N);
+  for(const Eigen::Vector3d& p : source_nodes) layer_points.push_back(internal::to_point_3(p, traits));
+
+  const std::vector<Eigen::Vector3d> source_loops = levels.level(0), target_loops = levels.level(m);
+  std::vector<Level_fit_report> reports(m + 1);
+  reports[m].target_weight = 1;
+  std::vector<Eigen::Vector3d> layer(N);
+  for(std::size_t k = 1; k < m; ++k)
+  {
+    const std::vector<Eigen::Vector3d> level_loops = levels.level(k);
+    Level_affine_map_3 from_source, from_target;
+    bool source_ok = true, target_ok = true;
+    std::string source_failure;
+    try { from_source = fit_level_affine_map(source_loops, level_loops, min_reciprocal_condition); } // eq. (25)
+    catch(const Sweep_error& e) { if(e.code() != Error_code::DEGENERATE_LOOPS_3) throw; source_ok = false; source_failure = e.what(); }
+    try { from_target = fit_level_affine_map(target_loops, level_loops, min_reciprocal_condition); } // eq. (26)
+    catch(const Sweep_error& e) { if(e.code() != Error_code::DEGENERATE_LOOPS_3) throw; target_ok = false; }
+    if(!source_ok && !target_ok)
+    {
+      std::ostringstream msg;
+      msg << "level " << k << " of " << m << ": " << source_failure << ", from both caps";
+      throw Sweep_error(Error_code::DEGENERATE_LOOPS_3, msg.str());
+    }
+    Level_fit_report& report = reports[k];
+    report.source_reciprocal_condition = from_source.reciprocal_condition;
+    report.target_reciprocal_condition = from_target.reciprocal_condition;
+    report.source_rms_residual = from_source.rms_residual;
+    report.target_rms_residual = from_target.rms_residual;
+    report.target_weight = !source_ok ? 1. : !target_ok ? 0. : double(k) / double(m); // eq. (27)
+
+    const internal::Blended_level_map phi_k = internal::blend_level_maps(from_source, from_target, report.target_weight);
+    for(std::size_t i = 0; i < N; ++i) // eq. (27)-(28)
+      layer[i] = phi_k.source_part * source_nodes[i] + phi_k.target_part * target_nodes[i] + phi_k.translation;
+    for(std::size_t j = 0; j < n; ++j) layer[loop_node_to_cap_node[j]] = levels.node(k, j);
+    for(std::size_t i = 0; i < N; ++i)
+    {
+      if(!internal::is_finite(layer[i]))
+      {
+        std::ostringstream msg;
+        msg << "node " << i << " of layer " << k << " is not finite";
+        throw Sweep_error(Error_code::NON_FINITE_RESULT, msg.str());
+      }
+      layer_points.push_back(internal::to_point_3(layer[i], traits));
+    }
+  }
+  for(const Eigen::Vector3d& p : target_nodes) layer_points.push_back(internal::to_point_3(p, traits));
+  return reports;
+}
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_INNER_LAYERS_H

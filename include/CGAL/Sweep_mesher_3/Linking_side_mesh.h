@@ -1,0 +1,196 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_LINKING_SIDE_MESH_H
+#define CGAL_SWEEP_MESHER_3_LINKING_SIDE_MESH_H
+
+// Section 2.3: a linking side is mappable (four logical sides) and is meshed with a structured
+// grid by transfinite interpolation (TFI) in its parameter space, then lifted by its phi.
+
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// A mappable linking side: its surface and the nodes of its four logical sides in the
+/// surface's parameter space.
+///
+/// `bottom` runs along the source cap and `top` along the target cap, in the same direction;
+/// `left` and `right` run from the source (level 0) to the target (level m). Corners are
+/// shared: `bottom.front() == left.front()`, `bottom.back() == right.front()`,
+/// `top.front() == left.back()`, `top.back() == right.back()`.
+template <class ParametricSurface>
+struct Linking_side
+{
+  typedef typename ParametricSurface::Point_2 Point_2;
+
+  ParametricSurface surface;
+  std::vector<Point_2> bottom, right, top, left;
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// A structured quadrilateral grid of `columns x levels` nodes; node `(i, k)` is column `i`
+/// (along the bottom side) of level `k` (0 on the source cap, `levels - 1` on the target).
+struct Structured_side_grid
+{
+  std::size_t columns = 0;
+  std::size_t levels = 0;
+  std::vector<Eigen::Vector2d> uv;     ///< parameter-space nodes, level-major
+  std::vector<Eigen::Vector3d> points; ///< their images by phi, level-major
+
+  std::size_t index(std::size_t column, std::size_t level) const { return level * columns + column; }
+  const Eigen::Vector3d& point(std::size_t column, std::size_t level) const
+  { return points[index(column, level)]; }
+};
+
+namespace internal {
+
+// Normalized chord length along a polyline: 0 at the first node, 1 at the last.
+inline std::vector<double> normalized_chord_lengths(const std::vector<Eigen::Vector2d>& polyline)
+{
+  std::vector<double> s(polyline.size(), 0.);
+  for(std::size_t i = 1; i < polyline.size(); ++i)
+    s[i] = s[i - 1] + (polyline[i] - polyline[i - 1]).norm();
+  const double total = s.back();
+  for(double& x : s) x = total > 0 ? x / total : 0.;
+  if(!s.empty()) s.back() = 1.;
+  return s;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// Transfinite interpolation of four discrete logical sides (section 2.3), in the plane.
+///
+/// The interpolation parameters (xi, eta) of node (i, k) solve
+/// xi = (1-eta) s_bottom(i) + eta s_top(i) and eta = (1-xi) s_left(k) + xi s_right(k),
+/// with s the normalized chord lengths of the sides, so that the grid reproduces the
+/// four sides exactly even when opposite sides are spaced differently.
+///
+/// \throws Sweep_error with `UNEQUAL_OPPOSITE_SIDES`, `TOO_FEW_LEVELS` or `INVALID_LINKING_SIDE`.
+inline std::vector<Eigen::Vector2d>
+transfinite_interpolation(const std::vector<Eigen::Vector2d>& bottom,
+                          const std::vector<Eigen::Vector2d>& right,
+                          const std::vector<Eigen::Vector2d>& top,
+                          const std::vector<Eigen::Vector2d>& left)
+{
+  if(bottom.size() != top.size())
+  {
+    std::ostringstream msg;
+    msg << "opposite logical sides differ: the bottom (source) side has " << bottom.size()
+        << " nodes but the top (target) side has " << top.size()
+        << "; transfinite interpolation needs equal node counts";
+    throw Sweep_error(Error_code::UNEQUAL_OPPOSITE_SIDES, msg.str());
+  }
+  if(left.size() != right.size())
+  {
+    std::ostringstream msg;
+    msg << "opposite logical sides differ: the left linking side has " << left.size()
+        << " nodes but the right one has " << right.size()
+        << "; transfinite interpolation needs equal node counts";
+    throw Sweep_error(Error_code::UNEQUAL_OPPOSITE_SIDES, msg.str());
+  }
+  if(left.size() < 2)
+  {
+    std::ostringstream msg;
+    msg << "the linking edges have " << left.size()
+        << " node(s): at least 2 (m >= 1 layer of hexahedra) are needed";
+    throw Sweep_error(Error_code::TOO_FEW_LEVELS, msg.str());
+  }
+  if(bottom.size() < 2)
+    throw Sweep_error(Error_code::INVALID_LINKING_SIDE,
+                      "a linking side has fewer than 2 nodes along the caps");
+
+  // Corners must be shared: a mismatch means the sides were not given in the documented order.
+  double extent = 0;
+  for(const auto* side : {&bottom, &right, &top, &left})
+    for(const Eigen::Vector2d& p : *side) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+  const double tolerance = 1e-9 * std::max(extent, 1.);
+  const auto check_corner = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const char* which) {
+    if(!((a - b).norm() <= tolerance))
+    {
+      std::ostringstream msg;
+      msg << "the logical sides of a linking side do not meet at its " << which
+          << " corner (distance " << (a - b).norm() << " in parameter space)";
+      throw Sweep_error(Error_code::INVALID_LINKING_SIDE, msg.str());
+    }
+  };
+  check_corner(bottom.front(), left.front(), "source-left");
+  check_corner(bottom.back(), right.front(), "source-right");
+  check_corner(top.front(), left.back(), "target-left");
+  check_corner(top.back(), right.back(), "target-right");
+
+  const std::vector<double> s_bottom = internal::normalized_chord_lengths(bottom);
+  const std::vector<double> s_top = internal::normalized_chord_lengths(top);
+  const std::vector<double> s_left = internal::normalized_chord_lengths(left);
+  const std::vector<double> s_right = internal::normalized_chord_lengths(right);
+
+  const std::size_t columns = bottom.size(), levels = left.size();
+  std::vector<Eigen::Vector2d> grid(columns * levels);
+  const Eigen::Vector2d &c00 = bottom.front(), &c10 = bottom.back(), &c01 = top.front(), &c11 = top.back();
+  for(std::size_t k = 0; k < levels; ++k)
+    for(std::size_t i = 0; i < columns; ++i)
+    {
+      const double db = s_top[i] - s_bottom[i], dl = s_right[k] - s_left[k];
+      const double xi = (s_bottom[i] + s_left[k] * db) / (1. - db * dl);
+      const double eta = (1. - xi) * s_left[k] + xi * s_right[k];
+      grid[k * columns + i] = (1 - eta) * bottom[i] + eta * top[i] + (1 - xi) * left[k] + xi * right[k]
+                              - ((1 - xi) * (1 - eta) * c00 + xi * (1 - eta) * c10
+                                 + (1 - xi) * eta * c01 + xi * eta * c11);
+    }
+  // The four sides are reproduced exactly, not up to round-off.
+  for(std::size_t i = 0; i < columns; ++i)
+  {
+    grid[i] = bottom[i];
+    grid[(levels - 1) * columns + i] = top[i];
+  }
+  for(std::size_t k = 0; k < levels; ++k)
+  {
+    grid[k * columns] = left[k];
+    grid[k * columns + columns - 1] = right[k];
+  }
+  return grid;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Meshes a linking side: TFI in its parameter space, then lifting by its surface's phi.
+template <class ParametricSurface, class Traits>
+Structured_side_grid mesh_linking_side(const Linking_side<ParametricSurface>& side, const Traits& traits)
+{
+  const auto to_uv = [&](const std::vector<typename ParametricSurface::Point_2>& in) {
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(in.size());
+    for(const auto& p : in) out.push_back(internal::to_eigen(p, traits));
+    return out;
+  };
+  Structured_side_grid grid;
+  grid.columns = side.bottom.size();
+  grid.levels = side.left.size();
+  grid.uv = transfinite_interpolation(to_uv(side.bottom), to_uv(side.right), to_uv(side.top), to_uv(side.left));
+  grid.points.resize(grid.uv.size());
+  for(std::size_t n = 0; n < grid.uv.size(); ++n)
+  {
+    grid.points[n] = internal::to_eigen(side.surface.point(internal::to_point_2(grid.uv[n], traits)), traits);
+    if(!internal::is_finite(grid.points[n]))
+    {
+      std::ostringstream msg;
+      msg << "the linking side surface returned a non-finite point at parameter ("
+          << grid.uv[n][0] << ", " << grid.uv[n][1] << ")";
+      throw Sweep_error(Error_code::NON_FINITE_RESULT, msg.str());
+    }
+  }
+  return grid;
+}
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_LINKING_SIDE_MESH_H
