@@ -1,0 +1,79 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_IO_WRITE_MEDIT_H
+#define CGAL_SWEEP_MESHER_3_IO_WRITE_MEDIT_H
+
+#include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+
+#include <CGAL/number_utils.h>
+
+#include <cstddef>
+#include <ostream>
+#include <string>
+
+namespace CGAL {
+namespace Sweep_3 {
+namespace IO {
+
+/// \ingroup PkgSweepMesher3Ref
+/// Writes `mesh` in the ASCII MEDIT format (`.mesh`, `MeshVersionFormatted 2`, i.e. double
+/// precision coordinates): `Vertices` with reference 0, `Quadrilaterals` (the boundary
+/// quadrilaterals, outward oriented) with the `Boundary_tag` value as reference (1 source cap,
+/// 2 target cap, 3 linking sides), `Hexahedra` with reference 1. Indices are 1-based.
+///
+/// MEDIT lists the nodes of a hexahedron as one face, then the opposite face with node `i+4`
+/// joined to node `i`: the same order as `Hexahedral_mesh_3` (VTK_HEXAHEDRON), so the cells
+/// are written unpermuted; meshio reads them back into the same VTK-order cells.
+/// The file is replaced atomically: on failure an existing file of that name is untouched.
+///
+/// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
+/// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, or if the
+///         mesh has an out-of-range vertex index or a non-finite coordinate.
+template <class Point_3>
+void write_MEDIT(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh)
+{
+  internal::check_mesh_for_output(mesh, filename);
+
+  internal::Atomic_output_file file(filename);
+  std::ostream& os = file.stream();
+
+  os << "MeshVersionFormatted 2\n\nDimension 3\n\n";
+
+  os << "Vertices\n" << mesh.number_of_vertices() << '\n';
+  for(const Point_3& p : mesh.points())
+    os << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z())
+       << " 0\n";
+
+  if(!mesh.boundary_quads().empty())
+  {
+    os << "\nQuadrilaterals\n" << mesh.boundary_quads().size() << '\n';
+    for(const auto& quad : mesh.boundary_quads())
+    {
+      for(std::size_t v : quad.vertices)
+        os << v + 1 << ' ';
+      os << static_cast<int>(quad.tag) << '\n';
+    }
+  }
+
+  if(mesh.number_of_hexahedra() > 0)
+  {
+    os << "\nHexahedra\n" << mesh.number_of_hexahedra() << '\n';
+    for(const auto& hexahedron : mesh.hexahedra())
+    {
+      for(std::size_t v : hexahedron)
+        os << v + 1 << ' ';
+      os << "1\n";
+    }
+  }
+
+  os << "\nEnd\n";
+  file.commit();
+}
+
+} // namespace IO
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_IO_WRITE_MEDIT_H
