@@ -67,7 +67,7 @@ public:
   {
     typedef typename SurfaceMesh::Vertex_index Vertex_index;
     const auto uv = mesh.template property_map<Vertex_index, Point_2>(uv_property);
-    if(!uv)
+    if(!uv.second)
       throw Sweep_3::Sweep_error(Sweep_3::Error_code::INVALID_SOURCE_MESH,
                                  "invalid source cap mesh: it has no vertex property '" + uv_property + "' of Point_2");
     set_source_cap(mesh, mesh.points(), uv.first);
@@ -122,8 +122,16 @@ public:
     {
       target_loops_points.emplace_back();
       for(const Eigen::Vector2d& uv : loop)
+      {
         target_loops_points.back().push_back(
           Sweep_3::internal::to_eigen(target_surface_->point(Sweep_3::internal::to_point_2(uv, traits_)), traits_));
+        if(!Sweep_3::internal::is_finite(target_loops_points.back().back()))
+        {
+          std::ostringstream msg;
+          msg << "the target surface returned a non-finite point at boundary parameter (" << uv[0] << ", " << uv[1] << ")";
+          throw Sweep_3::Sweep_error(Sweep_3::Error_code::NON_FINITE_RESULT, msg.str());
+        }
+      }
     }
     boundary_ = Sweep_3::assemble_sweep_boundary(*source_, grids, target_loops_uv_, target_loops_points,
                                                  relative_tolerance_ * source_diagonal());

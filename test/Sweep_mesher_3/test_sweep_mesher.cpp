@@ -1,0 +1,339 @@
+// The whole pipeline on analytic solids: exactness on affine families, the paper's examples 3, 4
+// and 6 in spirit, a holed cap with a twist, orientation, and every bad input of the foundation.
+#include "sweep_test_checks.h"
+#include "sweep_test_lofts.h"
+
+#include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
+
+#include <iostream>
+#include <map>
+#include <set>
+
+using namespace sweep_test;
+namespace SW = CGAL::Sweep_3;
+
+namespace {
+
+Surface_mesh disc_mesh(const Surface_function& cap, std::size_t n, std::size_t rings)
+{
+  Surface_mesh mesh;
+  SW::make_disc_o_grid(mesh, Surface(cap), n, rings, K());
+  return mesh;
+}
+
+double bounding_diagonal(const Hex_mesh& mesh)
+{
+  Eigen::Vector3d lo = to_vector(mesh.points().front()), hi = lo;
+  for(const Point_3& p : mesh.points()) { lo = lo.cwiseMin(to_vector(p)); hi = hi.cwiseMax(to_vector(p)); }
+  return (hi - lo).norm();
+}
+
+// Each interior face is shared by two cells, boundary faces by one, and the tagged boundary
+// quads are exactly the faces used once.
+void check_conformity(const Hex_mesh& mesh)
+{
+  static const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::map<std::array<std::size_t, 4>, int> uses;
+  for(const auto& h : mesh.hexahedra())
+    for(const auto& f : faces)
+    {
+      std::array<std::size_t, 4> key = {h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
+      std::sort(key.begin(), key.end());
+      ++uses[key];
+    }
+  std::size_t once = 0, more = 0;
+  for(const auto& u : uses) { if(u.second == 1) ++once; else if(u.second > 2) ++more; }
+  SWEEP_CHECK(more == 0);
+  SWEEP_CHECK(once == mesh.boundary_quads().size());
+  for(const auto& q : mesh.boundary_quads())
+  {
+    std::array<std::size_t, 4> key = q.vertices;
+    std::sort(key.begin(), key.end());
+    SWEEP_CHECK(uses[key] == 1);
+  }
+}
+
+void check_valid(const Hex_mesh& mesh, double min_scaled_jacobian, const char* name)
+{
+  const SW::Quality_summary q = SW::compute_quality_summary(mesh);
+  std::cout << name << ": " << mesh.number_of_hexahedra() << " hexahedra, min scaled Jacobian "
+            << q.min_scaled_jacobian << ", mean " << q.mean_scaled_jacobian << ", inverted " << q.number_of_inverted << std::endl;
+  SWEEP_CHECK(q.number_of_inverted == 0);
+  SWEEP_CHECK(q.min_scaled_jacobian >= min_scaled_jacobian);
+  check_conformity(mesh);
+}
+
+// Exactness: when the target cap and every level are affine images of the planar source, every
+// projected and inner node is the exact image (section 2.2 and 2.4 reproduce affine maps).
+void test_affine_family(const Affine_family& family, const char* name)
+{
+  const Loft loft = family.loft();
+  const Surface_mesh source = disc_mesh(loft.source, 6, 4);
+  const std::size_t m = 7;
+  Mesher mesher;
+  const Hex_mesh mesh = sweep(loft, source, m, mesher);
+  const std::size_t N = source.number_of_vertices();
+  SWEEP_CHECK(mesh.number_of_vertices() == (m + 1) * N);
+  SWEEP_CHECK(mesh.number_of_hexahedra() == m * source.number_of_faces());
+  const double tolerance = 1e-10 * bounding_diagonal(mesh);
+  double worst = 0;
+  for(std::size_t k = 0; k <= m; ++k)
+    for(std::size_t i = 0; i < N; ++i)
+    {
+      const Eigen::Vector3d expected = family.image(mesher.source_cap().points[i], double(k) / m);
+      worst = std::max(worst, (to_vector(mesh.points()[k * N + i]) - expected).norm());
+    }
+  std::cout << name << ": worst node error " << worst << " (tolerance " << tolerance << ")" << std::endl;
+  SWEEP_CHECK(worst <= tolerance);
+  // Planar source loops: Knupp's coordinates keep the 9x9 systems well conditioned.
+  for(std::size_t k = 1; k < m; ++k)
+  {
+    SWEEP_CHECK(mesher.level_reports()[k].source_reciprocal_condition > 1e-4);
+    SWEEP_CHECK(mesher.level_reports()[k].target_reciprocal_condition > 1e-4);
+  }
+  SWEEP_CHECK(mesher.parametric_map().rms_residual < 1e-12);
+  check_valid(mesh, 0.1, name);
+}
+
+void test_exactness()
+{
+  const double height = 2.;
+  const auto lift = [height](double t) { return Eigen::Vector3d(0, 0, height * t); };
+  const auto identity = [](double) { return Eigen::Matrix3d::Identity().eval(); };
+
+  Affine_family translation{identity, [=](double t) { return Eigen::Vector3d(0.3 * t, -0.2 * t, height * t); }};
+  test_affine_family(translation, "translation");
+
+  for(double degrees : {30., 90., 180., -90.})
+  {
+    const double angle = degrees * pi / 180;
+    Affine_family rotation{[angle](double t) { return rotation_about_z(angle * t); }, lift};
+    rotation.target_uv_rotation = 0.7; // target parameters rotated too: catches a transposed A
+    test_affine_family(rotation, ("rotation by " + std::to_string(int(degrees))).c_str());
+  }
+
+  Affine_family scaling{[](double t) { return Eigen::Vector3d(1 + t, 1 - 0.4 * t, 1).asDiagonal().toDenseMatrix(); }, lift};
+  test_affine_family(scaling, "scaling");
+
+  Affine_family shear{[](double t) { Eigen::Matrix3d A = Eigen::Matrix3d::Identity(); A(0, 1) = 0.5 * t; A(0, 2) = 0.3 * t; return A; }, lift};
+  shear.target_uv_rotation = -1.1;
+  test_affine_family(shear, "shear");
+
+  Affine_family composition{[](double t) {
+                              Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+                              S(0, 1) = 0.4 * t;
+                              return (rotation_about_z(pi / 2 * t) * S * Eigen::Vector3d(1 + 0.5 * t, 1, 1).asDiagonal()).eval();
+                            },
+                            [=](double t) { return Eigen::Vector3d(0.5 * t * t, 0.2 * t, height * t); }};
+  composition.radius = 3.;
+  composition.target_uv_rotation = 2.;
+  test_affine_family(composition, "rotation, shear, scaling and curved translation");
+}
+
+// Paper example 4: 0 inverted, minimum scaled Jacobian >= 0.5.
+void test_elliptic_loft()
+{
+  const Loft loft = elliptic_loft();
+  const Surface_mesh source = disc_mesh(loft.source, 6, 4);
+  Mesher mesher;
+  const Hex_mesh mesh = sweep(loft, source, 16, mesher);
+  check_valid(mesh, 0.5, "paper example 4 (elliptic loft)");
+}
+
+// Target nodes on the target surface z = H + top(x, y) to 1e-12: checked implicitly, without uv.
+void check_on_graph(const Hex_mesh& mesh, std::size_t first, std::size_t count,
+                    const std::function<double(double, double)>& z_of, const char* name)
+{
+  double worst = 0;
+  for(std::size_t i = first; i < first + count; ++i)
+  {
+    const Point_3& p = mesh.points()[i];
+    worst = std::max(worst, std::abs(p.z() - z_of(p.x(), p.y())));
+  }
+  std::cout << name << ": worst distance of target nodes to the target surface " << worst << std::endl;
+  SWEEP_CHECK(worst <= 1e-12);
+}
+
+void test_curved_caps()
+{
+  const double height = 2.5;
+  { // example 3 in spirit: caps of different curvature, a convex dome and a concave dish
+    const auto bottom = [](double x, double y) { return -0.35 * (1 - x * x - y * y); };
+    const auto top = [](double x, double y) { return -0.2 * (1 - x * x - y * y); };
+    const Loft loft = cylinder_between_graphs(bottom, top, height);
+    const Surface_mesh source = disc_mesh(loft.source, 6, 4);
+    Mesher mesher;
+    const std::size_t m = 12;
+    const Hex_mesh mesh = sweep(loft, source, m, mesher);
+    check_valid(mesh, 0.2, "caps of different curvature");
+    const std::size_t N = source.number_of_vertices();
+    check_on_graph(mesh, m * N, N, [&](double x, double y) { return height + top(x, y); }, "caps of different curvature");
+  }
+  { // example 6 in spirit: curved caps whose boundary loops are not planar
+    const auto bottom = [](double x, double y) { return 0.3 * x * x - 0.25 * y; };
+    const auto top = [](double x, double y) { return 0.25 * x * y + 0.15 * y * y + 0.2 * x; };
+    const Loft loft = cylinder_between_graphs(bottom, top, height);
+    const Surface_mesh source = disc_mesh(loft.source, 6, 4);
+    Mesher mesher;
+    const std::size_t m = 12;
+    const Hex_mesh mesh = sweep(loft, source, m, mesher);
+    check_valid(mesh, 0.2, "curved caps, non-planar loops");
+    const std::size_t N = source.number_of_vertices();
+    check_on_graph(mesh, m * N, N, [&](double x, double y) { return height + top(x, y); }, "curved caps, non-planar loops");
+  }
+}
+
+void test_holed_cap_and_orientation()
+{
+  const Loft loft = twisted_annulus(0.5, 2., pi / 3);
+  Surface_mesh source;
+  SW::make_annulus_polar_grid(source, Surface(loft.source), 0.5, 1., 32, 4, K());
+  std::size_t reference_hexahedra = 0;
+  {
+    Mesher mesher;
+    const Hex_mesh mesh = sweep(loft, source, 10, mesher);
+    check_valid(mesh, 0.2, "twisted annulus");
+    SWEEP_CHECK(mesher.source_cap().boundary_loops.size() == 2);
+    SWEEP_CHECK(!mesher.source_orientation_reversed());
+    reference_hexahedra = mesh.number_of_hexahedra();
+    // Boundary quads carry their tags: 128 per cap, 4 sides x 2 loops, 10 layers around.
+    std::map<SW::Boundary_tag, std::size_t> count;
+    std::set<std::size_t> patches;
+    for(const auto& q : mesh.boundary_quads())
+    {
+      ++count[q.tag];
+      if(q.tag == SW::Boundary_tag::LINKING_SIDE) patches.insert(q.patch);
+    }
+    SWEEP_CHECK(count[SW::Boundary_tag::SOURCE_CAP] == 128);
+    SWEEP_CHECK(count[SW::Boundary_tag::TARGET_CAP] == 128);
+    SWEEP_CHECK(count[SW::Boundary_tag::LINKING_SIDE] == 2 * 32 * 10);
+    SWEEP_CHECK(patches.size() == 8);
+  }
+  { // Orientation: the same case with the source faces reversed still gives positive Jacobians.
+    Mesher mesher;
+    const Hex_mesh mesh = sweep(loft, reversed_copy(source), 10, mesher);
+    SWEEP_CHECK(mesher.source_orientation_reversed());
+    SWEEP_CHECK(mesh.number_of_hexahedra() == reference_hexahedra);
+    check_valid(mesh, 0.2, "twisted annulus, reversed source mesh");
+  }
+  { // and so does a source mesh reversed on a downward sweep (caps swapped in z).
+    Loft down = twisted_annulus(0.5, -2., -pi / 3);
+    Mesher mesher;
+    Surface_mesh down_source;
+    SW::make_annulus_polar_grid(down_source, Surface(down.source), 0.5, 1., 32, 4, K());
+    const Hex_mesh mesh = sweep(down, down_source, 10, mesher);
+    SWEEP_CHECK(mesher.source_orientation_reversed());
+    check_valid(mesh, 0.2, "twisted annulus swept downwards");
+  }
+}
+
+// Bad input: a specific message and error code, never a crash or NaN output.
+void test_bad_input()
+{
+  const Loft loft = elliptic_loft();
+  const Surface_mesh source = disc_mesh(loft.source, 3, 2);
+
+  { // m < 1
+    Mesher mesher;
+    SWEEP_CHECK_THROWS_WITH(sweep(loft, source, 0, mesher), "at least 2 (m >= 1 layer of hexahedra)");
+  }
+  { // all boundary nodes collinear in uv: the 4x4 system of eq. 13 is singular
+    Surface_mesh flat = source;
+    auto uv = flat.property_map<Surface_mesh::Vertex_index, Point_2>("v:uv").first;
+    Mesher mesher;
+    for(auto v : flat.vertices()) uv[v] = Point_2(uv[v].x(), 2 * uv[v].x() + 1e-14 * uv[v].y());
+    mesher.set_source_cap(flat);
+    // The sides must still match the loop in 3D, so build them from the true parameters.
+    Mesher reference;
+    sweep(loft, source, 4, reference);
+    std::vector<Point_2> target_loop;
+    std::vector<double> s;
+    for(std::size_t v : reference.source_cap().boundary_loops[0]) s.push_back(band_parameter_of_uv(reference.source_cap().uv[v]));
+    for(double si : s) target_loop.push_back(unit_circle(si));
+    mesher.set_target_cap(Surface(loft.target), {target_loop});
+    mesher.add_linking_band(SW::make_periodic_band_sides(Surface(loft.loops[0].band), s, s, SW::uniform_levels(4), 4, K()));
+    SWEEP_CHECK_THROWS_WITH(mesher.mesh(), "collinear in its parameter space");
+  }
+  { // source and target loops of different sizes
+    Mesher mesher;
+    mesher.set_source_cap(source);
+    Mesher reference;
+    sweep(loft, source, 4, reference);
+    std::vector<double> s;
+    for(std::size_t v : reference.source_cap().boundary_loops[0]) s.push_back(band_parameter_of_uv(reference.source_cap().uv[v]));
+    std::vector<Point_2> target_loop;
+    for(double si : s) target_loop.push_back(unit_circle(si));
+    target_loop.push_back(unit_circle(0.123));
+    mesher.add_linking_band(SW::make_periodic_band_sides(Surface(loft.loops[0].band), s, s, SW::uniform_levels(4), 4, K()));
+    mesher.set_target_cap(Surface(loft.target), {target_loop});
+    try { mesher.mesh(); SWEEP_CHECK(false); }
+    catch(const SW::Sweep_error& e)
+    {
+      SWEEP_CHECK(e.code() == SW::Error_code::LOOP_SIZE_MISMATCH);
+      SWEEP_CHECK(std::string(e.what()).find("source 12 nodes, target 13 nodes") != std::string::npos);
+    }
+  }
+  { // opposite linking sides with unequal counts
+    Mesher mesher;
+    mesher.set_source_cap(source);
+    Mesher reference;
+    sweep(loft, source, 4, reference);
+    std::vector<double> s;
+    for(std::size_t v : reference.source_cap().boundary_loops[0]) s.push_back(band_parameter_of_uv(reference.source_cap().uv[v]));
+    auto sides = SW::make_periodic_band_sides(Surface(loft.loops[0].band), s, s, SW::uniform_levels(4), 4, K());
+    sides[2].top.pop_back();
+    mesher.add_linking_band(sides);
+    std::vector<Point_2> target_loop;
+    for(double si : s) target_loop.push_back(unit_circle(si));
+    mesher.set_target_cap(Surface(loft.target), {target_loop});
+    SWEEP_CHECK_THROWS_WITH(mesher.mesh(), "band 0, linking side 2: opposite logical sides differ");
+    sides[2].top.push_back(Point_2(0, 1));
+    sides[1].right.pop_back();
+    Mesher again;
+    again.set_source_cap(source);
+    again.add_linking_band(sides);
+    again.set_target_cap(Surface(loft.target), {target_loop});
+    SWEEP_CHECK_THROWS_WITH(again.mesh(), "the left linking side has 5 nodes but the right one has 4");
+  }
+  { // a band that does not sit on the source loop
+    Mesher mesher;
+    mesher.set_source_cap(source);
+    std::vector<double> s;
+    for(int i = 0; i < 12; ++i) s.push_back(i / 12. + 0.01);
+    std::vector<Point_2> target_loop;
+    for(double si : s) target_loop.push_back(unit_circle(si));
+    mesher.add_linking_band(SW::make_periodic_band_sides(Surface(loft.loops[0].band), s, s, SW::uniform_levels(4), 4, K()));
+    mesher.set_target_cap(Surface(loft.target), {target_loop});
+    SWEEP_CHECK_THROWS_WITH(mesher.mesh(), "matches the bottom of no linking band");
+  }
+  { // a source mesh that is not all-quadrilateral
+    Surface_mesh triangle;
+    auto uv = triangle.add_property_map<Surface_mesh::Vertex_index, Point_2>("v:uv").first;
+    auto a = triangle.add_vertex(Point_3(0, 0, 0)), b = triangle.add_vertex(Point_3(1, 0, 0)), c = triangle.add_vertex(Point_3(0, 1, 0));
+    uv[a] = Point_2(0, 0); uv[b] = Point_2(1, 0); uv[c] = Point_2(0, 1);
+    triangle.add_face(a, b, c);
+    Mesher mesher;
+    SWEEP_CHECK_THROWS_WITH(mesher.set_source_cap(triangle), "face 0 has 3 vertices");
+    Surface_mesh no_uv;
+    no_uv.add_vertex(Point_3(0, 0, 0));
+    SWEEP_CHECK_THROWS_WITH(mesher.set_source_cap(no_uv), "no vertex property 'v:uv'");
+  }
+  { // a target surface returning NaN is reported, not written
+    Loft broken = loft;
+    broken.target = [](const Point_2& p) { return p.x() > 0.2 ? Point_3(std::nan(""), 0, 0) : Point_3(p.x(), p.y(), 3); };
+    Mesher mesher;
+    SWEEP_CHECK_THROWS_WITH(sweep(broken, source, 4, mesher), "non-finite");
+  }
+}
+
+} // namespace
+
+int main()
+{
+  test_exactness();
+  test_elliptic_loft();
+  test_curved_caps();
+  test_holed_cap_and_orientation();
+  test_bad_input();
+  return sweep_test::finish("test_sweep_mesher");
+}
