@@ -134,7 +134,8 @@ void test_exactness()
 void test_elliptic_loft()
 {
   const Loft loft = elliptic_loft();
-  const Surface_mesh source = disc_mesh(loft.source, 6, 4);
+  Surface_mesh source;
+  SW::make_ellipse_o_grid(source, Surface(loft.source), source_semi_axes[0], source_semi_axes[1], 8, 6, 3, 0.64, K());
   Mesher mesher;
   const Hex_mesh mesh = sweep(loft, source, 16, mesher);
   check_valid(mesh, 0.5, "paper example 4 (elliptic loft)");
@@ -230,7 +231,8 @@ void test_holed_cap_and_orientation()
 // Bad input: a specific message and error code, never a crash or NaN output.
 void test_bad_input()
 {
-  const Loft loft = elliptic_loft();
+  const auto flat = [](double, double) { return 0.; };
+  const Loft loft = cylinder_between_graphs(flat, flat, 2.);
   const Surface_mesh source = disc_mesh(loft.source, 3, 2);
 
   { // m < 1
@@ -238,11 +240,11 @@ void test_bad_input()
     SWEEP_CHECK_THROWS_WITH(sweep(loft, source, 0, mesher), "at least 2 (m >= 1 layer of hexahedra)");
   }
   { // all boundary nodes collinear in uv: the 4x4 system of eq. 13 is singular
-    Surface_mesh flat = source;
-    auto uv = flat.property_map<Surface_mesh::Vertex_index, Point_2>("v:uv").first;
+    Surface_mesh collinear = source;
+    auto uv = collinear.property_map<Surface_mesh::Vertex_index, Point_2>("v:uv").first;
     Mesher mesher;
-    for(auto v : flat.vertices()) uv[v] = Point_2(uv[v].x(), 2 * uv[v].x() + 1e-14 * uv[v].y());
-    mesher.set_source_cap(flat);
+    for(auto v : collinear.vertices()) uv[v] = Point_2(uv[v].x(), 2 * uv[v].x() + 1e-14 * uv[v].y());
+    mesher.set_source_cap(collinear);
     // The sides must still match the loop in 3D, so build them from the true parameters.
     Mesher reference;
     sweep(loft, source, 4, reference);

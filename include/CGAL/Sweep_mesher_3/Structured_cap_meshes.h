@@ -11,6 +11,8 @@
 
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -35,64 +37,117 @@ add_cap_vertex(SurfaceMesh& mesh, typename SurfaceMesh::template Property_map<ty
 
 } // namespace internal
 
+namespace internal {
+
+// Points of the ellipse (A cos a, B sin a) for angles a in [a0, a1], spaced by equal arc length.
+inline std::vector<std::array<double, 2>>
+ellipse_arc_by_arc_length(double A, double B, double a0, double a1, std::size_t intervals)
+{
+  const std::size_t samples = 64 * intervals;
+  std::vector<double> angle(samples + 1), length(samples + 1, 0.);
+  for(std::size_t i = 0; i <= samples; ++i) angle[i] = a0 + (a1 - a0) * double(i) / double(samples);
+  for(std::size_t i = 1; i <= samples; ++i)
+    length[i] = length[i - 1] + std::hypot(A * (std::cos(angle[i]) - std::cos(angle[i - 1])),
+                                           B * (std::sin(angle[i]) - std::sin(angle[i - 1])));
+  std::vector<std::array<double, 2>> points;
+  std::size_t i = 0;
+  for(std::size_t k = 0; k <= intervals; ++k)
+  {
+    const double wanted = length.back() * double(k) / double(intervals);
+    while(i + 1 < samples && length[i + 1] < wanted) ++i;
+    const double w = length[i + 1] > length[i] ? (wanted - length[i]) / (length[i + 1] - length[i]) : 0.;
+    const double a = k == intervals ? a1 : (1 - w) * angle[i] + w * angle[i + 1];
+    points.push_back({A * std::cos(a), B * std::sin(a)});
+  }
+  return points;
+}
+
+} // namespace internal
+
 /// \ingroup PkgSweepMesher3Ref
-/// Fills `mesh` with an O-grid quadrilateral mesh of the unit disc of the cap's parameter space:
-/// an `n x n` central square block and `radial_layers` rings joining it to the circle, lifted by
-/// `cap.point()`. The `4n` boundary nodes lie on the unit circle at angles
-/// \f$ -\pi/4 + 2\pi p / (4n) \f$, counterclockwise. Quads are counterclockwise in uv.
+/// Fills `mesh` with an O-grid quadrilateral mesh of the ellipse
+/// \f$ (u/A)^2 + (v/B)^2 \le 1 \f$ of the cap's parameter space, lifted by `cap.point()`:
+/// a central `nu x nv` rectangular block inscribed in the ellipse scaled by `block_scale`, its
+/// corners where the block's cells are square, and `radial_layers` rings joining it to the ellipse. The `2 (nu + nv)` boundary nodes are
+/// spaced by arc length on the four arcs cut by the rays through the block's corners,
+/// counterclockwise from the ray through corner `(+, -)`. Quads are counterclockwise in uv.
 /// The parameters are stored in the vertex property `uv_property` (type `Point_2`).
+///
+/// Choose `A`, `B` so that the map from uv to the cap is close to a similarity: the O-grid is
+/// made for the parameter space, and a stretched parameterization stretches its cells.
 template <class Point_3, class CapSurface, class Traits>
-void make_disc_o_grid(Surface_mesh<Point_3>& mesh, const CapSurface& cap, std::size_t n,
-                      std::size_t radial_layers, const Traits& traits, const std::string& uv_property = "v:uv")
+void make_ellipse_o_grid(Surface_mesh<Point_3>& mesh, const CapSurface& cap, double A, double B,
+                         std::size_t nu, std::size_t nv, std::size_t radial_layers, double block_scale,
+                         const Traits& traits, const std::string& uv_property = "v:uv")
 {
   typedef Surface_mesh<Point_3> Mesh;
   typedef typename Mesh::Vertex_index Vertex_index;
-  if(n < 1 || radial_layers < 1)
-    throw Sweep_error(Error_code::INVALID_SOURCE_MESH, "an O-grid needs n >= 1 and radial_layers >= 1");
+  if(nu < 1 || nv < 1 || radial_layers < 1 || !(A > 0) || !(B > 0) || !(block_scale > 0) || !(block_scale < 1))
+    throw Sweep_error(Error_code::INVALID_SOURCE_MESH,
+                      "an O-grid needs nu, nv, radial_layers >= 1, A, B > 0 and 0 < block_scale < 1");
   mesh.clear();
   auto uv_map = mesh.template add_property_map<Vertex_index, typename Traits::Point_2>(uv_property).first;
-  const double half_side = 0.45; // central square [-a, a]^2: its corner at radius 0.64
+  // The block [-hu, hu] x [-hv, hv]: its corner on the scaled ellipse, cells hu/nu = hv/nv.
+  const double corner = std::atan2(A * double(nv), B * double(nu));
+  const double hu = block_scale * A * std::cos(corner), hv = block_scale * B * std::sin(corner);
+
+  std::vector<Vertex_index> block((nu + 1) * (nv + 1));
+  for(std::size_t j = 0; j <= nv; ++j)
+    for(std::size_t i = 0; i <= nu; ++i)
+      block[j * (nu + 1) + i] = internal::add_cap_vertex(mesh, uv_map, cap, hu * (2. * i / nu - 1.),
+                                                         hv * (2. * j / nv - 1.), traits);
+  for(std::size_t j = 0; j < nv; ++j)
+    for(std::size_t i = 0; i < nu; ++i)
+      mesh.add_face(block[j * (nu + 1) + i], block[j * (nu + 1) + i + 1], block[(j + 1) * (nu + 1) + i + 1],
+                    block[(j + 1) * (nu + 1) + i]);
+
+  // Block perimeter and ellipse nodes, counterclockwise from the corner (hu, -hv).
   const double pi = std::acos(-1.);
-
-  std::vector<Vertex_index> square((n + 1) * (n + 1));
-  for(std::size_t j = 0; j <= n; ++j)
-    for(std::size_t i = 0; i <= n; ++i)
-      square[j * (n + 1) + i] = internal::add_cap_vertex(mesh, uv_map, cap, half_side * (2. * i / n - 1.),
-                                                         half_side * (2. * j / n - 1.), traits);
-  for(std::size_t j = 0; j < n; ++j)
-    for(std::size_t i = 0; i < n; ++i)
-      mesh.add_face(square[j * (n + 1) + i], square[j * (n + 1) + i + 1], square[(j + 1) * (n + 1) + i + 1],
-                    square[(j + 1) * (n + 1) + i]);
-
-  // Square perimeter, counterclockwise from the corner (a, -a).
-  const std::size_t perimeter = 4 * n;
-  std::vector<Vertex_index> ring(perimeter);
-  std::vector<std::array<double, 2>> ring_uv(perimeter);
-  for(std::size_t p = 0; p < perimeter; ++p)
+  const std::array<double, 5> arc_ends = {-corner, corner, pi - corner, pi + corner, 2 * pi - corner};
+  const std::array<std::size_t, 4> arc_intervals = {nv, nu, nv, nu};
+  std::vector<Vertex_index> ring;
+  std::vector<std::array<double, 2>> ring_uv, ellipse_uv;
+  for(std::size_t side = 0; side < 4; ++side)
   {
-    std::size_t i, j;
-    if(p < n) { i = n; j = p; }
-    else if(p < 2 * n) { i = 2 * n - p; j = n; }
-    else if(p < 3 * n) { i = 0; j = 3 * n - p; }
-    else { i = p - 3 * n; j = 0; }
-    ring[p] = square[j * (n + 1) + i];
-    ring_uv[p] = {half_side * (2. * i / n - 1.), half_side * (2. * j / n - 1.)};
+    const std::size_t count = arc_intervals[side];
+    const auto arc = internal::ellipse_arc_by_arc_length(A, B, arc_ends[side], arc_ends[side + 1], count);
+    for(std::size_t q = 0; q < count; ++q)
+    {
+      std::size_t i, j;
+      if(side == 0) { i = nu; j = q; }
+      else if(side == 1) { i = nu - q; j = nv; }
+      else if(side == 2) { i = 0; j = nv - q; }
+      else { i = q; j = 0; }
+      ring.push_back(block[j * (nu + 1) + i]);
+      ring_uv.push_back({hu * (2. * i / nu - 1.), hv * (2. * j / nv - 1.)});
+      ellipse_uv.push_back(arc[q]);
+    }
   }
+  const std::size_t perimeter = ring.size();
   for(std::size_t layer = 1; layer <= radial_layers; ++layer)
   {
     const double t = double(layer) / double(radial_layers);
     std::vector<Vertex_index> next(perimeter);
     for(std::size_t p = 0; p < perimeter; ++p)
     {
-      const double angle = -pi / 4 + 2 * pi * double(p) / double(perimeter);
-      const double u = layer == radial_layers ? std::cos(angle) : (1 - t) * ring_uv[p][0] + t * std::cos(angle);
-      const double v = layer == radial_layers ? std::sin(angle) : (1 - t) * ring_uv[p][1] + t * std::sin(angle);
+      const double u = layer == radial_layers ? ellipse_uv[p][0] : (1 - t) * ring_uv[p][0] + t * ellipse_uv[p][0];
+      const double v = layer == radial_layers ? ellipse_uv[p][1] : (1 - t) * ring_uv[p][1] + t * ellipse_uv[p][1];
       next[p] = internal::add_cap_vertex(mesh, uv_map, cap, u, v, traits);
     }
     for(std::size_t p = 0; p < perimeter; ++p)
       mesh.add_face(ring[p], next[p], next[(p + 1) % perimeter], ring[(p + 1) % perimeter]);
     ring.swap(next);
   }
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// The O-grid of the unit disc: `make_ellipse_o_grid()` with `A = B = 1`, an `n x n` block of
+/// half side 0.45 and `4n` boundary nodes at angles \f$ -\pi/4 + 2\pi p / (4n) \f$.
+template <class Point_3, class CapSurface, class Traits>
+void make_disc_o_grid(Surface_mesh<Point_3>& mesh, const CapSurface& cap, std::size_t n,
+                      std::size_t radial_layers, const Traits& traits, const std::string& uv_property = "v:uv")
+{
+  make_ellipse_o_grid(mesh, cap, 1., 1., n, n, radial_layers, 0.45 * std::sqrt(2.), traits, uv_property);
 }
 
 /// \ingroup PkgSweepMesher3Ref

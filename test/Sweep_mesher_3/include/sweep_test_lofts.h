@@ -38,6 +38,7 @@ struct Loft_loop
   double uv_radius;
   Surface_function band; // Point_2(s, t) -> Point_3
   std::function<Point_2(double s)> target_uv;
+  std::function<double(const Eigen::Vector2d&)> s_of_uv; // band parameter of a source boundary node
 };
 
 struct Loft
@@ -68,7 +69,7 @@ inline Hex_mesh sweep(const Loft& loft, const Surface_mesh& source_mesh, std::si
     for(const Loft_loop& candidate : loft.loops)
       if(std::abs(candidate.uv_radius - radius) < std::abs(loop->uv_radius - radius)) loop = &candidate;
     std::vector<double> s;
-    for(std::size_t v : boundary_loop) s.push_back(band_parameter_of_uv(cap.uv[v]));
+    for(std::size_t v : boundary_loop) s.push_back(loop->s_of_uv ? loop->s_of_uv(cap.uv[v]) : band_parameter_of_uv(cap.uv[v]));
     target_loops.emplace_back();
     for(double si : s) target_loops.back().push_back(loop->target_uv(si));
     mesher.add_linking_band(CGAL::Sweep_3::make_periodic_band_sides(Surface(loop->band), s, s,
@@ -129,14 +130,16 @@ inline double quadratic_through(double a0, double a_half, double a1, double t)
 }
 
 /// Paper example 4: elliptical sections of varying size, the caps rotated 90 degrees about the
-/// axis, the middle section circular.
-inline Loft elliptic_loft(double height = 3.)
+/// axis, the middle section circular. The source parameter space is the source ellipse itself
+/// (semi-axes `source_semi_axes`), so that an O-grid of it is not stretched.
+const double source_semi_axes[2] = {1.2, 0.8};
+inline Loft elliptic_loft(double height = 4.)
 {
-  const double a0 = 1.5, b0 = 0.75, a1 = 1.2, b1 = 0.6, r_half = 0.9;
+  const double a0 = source_semi_axes[0], b0 = source_semi_axes[1], a1 = 1.05, b1 = 0.7, r_half = 0.9;
   Loft l;
-  l.source = [=](const Point_2& p) { return Point_3(a0 * p.x(), b0 * p.y(), 0.); };
+  l.source = [=](const Point_2& p) { return Point_3(p.x(), p.y(), 0.); };
   l.target = [=](const Point_2& p) {
-    return to_point(rotation_about_z(pi / 2) * Eigen::Vector3d(a1 * p.x(), b1 * p.y(), 0.)
+    return to_point(rotation_about_z(pi / 2) * Eigen::Vector3d(a1 / a0 * p.x(), b1 / b0 * p.y(), 0.)
                     + Eigen::Vector3d(0, 0, height));
   };
   Loft_loop outer;
@@ -147,7 +150,8 @@ inline Loft elliptic_loft(double height = 3.)
     return to_point(rotation_about_z(pi / 2 * t) * Eigen::Vector3d(a * std::cos(2 * pi * s), b * std::sin(2 * pi * s), 0.)
                     + Eigen::Vector3d(0, 0, height * t));
   };
-  outer.target_uv = unit_circle;
+  outer.target_uv = [=](double s) { return Point_2(a0 * std::cos(2 * pi * s), b0 * std::sin(2 * pi * s)); };
+  outer.s_of_uv = [=](const Eigen::Vector2d& uv) { return band_parameter_of_uv(Eigen::Vector2d(uv[0] / a0, uv[1] / b0)); };
   l.loops.push_back(outer);
   return l;
 }
