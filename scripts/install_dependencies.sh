@@ -3,8 +3,13 @@
 set -euo pipefail
 needed=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev ccache
         python3 python3-numpy python3-meshio python3-vtk9 python3-gmsh gmsh)
-if [[ "${1:-}" == "--with-benchmarks" ]]; then needed+=(libbenchmark-dev); fi
-if [[ "${1:-}" == "--with-doc" ]]; then needed+=(doxygen); fi
+for option in "$@"; do
+  case "$option" in
+    --with-benchmarks) needed+=(libbenchmark-dev) ;;
+    --with-doc) needed+=(doxygen) ;;
+    *) echo "install_dependencies.sh: unknown option $option" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${needed[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

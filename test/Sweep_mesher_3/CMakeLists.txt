@@ -10,7 +10,7 @@ find_package(CGAL REQUIRED)
 
 foreach(flags_var CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_FLAGS_MINSIZEREL)
   if(${flags_var} MATCHES "-DNDEBUG")
-    message(WARNING "Sweep_mesher_3 tests: removing -DNDEBUG from ${flags_var} so that assertions stay active")
+    message(STATUS "Sweep_mesher_3 tests: removing -DNDEBUG from ${flags_var} so that assertions stay active")
     string(REPLACE "-DNDEBUG" "" ${flags_var} "${${flags_var}}")
   endif()
 endforeach()
@@ -19,8 +19,7 @@ endforeach()
 find_program(SWEEP_MESHER_3_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 set(sweep_tests
-  test_affine_maps
-  test_linking_sides
+  test_stages
   test_sweep_mesher
   test_concepts
   test_quality

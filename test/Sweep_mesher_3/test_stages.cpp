@@ -1,0 +1,272 @@
+// Each stage alone: the parametric affine map (eq. 4-14), the level maps in Knupp's coordinates
+// (eq. 24-26), the blend with its fallback (eq. 27-28), and transfinite interpolation (2.3).
+#include "sweep_test_checks.h"
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Sweep_mesher_3/Inner_layers.h>
+#include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
+#include <CGAL/Sweep_mesher_3/Linking_side_mesh.h>
+#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/Parametric_surfaces_3.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace SW = CGAL::Sweep_3;
+typedef CGAL::Simple_cartesian<double> K;
+
+namespace {
+
+const double pi = std::acos(-1.);
+std::mt19937 rng(12345);
+double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
+
+// An outer loop and one hole, as the caps of section 2.2 have.
+std::vector<Eigen::Vector2d> two_loops_uv()
+{
+  std::vector<Eigen::Vector2d> uv;
+  for(int i = 0; i < 24; ++i) uv.emplace_back(2 * std::cos(2 * pi * i / 24), 1.5 * std::sin(2 * pi * i / 24));
+  for(int i = 0; i < 10; ++i) uv.emplace_back(0.3 + 0.4 * std::cos(-2 * pi * i / 10), 0.4 * std::sin(-2 * pi * i / 10));
+  return uv;
+}
+
+void test_parametric_map_exact()
+{
+  const std::vector<Eigen::Vector2d> source = two_loops_uv();
+  for(int trial = 0; trial < 20; ++trial)
+  {
+    // A non-symmetric linear part: a transposed matrix would fail.
+    Eigen::Matrix2d A = Eigen::Rotation2Dd(uniform(-pi, pi)).toRotationMatrix();
+    A = A * (Eigen::Matrix2d() << uniform(0.5, 2), uniform(-1, 1), 0, uniform(0.5, 2)).finished();
+    const Eigen::Vector2d b(uniform(-5, 5), uniform(-5, 5));
+    std::vector<Eigen::Vector2d> target;
+    for(const auto& u : source) target.push_back(A * u + b);
+    const SW::Parametric_affine_map_2 psi = SW::fit_parametric_affine_map(source, target);
+    SWEEP_CHECK((psi.linear_part - A).norm() <= 1e-12);
+    SWEEP_CHECK(psi.rms_residual <= 1e-12);
+    const Eigen::Vector2d interior(uniform(-1, 1), uniform(-1, 1));
+    SWEEP_CHECK((psi(interior) - (A * interior + b)).norm() <= 1e-12);
+    // Eq. (6): the translation is the target centroid, the origin the source centroid.
+    SWEEP_CHECK((psi(psi.source_centroid) - psi.target_centroid).norm() <= 1e-13);
+  }
+}
+
+void test_parametric_map_least_squares()
+{
+  // With non-affine data, the fit satisfies the normal equations: sum (t^ - A s^) s^T = 0.
+  const std::vector<Eigen::Vector2d> source = two_loops_uv();
+  std::vector<Eigen::Vector2d> target;
+  for(const auto& u : source) target.emplace_back(u[0] + 0.3 * u[1] * u[1], u[1] - 0.2 * u[0] * u[1] + 0.1 * std::sin(5 * u[0]));
+  const SW::Parametric_affine_map_2 psi = SW::fit_parametric_affine_map(source, target);
+  Eigen::Matrix2d gradient = Eigen::Matrix2d::Zero();
+  for(std::size_t i = 0; i < source.size(); ++i)
+    gradient += (target[i] - psi(source[i])) * (source[i] - psi.source_centroid).transpose();
+  SWEEP_CHECK(gradient.norm() <= 1e-12);
+  SWEEP_CHECK(psi.rms_residual > 1e-3);
+}
+
+void test_parametric_map_bad_input()
+{
+  std::vector<Eigen::Vector2d> line, target;
+  for(int i = 0; i < 12; ++i) { line.emplace_back(0.5 * i, 1.0 + 0.25 * i); target.emplace_back(std::cos(i), std::sin(i)); }
+  SWEEP_CHECK_THROWS_WITH(SW::fit_parametric_affine_map(line, target), "collinear in its parameter space");
+  // Nearly collinear, beyond what double precision can resolve: still refused (a conditioning test, not == 0).
+  std::vector<Eigen::Vector2d> almost = line;
+  for(std::size_t i = 0; i < almost.size(); ++i) almost[i][1] += (i % 2 ? 1e-9 : -1e-9);
+  try { SW::fit_parametric_affine_map(almost, target); SWEEP_CHECK(false); }
+  catch(const SW::Sweep_error& e) { SWEEP_CHECK(e.code() == SW::Error_code::COLLINEAR_BOUNDARY_UV); }
+  // A thin but genuine domain passes.
+  std::vector<Eigen::Vector2d> thin = line;
+  for(std::size_t i = 0; i < thin.size(); ++i) thin[i][1] += (i % 2 ? 1e-3 : -1e-3);
+  SWEEP_CHECK(SW::fit_parametric_affine_map(thin, target).reciprocal_condition > 1e-10);
+
+  const std::vector<Eigen::Vector2d> two = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)};
+  SWEEP_CHECK_THROWS_WITH(SW::fit_parametric_affine_map(two, two), "at least 3 are needed");
+  const std::vector<Eigen::Vector2d> three = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1)};
+  SWEEP_CHECK_THROWS_WITH(SW::fit_parametric_affine_map(three, two), "the source cap has 3 boundary nodes but the target cap has 2");
+  std::vector<Eigen::Vector2d> nan_target = three;
+  nan_target[1][0] = std::nan("");
+  SWEEP_CHECK_THROWS_WITH(SW::fit_parametric_affine_map(three, nan_target), "non-finite");
+}
+
+std::vector<Eigen::Vector3d> planar_loops(double z)
+{
+  std::vector<Eigen::Vector3d> x;
+  for(const auto& u : two_loops_uv()) x.emplace_back(u[0], u[1], z);
+  return x;
+}
+
+Eigen::Matrix3d random_linear_map()
+{
+  Eigen::Matrix3d R = Eigen::AngleAxisd(uniform(-pi, pi), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+  S(0, 0) = uniform(0.5, 2); S(1, 1) = uniform(0.5, 2); S(0, 1) = uniform(-0.5, 0.5); S(0, 2) = uniform(-0.5, 0.5);
+  return R * S;
+}
+
+void test_level_map_planar_loops()
+{
+  const std::vector<Eigen::Vector3d> source = planar_loops(0.);
+  // In the centred coordinates of eq. (18) planar loops make N singular...
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  const Eigen::Vector3d c = SW::internal::centroid_of_nodes(source);
+  for(const auto& x : source) scatter += (x - c) * (x - c).transpose();
+  SWEEP_CHECK(SW::internal::reciprocal_condition_number(scatter) < 1e-15);
+  // ...while Knupp's coordinates (eq. 24) keep it regular, and the map is exact on the plane.
+  for(int trial = 0; trial < 20; ++trial)
+  {
+    const Eigen::Matrix3d M = random_linear_map();
+    const Eigen::Vector3d t(uniform(-1, 1), uniform(-1, 1), uniform(0.5, 3));
+    std::vector<Eigen::Vector3d> level;
+    for(const auto& x : source) level.push_back(M * x + t);
+    const SW::Level_affine_map_3 phi = SW::fit_level_affine_map(source, level);
+    SWEEP_CHECK(phi.reciprocal_condition > 1e-3);
+    SWEEP_CHECK(phi.rms_residual <= 1e-12);
+    const Eigen::Vector3d on_plane(uniform(-1, 1), uniform(-1, 1), 0.);
+    SWEEP_CHECK((phi(on_plane) - (M * on_plane + t)).norm() <= 1e-12);
+    // The affine form used for many nodes is the same map.
+    SWEEP_CHECK((phi.linear_part * on_plane + phi.translation() - phi(on_plane)).norm() <= 1e-12);
+  }
+}
+
+void test_level_map_nonplanar_loops()
+{
+  // Non-planar loops: exact for a rotation about the sweep axis combined with a translation along
+  // it, the case (M - I)(x_k^c - x_0^c) = 0 in which Knupp's shift keeps affine maps exact.
+  std::vector<Eigen::Vector3d> source;
+  for(int i = 0; i < 30; ++i)
+  {
+    const double a = 2 * pi * i / 30;
+    source.emplace_back(std::cos(a), std::sin(a), 0.3 * std::cos(2 * a) + 0.1 * std::sin(a));
+  }
+  const Eigen::Matrix3d M = Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d t(0, 0, 2.);
+  std::vector<Eigen::Vector3d> level;
+  for(const auto& x : source) level.push_back(M * x + t);
+  const SW::Level_affine_map_3 phi = SW::fit_level_affine_map(source, level);
+  const Eigen::Vector3d anywhere(0.2, -0.4, 0.25);
+  SWEEP_CHECK((phi(anywhere) - (M * anywhere + t)).norm() <= 1e-12);
+}
+
+void test_level_map_bad_input()
+{
+  std::vector<Eigen::Vector3d> line, level;
+  for(int i = 0; i < 10; ++i) { line.emplace_back(i, 2. * i, 0); level.emplace_back(i, 2. * i, 1); }
+  SWEEP_CHECK_THROWS_WITH(SW::fit_level_affine_map(line, level), "the 3D loops are degenerate");
+  // Planar loops whose level centroid lies in the cap plane: no normal direction to fit.
+  const std::vector<Eigen::Vector3d> source = planar_loops(0.);
+  std::vector<Eigen::Vector3d> shifted;
+  for(const auto& x : source) shifted.push_back(x + Eigen::Vector3d(3, 1, 0));
+  try { SW::fit_level_affine_map(source, shifted); SWEEP_CHECK(false); }
+  catch(const SW::Sweep_error& e) { SWEEP_CHECK(e.code() == SW::Error_code::DEGENERATE_LOOPS_3); }
+  SWEEP_CHECK_THROWS_WITH(SW::fit_level_affine_map(source, line), "every level must have as many loop nodes");
+  const std::vector<Eigen::Vector3d> two(line.begin(), line.begin() + 2);
+  SWEEP_CHECK_THROWS_WITH(SW::fit_level_affine_map(two, two), "at least 3 are needed");
+}
+
+// Eq. (27): when the source-side system of a level is singular, the level relies on the target.
+void test_layers_fallback()
+{
+  const std::vector<Eigen::Vector3d> source = planar_loops(0.);
+  SW::Sweep_levels levels;
+  levels.loop_nodes = source.size();
+  levels.intervals = 2;
+  for(const auto& x : source) levels.nodes.push_back(x);
+  for(const auto& x : source) levels.nodes.push_back(x + Eigen::Vector3d(2, 0, 0)); // in the source plane
+  for(const auto& x : source) levels.nodes.push_back(x + Eigen::Vector3d(2, 0, 1.5));
+  std::vector<std::size_t> loop_to_cap(source.size());
+  for(std::size_t j = 0; j < source.size(); ++j) loop_to_cap[j] = j;
+  std::vector<Eigen::Vector3d> cap = source, target;
+  cap.emplace_back(0.1, 0.2, 0.); // one interior node
+  for(const auto& x : cap) target.push_back(x + Eigen::Vector3d(2, 0, 1.5));
+  std::vector<K::Point_3> points;
+  const auto reports = SW::compute_layers(levels, loop_to_cap, cap, target, points, K());
+  SWEEP_CHECK(points.size() == 3 * cap.size());
+  SWEEP_CHECK(reports[1].target_weight == 1.);
+  const K::Point_3& inner = points[cap.size() + source.size()];
+  SWEEP_CHECK(std::abs(inner.x() - 2.1) < 1e-12 && std::abs(inner.y() - 0.2) < 1e-12 && std::abs(inner.z()) < 1e-12);
+
+  levels.intervals = 0;
+  levels.nodes.resize(source.size());
+  SWEEP_CHECK_THROWS_WITH(SW::compute_layers(levels, loop_to_cap, cap, target, points, K()), "m = 0");
+}
+
+std::vector<Eigen::Vector2d> polyline(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::vector<double>& s)
+{
+  std::vector<Eigen::Vector2d> p;
+  for(double x : s) p.push_back((1 - x) * a + x * b);
+  return p;
+}
+
+void test_transfinite_interpolation()
+{
+  const Eigen::Vector2d c00(0, 0), c10(2, 0), c01(0, 1), c11(2, 1);
+  const std::vector<double> even = {0, 0.25, 0.5, 0.75, 1}, graded = {0, 0.1, 0.3, 0.6, 1}, levels = {0, 0.5, 1};
+  { // equal spacing: the bilinear grid
+    const auto grid = SW::transfinite_interpolation(polyline(c00, c10, even), polyline(c10, c11, levels),
+                                                    polyline(c01, c11, even), polyline(c00, c01, levels));
+    SWEEP_CHECK(grid.size() == 15);
+    for(std::size_t k = 0; k < 3; ++k)
+      for(std::size_t i = 0; i < 5; ++i)
+        SWEEP_CHECK((grid[k * 5 + i] - Eigen::Vector2d(2 * even[i], levels[k])).norm() <= 1e-15);
+  }
+  { // different spacing on opposite sides: sides reproduced, interior between them
+    const auto bottom = polyline(c00, c10, even), top = polyline(c01, c11, graded);
+    const auto grid = SW::transfinite_interpolation(bottom, polyline(c10, c11, levels), top, polyline(c00, c01, levels));
+    for(std::size_t i = 0; i < 5; ++i)
+    {
+      SWEEP_CHECK(grid[i] == bottom[i]);
+      SWEEP_CHECK(grid[10 + i] == top[i]);
+      SWEEP_CHECK(std::abs(grid[5 + i][0] - (bottom[i][0] + top[i][0]) / 2) <= 1e-14);
+    }
+  }
+  { // affine invariance: TFI of an affine image of the sides is the affine image of the TFI
+    Eigen::Matrix2d A;
+    A << 1.2, 0.4, -0.3, 0.9;
+    const Eigen::Vector2d b(5, -2);
+    const auto image = [&](std::vector<Eigen::Vector2d> p) { for(auto& x : p) x = A * x + b; return p; };
+    const auto sides = std::vector<std::vector<Eigen::Vector2d>>{polyline(c00, c10, graded), polyline(c10, c11, levels),
+                                                                 polyline(c01, c11, even), polyline(c00, c01, levels)};
+    const auto grid = SW::transfinite_interpolation(sides[0], sides[1], sides[2], sides[3]);
+    const auto mapped = SW::transfinite_interpolation(image(sides[0]), image(sides[1]), image(sides[2]), image(sides[3]));
+    for(std::size_t n = 0; n < grid.size(); ++n) SWEEP_CHECK((mapped[n] - (A * grid[n] + b)).norm() <= 1e-13);
+  }
+  // Opposite sides with unequal counts, sides that do not meet, too few levels.
+  SWEEP_CHECK_THROWS_WITH(SW::transfinite_interpolation(polyline(c00, c10, even), polyline(c10, c11, levels),
+                                                        polyline(c01, c11, {0, 0.5, 1}), polyline(c00, c01, levels)),
+                          "the bottom (source) side has 5 nodes but the top (target) side has 3");
+  SWEEP_CHECK_THROWS_WITH(SW::transfinite_interpolation(polyline(c00, c10, even), polyline(c10, c11, levels),
+                                                        polyline(c01, c11 + Eigen::Vector2d(0, 0.1), even), polyline(c00, c01, levels)),
+                          "do not meet at its target-right corner");
+  SWEEP_CHECK_THROWS_WITH(SW::transfinite_interpolation(polyline(c00, c10, even), {c10}, polyline(c00, c10, even), {c00}),
+                          "m >= 1");
+
+  // Lifting by phi: a side on a tilted plane.
+  typedef SW::Plane_surface_3<K> Plane;
+  const Plane plane(K::Point_3(1, 2, 3), K::Vector_3(1, 0, 1), K::Vector_3(0, 2, 0));
+  SW::Linking_side<Plane> side{plane, {}, {}, {}, {}};
+  for(double s : even) { side.bottom.push_back(K::Point_2(s, 0)); side.top.push_back(K::Point_2(s, 1)); }
+  for(double t : levels) { side.left.push_back(K::Point_2(0, t)); side.right.push_back(K::Point_2(1, t)); }
+  const SW::Structured_side_grid grid = SW::mesh_linking_side(side, K());
+  SWEEP_CHECK(grid.columns == 5 && grid.levels == 3);
+  SWEEP_CHECK((grid.point(4, 2) - Eigen::Vector3d(2, 4, 4)).norm() <= 1e-15);
+  SWEEP_CHECK((grid.point(2, 1) - Eigen::Vector3d(1.5, 3, 3.5)).norm() <= 1e-15);
+}
+
+} // namespace
+
+int main()
+{
+  test_parametric_map_exact();
+  test_parametric_map_least_squares();
+  test_parametric_map_bad_input();
+  test_level_map_planar_loops();
+  test_level_map_nonplanar_loops();
+  test_level_map_bad_input();
+  test_layers_fallback();
+  test_transfinite_interpolation();
+  return sweep_test::finish("test_stages");
+}
