@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""Reads the examples' output with readers we did not write and checks it.
+
+- elliptic_loft.vtu and twisted_tube.vtu (VTK's XML reader): cell count, and the
+  "scaled_jacobian" array written by Sweep_mesher_3 against VTK's own Verdict
+  (vtkMeshQuality) computed on the same cells, to 1e-9; no inverted cell.
+- bent_rod.vtu / .msh / .mesh (meshio): the same points and hexahedra in all three files,
+  and the counts the example reports (768 hexahedra, 949 vertices, 320 boundary quads).
+Exit status 1 on any mismatch.
+"""
+import sys
+
+import meshio
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+def check_quality(path, expected_cells, min_scaled_jacobian):
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    check(grid.GetNumberOfCells() == expected_cells,
+          f"{path}: {grid.GetNumberOfCells()} cells, expected {expected_cells}")
+    ours = vtk_to_numpy(grid.GetCellData().GetArray("scaled_jacobian"))
+    quality = vtkMeshQuality()
+    quality.SetInputData(grid)
+    quality.SetHexQualityMeasureToScaledJacobian()
+    quality.Update()
+    verdict = vtk_to_numpy(quality.GetOutput().GetCellData().GetArray("Quality"))
+    worst = np.max(np.abs(ours - verdict) / np.maximum(1.0, np.abs(verdict)))
+    check(worst <= 1e-9, f"{path}: our scaled Jacobian differs from VTK's Verdict by {worst}")
+    check(verdict.min() >= min_scaled_jacobian,
+          f"{path}: Verdict minimum scaled Jacobian {verdict.min()} < {min_scaled_jacobian}")
+    print(f"{path}: {len(verdict)} hexahedra, Verdict scaled Jacobian min {verdict.min():.4f} "
+          f"mean {verdict.mean():.4f}, agrees with ours to {worst:.1e}")
+
+
+def cells_of(mesh, kind):
+    return np.concatenate([block.data for block in mesh.cells if block.type == kind]) \
+        if any(block.type == kind for block in mesh.cells) else np.zeros((0, 4), dtype=int)
+
+
+def check_formats(basename, hexahedra, vertices, quads):
+    meshes = {ext: meshio.read(basename + ext) for ext in (".vtu", ".msh", ".mesh")}
+    reference = meshes[".vtu"]
+    check(len(reference.points) == vertices, f"{basename}.vtu: {len(reference.points)} points, expected {vertices}")
+    for ext, mesh in meshes.items():
+        check(np.array_equal(mesh.points, reference.points), f"{basename}{ext}: points differ from the .vtu")
+        hexes = cells_of(mesh, "hexahedron")
+        check(len(hexes) == hexahedra, f"{basename}{ext}: {len(hexes)} hexahedra, expected {hexahedra}")
+        check(np.array_equal(hexes, cells_of(reference, "hexahedron")), f"{basename}{ext}: hexahedra differ")
+        if ext != ".vtu":
+            check(len(cells_of(mesh, "quad")) == quads, f"{basename}{ext}: {len(cells_of(mesh, 'quad'))} quads, expected {quads}")
+    print(f"{basename}.vtu/.msh/.mesh: {hexahedra} hexahedra and {vertices} points, identical in all three")
+
+
+check_quality("elliptic_loft.vtu", 2112, 0.5)
+check_quality("twisted_tube.vtu", 1280, 0.2)
+check_formats("bent_rod", 768, 949, 320)
+for f in failures:
+    print("FAILED:", f, file=sys.stderr)
+sys.exit(1 if failures else 0)
