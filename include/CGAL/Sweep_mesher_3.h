@@ -29,7 +29,9 @@
 namespace CGAL {
 
 /// \ingroup PkgSweepMesher3Ref
-/// Generates an all-hexahedral mesh of a one-to-one sweepable volume from
+/// Generates an all-hexahedral mesh of a one-to-one sweepable volume.
+///
+/// The input is
 /// - a quadrilateral mesh of the source cap, with the parameter of every node (step 1),
 /// - the target cap surface and its boundary loops in its parameter space,
 /// - the mappable linking sides, one band of sides per cap loop (step 3, meshed here by TFI).
@@ -101,7 +103,7 @@ public:
     if(!source_)
       throw Sweep_3::Sweep_error(Sweep_3::Error_code::INVALID_SOURCE_MESH, "no source cap mesh was set");
     if(!target_surface_)
-      throw Sweep_3::Sweep_error(Sweep_3::Error_code::LOOP_MISMATCH, "no target cap was set");
+      throw Sweep_3::Sweep_error(Sweep_3::Error_code::LOOP_MISMATCH, "no target cap was set: call set_target_cap() before mesh()");
 
     // Step 3: structured meshes of the linking sides (section 2.3).
     std::vector<std::vector<Sweep_3::Structured_side_grid>> grids(bands_.size());
@@ -161,11 +163,17 @@ public:
 
   /// \name Results of the stages, valid after `mesh()`
   /// @{
+  /// The source cap mesh as the stages read it (valid once set).
   const Sweep_3::Cap_quad_mesh& source_cap() const { return *source_; }
+  /// The target cap nodes, in the order of the source nodes (eq.\ 15).
   const Sweep_3::Target_cap_nodes& target_cap() const { return target_; }
+  /// The fitted map \f$ \psi_0 \f$ between the caps' parameter spaces (eq.\ 14).
   const Sweep_3::Parametric_affine_map_2& parametric_map() const { return psi_; }
+  /// How each level was computed (conditioning, residuals, blend weight).
   const std::vector<Sweep_3::Level_fit_report>& level_reports() const { return level_reports_; }
+  /// The level loops, target loop parameters and side patches, in source loop order.
   const Sweep_3::Sweep_boundary& sweep_boundary() const { return boundary_; }
+  /// m, the number of layers of hexahedra.
   std::size_t number_of_intervals() const { return boundary_.levels.intervals; }
   /// `true` when the source quads were reversed to give positive Jacobians.
   bool source_orientation_reversed() const { return source_reversed_; }

@@ -320,6 +320,21 @@ void test_bad_input()
     no_uv.add_vertex(Point_3(0, 0, 0));
     SWEEP_CHECK_THROWS_WITH(mesher.set_source_cap(no_uv), "no vertex property 'v:uv'");
   }
+  { // degenerate 3D loops: every level centroid lies in the plane of both (planar) caps
+    Loft sideways = loft;
+    sideways.target = [](const Point_2& p) { return Point_3(p.x() + 5, p.y(), 0.); };
+    sideways.loops[0].band = [](const Point_2& st) {
+      return Point_3(std::cos(2 * pi * st.x()) + 5 * st.y(), std::sin(2 * pi * st.x()), 0.);
+    };
+    Mesher mesher;
+    try { sweep(sideways, source, 4, mesher); SWEEP_CHECK(false); }
+    catch(const SW::Sweep_error& e)
+    {
+      SWEEP_CHECK(e.code() == SW::Error_code::DEGENERATE_LOOPS_3);
+      SWEEP_CHECK(std::string(e.what()).find("level 1 of 4: the 3D loops are degenerate") != std::string::npos);
+      SWEEP_CHECK(std::string(e.what()).find("from both caps") != std::string::npos);
+    }
+  }
   { // a target surface returning NaN is reported, not written
     Loft broken = loft;
     broken.target = [](const Point_2& p) { return p.x() > 0.2 ? Point_3(std::nan(""), 0, 0) : Point_3(p.x(), p.y(), 3); };

@@ -162,6 +162,7 @@ Hex_quality_values hex_quality_values(const Hexahedral_mesh_3<Point_3>& mesh, st
 /// \tparam Point_3 a point type; `Traits` provides `Compute_x_3`, `Compute_y_3`,
 ///         `Compute_z_3` functors for it (every CGAL kernel does).
 /// \param p the nodes in VTK_HEXAHEDRON order (see `Hexahedral_mesh_3`).
+/// \param traits the traits object providing the coordinate functors.
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 double hexahedron_scaled_jacobian(const std::array<Point_3, 8>& p, const Traits& traits = Traits())
 {

@@ -20,8 +20,8 @@ namespace Sweep_3 {
 
 /// \ingroup PkgSweepMesher3Ref
 /// The affine map from the loops of a cap (level 0 or m) to the loops of level k,
-/// \f$ \phi(x) = A (x - 2 x^c_{cap} + x^c_k) + x^c_{cap} \f$: eq. (25) from the source,
-/// eq. (26) from the target.
+/// \f$ \phi(x) = A (x - 2 x^c_{cap} + x^c_k) + x^c_{cap} \f$: eq.\ (25) from the source,
+/// eq.\ (26) from the target.
 struct Level_affine_map_3
 {
   Eigen::Matrix3d linear_part = Eigen::Matrix3d::Identity(); ///< \f$ A_0 \f$ or \f$ A_m \f$
@@ -94,7 +94,7 @@ inline Eigen::Matrix3d linear_map_from_spatial_coefficients(const Eigen::Matrix<
 
 /// \ingroup PkgSweepMesher3Ref
 /// Fits the map from the cap loop nodes `cap_nodes` (level 0 or level m) to the level-k loop
-/// nodes `level_nodes` (same order) in Knupp's coordinates (eq. 24), which keep the system
+/// nodes `level_nodes` (same order) in Knupp's coordinates (eq.\ 24), which keep the system
 /// regular when the cap loops are planar.
 ///
 /// For a planar cap whose level-k loops are an affine image of its loops, the map is exact on

@@ -23,7 +23,7 @@ namespace Sweep_3 {
 constexpr double default_min_reciprocal_condition = 1e-10;
 
 /// \ingroup PkgSweepMesher3Ref
-/// The affine map \f$ \psi_0(u) = A_0 (u - u^c_S) + u^c_T \f$ of eq. (14).
+/// The affine map \f$ \psi_0(u) = A_0 (u - u^c_S) + u^c_T \f$ of eq.\ (14).
 struct Parametric_affine_map_2
 {
   Eigen::Matrix2d linear_part = Eigen::Matrix2d::Identity(); ///< \f$ A_0 \f$
@@ -96,8 +96,8 @@ double reciprocal_condition_number(const SymmetricMatrix& N)
 } // namespace internal
 
 /// \ingroup PkgSweepMesher3Ref
-/// Fits the map \f$ \psi_0 \f$ of eq. (14) such that `source_uv[i]` maps to `target_uv[i]`
-/// in the least-squares sense (eq. 5-13). The nodes are those of all boundary loops of the
+/// Fits the map \f$ \psi_0 \f$ of eq.\ (14) such that `source_uv[i]` maps to `target_uv[i]`
+/// in the least-squares sense (eq.\ 5-13). The nodes are those of all boundary loops of the
 /// caps, outer loop and holes, in corresponding order.
 ///
 /// \throws Sweep_error with `TOO_FEW_BOUNDARY_NODES`, `LOOP_SIZE_MISMATCH`, or

@@ -107,7 +107,11 @@ inline Band_loops chain_band(const std::vector<Structured_side_grid>& sides, std
 /// points \f$ \phi_T(u_T) \f$, so both caps conform exactly; the side grids must agree with
 /// them within `tolerance`.
 ///
-/// \param target_loops_points  the target boundary loops as points, `target_loops_uv` as parameters
+/// \param source_cap the source cap mesh; its boundary loops fix the order of the result
+/// \param bands the structured grids of the linking sides, one vector of sides per band, in order along its loop
+/// \param target_loops_uv the target boundary loops as parameters
+/// \param target_loops_points the same loops as points
+/// \param tolerance the absolute distance within which nodes must match
 /// \throws Sweep_error with `LOOP_MISMATCH` when the numbers of loops differ or a band matches no
 /// cap loop, `UNEQUAL_OPPOSITE_SIDES` when two sides have different m.
 inline Sweep_boundary

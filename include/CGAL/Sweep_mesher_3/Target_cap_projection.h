@@ -27,7 +27,7 @@ struct Target_cap_nodes
 };
 
 /// \ingroup PkgSweepMesher3Ref
-/// Projects the source cap nodes onto the target cap (eq. 15): interior nodes by
+/// Projects the source cap nodes onto the target cap (eq.\ 15): interior nodes by
 /// \f$ \phi_T(\psi_0(u_S)) \f$; boundary node `source_cap.boundary_loops[l][j]` takes the given
 /// target parameter `target_boundary_uv[l][j]`, so the target mesh conforms to the linking sides.
 ///

@@ -18,7 +18,7 @@ namespace Sweep_3 {
 namespace IO {
 
 /// \ingroup PkgSweepMesher3Ref
-/// Writes `mesh` in the ASCII MEDIT format (`.mesh`, `MeshVersionFormatted 2`, i.e. double
+/// Writes `mesh` in the ASCII MEDIT format (`.mesh`, `MeshVersionFormatted 2`, i.e.\ double
 /// precision coordinates): `Vertices` with reference 0, `Quadrilaterals` (the boundary
 /// quadrilaterals, outward oriented) with the `Boundary_tag` value as reference (1 source cap,
 /// 2 target cap, 3 linking sides), `Hexahedra` with reference 1. Indices are 1-based.
