@@ -228,6 +228,73 @@ void test_holed_cap_and_orientation()
   }
 }
 
+// Step 1 from the user: a hand-made quad mesh of the square [-1, 1]^2 whose parameters live in a
+// property of another name, swept into a box of height 1.5. Every node is exact.
+void test_user_supplied_source_mesh()
+{
+  Surface_mesh square;
+  auto param = square.add_property_map<Surface_mesh::Vertex_index, Point_2>("v:param").first;
+  const int n = 4;
+  std::vector<Surface_mesh::Vertex_index> grid;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+    {
+      const double u = -1 + 2. * i / n, v = -1 + 2. * j / n;
+      grid.push_back(square.add_vertex(Point_3(u, v, 0)));
+      param[grid.back()] = Point_2(u, v);
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+      square.add_face(grid[j * (n + 1) + i], grid[j * (n + 1) + i + 1], grid[(j + 1) * (n + 1) + i + 1], grid[(j + 1) * (n + 1) + i]);
+
+  // The box's four sides as one periodic band: s runs round the square's perimeter.
+  const auto perimeter = [](double s) {
+    const double q = 4 * (s - std::floor(s));
+    if(q < 1) return Eigen::Vector2d(-1 + 2 * q, -1);
+    if(q < 2) return Eigen::Vector2d(1, -1 + 2 * (q - 1));
+    if(q < 3) return Eigen::Vector2d(1 - 2 * (q - 2), 1);
+    return Eigen::Vector2d(-1, 1 - 2 * (q - 3));
+  };
+  const auto s_of = [](const Eigen::Vector2d& p) {
+    if(p[1] == -1 && p[0] < 1) return (p[0] + 1) / 8;
+    if(p[0] == 1 && p[1] < 1) return 0.25 + (p[1] + 1) / 8;
+    if(p[1] == 1 && p[0] > -1) return 0.5 + (1 - p[0]) / 8;
+    return 0.75 + (1 - p[1]) / 8;
+  };
+  const Surface band([=](const Point_2& st) {
+    const Eigen::Vector2d p = perimeter(st.x());
+    return Point_3(p[0], p[1], 1.5 * st.y());
+  });
+  const Surface target([](const Point_2& p) { return Point_3(p.x(), p.y(), 1.5); });
+
+  for(bool generic_overload : {false, true})
+  {
+    Mesher mesher;
+    if(generic_overload) mesher.set_source_cap(square, square.points(), param);
+    else mesher.set_source_cap(square, "v:param");
+    std::vector<double> s;
+    std::vector<Point_2> target_loop;
+    for(std::size_t v : mesher.source_cap().boundary_loops.front())
+    {
+      s.push_back(s_of(mesher.source_cap().uv[v]));
+      target_loop.push_back(Point_2(mesher.source_cap().uv[v][0], mesher.source_cap().uv[v][1]));
+    }
+    mesher.set_target_cap(target, {target_loop});
+    mesher.add_linking_band(SW::make_periodic_band_sides(band, s, s, SW::uniform_levels(3), 4, K()));
+    const Hex_mesh mesh = mesher.mesh();
+    SWEEP_CHECK(mesh.number_of_hexahedra() == 48);
+    const std::size_t N = square.number_of_vertices();
+    double worst = 0;
+    for(std::size_t k = 0; k <= 3; ++k)
+      for(std::size_t i = 0; i < N; ++i)
+        worst = std::max(worst, (to_vector(mesh.points()[k * N + i]) - (to_vector(square.point(Surface_mesh::Vertex_index(i))) + Eigen::Vector3d(0, 0, 0.5 * k))).norm());
+    SWEEP_CHECK(worst <= 1e-14);
+    const SW::Quality_summary q = SW::compute_quality_summary(mesh);
+    SWEEP_CHECK_NEAR(q.min_scaled_jacobian, 1., 1e-14);
+    check_conformity(mesh);
+  }
+}
+
 // Bad input: a specific message and error code, never a crash or NaN output.
 void test_bad_input()
 {
@@ -351,6 +418,7 @@ int main()
   test_elliptic_loft();
   test_curved_caps();
   test_holed_cap_and_orientation();
+  test_user_supplied_source_mesh();
   test_bad_input();
   return sweep_test::finish("test_sweep_mesher");
 }
