@@ -155,33 +155,31 @@ void check_on_graph(const Hex_mesh& mesh, std::size_t first, std::size_t count,
   SWEEP_CHECK(worst <= 1e-12);
 }
 
-void test_curved_caps()
+// A cylinder between the graphs z = bottom(x, y) and z = height + top(x, y).
+void test_cylinder_with_curved_caps(const std::function<double(double, double)>& bottom,
+                                    const std::function<double(double, double)>& top, const char* name)
 {
   const double height = 2.5;
-  { // example 3 in spirit: caps of different curvature, a convex dome and a concave dish
-    const auto bottom = [](double x, double y) { return -0.35 * (1 - x * x - y * y); };
-    const auto top = [](double x, double y) { return -0.2 * (1 - x * x - y * y); };
-    const Loft loft = cylinder_between_graphs(bottom, top, height);
-    const Surface_mesh source = disc_mesh(loft.source, 6, 4);
-    Mesher mesher;
-    const std::size_t m = 12;
-    const Hex_mesh mesh = sweep(loft, source, m, mesher);
-    check_valid(mesh, 0.2, "caps of different curvature");
-    const std::size_t N = source.number_of_vertices();
-    check_on_graph(mesh, m * N, N, [&](double x, double y) { return height + top(x, y); }, "caps of different curvature");
-  }
-  { // example 6 in spirit: curved caps whose boundary loops are not planar
-    const auto bottom = [](double x, double y) { return 0.3 * x * x - 0.25 * y; };
-    const auto top = [](double x, double y) { return 0.25 * x * y + 0.15 * y * y + 0.2 * x; };
-    const Loft loft = cylinder_between_graphs(bottom, top, height);
-    const Surface_mesh source = disc_mesh(loft.source, 6, 4);
-    Mesher mesher;
-    const std::size_t m = 12;
-    const Hex_mesh mesh = sweep(loft, source, m, mesher);
-    check_valid(mesh, 0.2, "curved caps, non-planar loops");
-    const std::size_t N = source.number_of_vertices();
-    check_on_graph(mesh, m * N, N, [&](double x, double y) { return height + top(x, y); }, "curved caps, non-planar loops");
-  }
+  const std::size_t m = 12;
+  const Loft loft = cylinder_between_graphs(bottom, top, height);
+  const Surface_mesh source = disc_mesh(loft.source, 6, 4);
+  Mesher mesher;
+  const Hex_mesh mesh = sweep(loft, source, m, mesher);
+  check_valid(mesh, 0.2, name);
+  const std::size_t N = source.number_of_vertices();
+  check_on_graph(mesh, m * N, N, [&](double x, double y) { return height + top(x, y); }, name);
+}
+
+void test_curved_caps()
+{
+  // Example 3 in spirit: caps of different curvature, a convex dome and a concave dish.
+  test_cylinder_with_curved_caps([](double x, double y) { return -0.35 * (1 - x * x - y * y); },
+                                 [](double x, double y) { return -0.2 * (1 - x * x - y * y); },
+                                 "caps of different curvature");
+  // Example 6 in spirit: curved caps whose boundary loops are not planar.
+  test_cylinder_with_curved_caps([](double x, double y) { return 0.3 * x * x - 0.25 * y; },
+                                 [](double x, double y) { return 0.25 * x * y + 0.15 * y * y + 0.2 * x; },
+                                 "curved caps, non-planar loops");
 }
 
 void test_holed_cap_and_orientation()

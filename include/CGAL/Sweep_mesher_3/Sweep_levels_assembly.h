@@ -33,26 +33,47 @@ struct Sweep_boundary
 
 namespace internal {
 
+// Node j of a loop Q is node (offset +/- j) mod n of a candidate loop P.
+struct Cyclic_correspondence
+{
+  std::size_t candidate = 0, offset = 0, n = 0;
+  bool reversed = false;
+  std::size_t operator()(std::size_t j) const { return reversed ? (offset + n - j) % n : (offset + j) % n; }
+};
+
 // Finds (offset, reversed) such that Q[j] ~ P[(offset +/- j) mod n] for every j.
 inline bool match_cyclic_loops(const std::vector<Eigen::Vector3d>& P, const std::vector<Eigen::Vector3d>& Q,
-                               double tolerance, std::size_t& offset, bool& reversed)
+                               double tolerance, Cyclic_correspondence& match)
 {
   const std::size_t n = P.size();
   if(n != Q.size() || n == 0) return false;
+  match.n = n;
   for(std::size_t start = 0; start < n; ++start)
   {
     if(!((P[start] - Q[0]).norm() <= tolerance)) continue;
     for(bool backwards : {false, true})
     {
+      match.offset = start;
+      match.reversed = backwards;
       bool all = true;
-      for(std::size_t j = 1; j < n && all; ++j)
-      {
-        const std::size_t c = backwards ? (start + n - j) % n : (start + j) % n;
-        all = (P[c] - Q[j]).norm() <= tolerance;
-      }
-      if(all) { offset = start; reversed = backwards; return true; }
+      for(std::size_t j = 1; j < n && all; ++j) all = (P[match(j)] - Q[j]).norm() <= tolerance;
+      if(all) return true;
     }
   }
+  return false;
+}
+
+// The first candidate loop not used yet that Q matches; marks it used.
+inline bool match_unused_loop(const std::vector<std::vector<Eigen::Vector3d>>& candidates, std::vector<bool>& used,
+                              const std::vector<Eigen::Vector3d>& Q, double tolerance, Cyclic_correspondence& match)
+{
+  for(std::size_t c = 0; c < candidates.size(); ++c)
+    if(!used[c] && match_cyclic_loops(candidates[c], Q, tolerance, match))
+    {
+      match.candidate = c;
+      used[c] = true;
+      return true;
+    }
   return false;
 }
 
@@ -182,6 +203,9 @@ assemble_sweep_boundary(const Cap_quad_mesh& source_cap,
   boundary.target_uv.resize(loops);
   boundary.side_patch_of_edge.resize(loops);
 
+  std::vector<std::vector<Eigen::Vector3d>> band_bottoms;
+  for(const internal::Band_loops& band : chained)
+    band_bottoms.emplace_back(band.nodes.begin(), band.nodes.begin() + band.columns);
   std::vector<bool> band_used(bands.size(), false), target_used(loops, false);
   std::size_t first_node = 0;
   for(std::size_t l = 0; l < loops; ++l)
@@ -191,16 +215,9 @@ assemble_sweep_boundary(const Cap_quad_mesh& source_cap,
     std::vector<Eigen::Vector3d> source_points;
     for(std::size_t v : loop) source_points.push_back(source_cap.points[v]);
 
-    // The band whose level 0 is this source loop.
-    std::size_t b = 0, offset = 0;
-    bool reversed = false, found = false;
-    for(; b < chained.size() && !found; ++b)
-    {
-      if(band_used[b] || chained[b].columns != n) continue;
-      const std::vector<Eigen::Vector3d> level0(chained[b].nodes.begin(), chained[b].nodes.begin() + n);
-      found = internal::match_cyclic_loops(level0, source_points, tolerance, offset, reversed);
-    }
-    if(!found)
+    // The band whose level 0 is this source loop: source node j is band column column_of(j).
+    internal::Cyclic_correspondence column_of;
+    if(!internal::match_unused_loop(band_bottoms, band_used, source_points, tolerance, column_of))
     {
       std::ostringstream msg;
       msg << "boundary loop " << l << " of the source cap (" << n
@@ -208,29 +225,21 @@ assemble_sweep_boundary(const Cap_quad_mesh& source_cap,
              " must be the source mesh's boundary nodes";
       throw Sweep_error(Error_code::LOOP_MISMATCH, msg.str());
     }
-    --b;
-    band_used[b] = true;
-    const internal::Band_loops& band = chained[b];
-    const auto column_of = [&](std::size_t j) { return reversed ? (offset + n - j) % n : (offset + j) % n; };
+    const internal::Band_loops& band = chained[column_of.candidate];
+    const bool reversed = column_of.reversed;
 
-    // The target loop that is this band's level m, in the band's column order.
+    // The target loop that is this band's level m: band column c is target node target_node_of_column(c).
     const std::vector<Eigen::Vector3d> level_m(band.nodes.begin() + m * n, band.nodes.begin() + (m + 1) * n);
-    std::size_t t = 0, t_offset = 0;
-    bool t_reversed = false, t_found = false;
-    for(; t < loops && !t_found; ++t)
-      if(!target_used[t] && target_loops_points[t].size() == n)
-        t_found = internal::match_cyclic_loops(target_loops_points[t], level_m, tolerance, t_offset, t_reversed);
-    if(!t_found)
+    internal::Cyclic_correspondence target_node_of_column;
+    if(!internal::match_unused_loop(target_loops_points, target_used, level_m, tolerance, target_node_of_column))
     {
       std::ostringstream msg;
-      msg << "the top of linking band " << b << " (" << n
-          << " nodes) matches no boundary loop of the target cap: the target loops must have the same"
-             " number of nodes as the source loops and lie at the top nodes of the linking sides";
+      msg << "the top of linking band " << column_of.candidate << " (" << n
+          << " nodes) matches no boundary loop of the target cap: the target loops must lie at the"
+             " top nodes of the linking sides";
       throw Sweep_error(Error_code::LOOP_MISMATCH, msg.str());
     }
-    --t;
-    target_used[t] = true;
-    const auto target_node_of_column = [&](std::size_t c) { return t_reversed ? (t_offset + n - c) % n : (t_offset + c) % n; };
+    const std::size_t t = target_node_of_column.candidate;
 
     for(std::size_t j = 0; j < n; ++j)
     {
