@@ -132,6 +132,31 @@ void test_level_map_planar_loops()
   }
 }
 
+// The decoupled solution solves the paper's 9x9 system of eq. (23), assembled here explicitly
+// from the basis of eq. (22) and the scalar product of eq. (12) in Knupp's coordinates.
+void test_level_map_solves_nine_by_nine_system()
+{
+  std::vector<Eigen::Vector3d> cap, level;
+  for(int i = 0; i < 25; ++i)
+  {
+    cap.emplace_back(uniform(-1, 1), uniform(-1, 1), uniform(-0.2, 0.2));
+    level.emplace_back(uniform(-1, 1), uniform(-1, 1), 2 + uniform(-0.2, 0.2));
+  }
+  const SW::Level_affine_map_3 phi = SW::fit_level_affine_map(cap, level);
+  const Eigen::Vector3d shift = 2 * phi.cap_centroid - phi.level_centroid;
+  const auto basis = [](int i, const Eigen::Vector3d& x) { Eigen::Vector3d r = Eigen::Vector3d::Zero(); r[i / 3] = x[i % 3]; return r; };
+  Eigen::Matrix<double, 9, 9> N = Eigen::Matrix<double, 9, 9>::Zero();
+  Eigen::Matrix<double, 9, 1> d = Eigen::Matrix<double, 9, 1>::Zero(), lambda;
+  for(std::size_t k = 0; k < cap.size(); ++k)
+    for(int i = 0; i < 9; ++i)
+    {
+      d[i] += basis(i, cap[k] - shift).dot(level[k] - phi.cap_centroid);
+      for(int j = 0; j < 9; ++j) N(i, j) += basis(i, cap[k] - shift).dot(basis(j, cap[k] - shift));
+    }
+  for(int i = 0; i < 9; ++i) lambda[i] = phi.linear_part(i / 3, i % 3);
+  SWEEP_CHECK((N * lambda - d).norm() <= 1e-12 * d.norm());
+}
+
 void test_level_map_nonplanar_loops()
 {
   // Non-planar loops: exact for a rotation about the sweep axis combined with a translation along
@@ -186,6 +211,8 @@ void test_layers_fallback()
   const auto reports = SW::compute_layers(levels, loop_to_cap, cap, target, points, K());
   SWEEP_CHECK(points.size() == 3 * cap.size());
   SWEEP_CHECK(reports[1].target_weight == 1.);
+  SWEEP_CHECK(reports[1].source_reciprocal_condition < 1e-10);
+  SWEEP_CHECK(reports[1].target_reciprocal_condition > 1e-3);
   const K::Point_3& inner = points[cap.size() + source.size()];
   SWEEP_CHECK(std::abs(inner.x() - 2.1) < 1e-12 && std::abs(inner.y() - 0.2) < 1e-12 && std::abs(inner.z()) < 1e-12);
 
@@ -264,6 +291,7 @@ int main()
   test_parametric_map_least_squares();
   test_parametric_map_bad_input();
   test_level_map_planar_loops();
+  test_level_map_solves_nine_by_nine_system();
   test_level_map_nonplanar_loops();
   test_level_map_bad_input();
   test_layers_fallback();

@@ -79,6 +79,7 @@ bool assemble_hexahedra(const Cap_quad_mesh& cap, std::size_t intervals,
 
   auto& faces = mesh.boundary_quads();
   faces.clear();
+  faces.reserve(2 * F + m * cap.number_of_boundary_nodes()); // both caps, one side face per boundary edge and layer
   for(std::size_t f = 0; f < F; ++f)
   {
     const auto& q = bottoms[f];

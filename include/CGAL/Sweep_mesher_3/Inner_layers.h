@@ -43,6 +43,8 @@ struct Level_fit_report
   double target_reciprocal_condition = 0; ///< of the fit from the target loops
   double source_rms_residual = 0;
   double target_rms_residual = 0;
+  /// The reciprocal conditions are below the threshold, and the residual infinite, for a fit
+  /// that was singular and not used.
   /// Weight of the target-side map: k/m (eq. 27), or 0 or 1 when the other side's fit
   /// was degenerate and the level relies on one cap alone.
   double target_weight = 0;
@@ -99,53 +101,71 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
   CGAL_precondition(target_nodes.size() == N && loop_node_to_cap_node.size() == n);
   CGAL_precondition(levels.nodes.size() == (m + 1) * n);
 
+  // Cap node i is loop node loop_node_of_cap_node[i] of every level, or no loop node (n).
+  std::vector<std::size_t> loop_node_of_cap_node(N, n);
+  for(std::size_t j = 0; j < n; ++j) loop_node_of_cap_node[loop_node_to_cap_node[j]] = j;
+
+  // Written in place; emptied again if an exception leaves it incomplete.
   layer_points.clear();
-  layer_points.reserve((m + 1) * N);
-  for(const Eigen::Vector3d& p : source_nodes) layer_points.push_back(internal::to_point_3(p, traits));
+  layer_points.resize((m + 1) * N);
+  for(std::size_t i = 0; i < N; ++i) layer_points[i] = internal::to_point_3(source_nodes[i], traits);
 
   const std::vector<Eigen::Vector3d> source_loops = levels.level(0), target_loops = levels.level(m);
   std::vector<Level_fit_report> reports(m + 1);
   reports[m].target_weight = 1;
-  std::vector<Eigen::Vector3d> layer(N);
-  for(std::size_t k = 1; k < m; ++k)
+  std::vector<Eigen::Vector3d> level_loops(n);
+  try
   {
-    const std::vector<Eigen::Vector3d> level_loops = levels.level(k);
-    Level_affine_map_3 from_source, from_target;
-    bool source_ok = true, target_ok = true;
-    std::string source_failure;
-    try { from_source = fit_level_affine_map(source_loops, level_loops, min_reciprocal_condition); } // eq. (25)
-    catch(const Sweep_error& e) { if(e.code() != Error_code::DEGENERATE_LOOPS_3) throw; source_ok = false; source_failure = e.what(); }
-    try { from_target = fit_level_affine_map(target_loops, level_loops, min_reciprocal_condition); } // eq. (26)
-    catch(const Sweep_error& e) { if(e.code() != Error_code::DEGENERATE_LOOPS_3) throw; target_ok = false; }
-    if(!source_ok && !target_ok)
+    for(std::size_t k = 1; k < m; ++k)
     {
-      std::ostringstream msg;
-      msg << "level " << k << " of " << m << ": " << source_failure << ", from both caps";
-      throw Sweep_error(Error_code::DEGENERATE_LOOPS_3, msg.str());
-    }
-    Level_fit_report& report = reports[k];
-    report.source_reciprocal_condition = from_source.reciprocal_condition;
-    report.target_reciprocal_condition = from_target.reciprocal_condition;
-    report.source_rms_residual = from_source.rms_residual;
-    report.target_rms_residual = from_target.rms_residual;
-    report.target_weight = !source_ok ? 1. : !target_ok ? 0. : double(k) / double(m); // eq. (27)
-
-    const internal::Blended_level_map phi_k = internal::blend_level_maps(from_source, from_target, report.target_weight);
-    for(std::size_t i = 0; i < N; ++i) // eq. (27)-(28)
-      layer[i] = phi_k.source_part * source_nodes[i] + phi_k.target_part * target_nodes[i] + phi_k.translation;
-    for(std::size_t j = 0; j < n; ++j) layer[loop_node_to_cap_node[j]] = levels.node(k, j);
-    for(std::size_t i = 0; i < N; ++i)
-    {
-      if(!internal::is_finite(layer[i]))
+      level_loops.assign(levels.nodes.begin() + k * n, levels.nodes.begin() + (k + 1) * n);
+      const Level_affine_map_3 from_source = // eq. (25)
+        internal::fit_level_affine_map_unchecked(source_loops, level_loops, min_reciprocal_condition);
+      const Level_affine_map_3 from_target = // eq. (26)
+        internal::fit_level_affine_map_unchecked(target_loops, level_loops, min_reciprocal_condition);
+      const bool source_ok = std::isfinite(from_source.rms_residual), target_ok = std::isfinite(from_target.rms_residual);
+      if(!source_ok && !target_ok)
       {
         std::ostringstream msg;
-        msg << "node " << i << " of layer " << k << " is not finite";
-        throw Sweep_error(Error_code::NON_FINITE_RESULT, msg.str());
+        msg << "level " << k << " of " << m
+            << ": the 3D loops are degenerate: the 9x9 normal matrices of eq. 23 in Knupp's coordinates have "
+               "reciprocal condition numbers "
+            << from_source.reciprocal_condition << " and " << from_target.reciprocal_condition
+            << " from both caps (the loops are collinear, or planar with the level centroid in both cap planes)";
+        throw Sweep_error(Error_code::DEGENERATE_LOOPS_3, msg.str());
       }
-      layer_points.push_back(internal::to_point_3(layer[i], traits));
+      Level_fit_report& report = reports[k];
+      report.source_reciprocal_condition = from_source.reciprocal_condition;
+      report.target_reciprocal_condition = from_target.reciprocal_condition;
+      report.source_rms_residual = from_source.rms_residual;
+      report.target_rms_residual = from_target.rms_residual;
+      report.target_weight = !source_ok ? 1. : !target_ok ? 0. : double(k) / double(m); // eq. (27)
+
+      const internal::Blended_level_map phi_k = internal::blend_level_maps(from_source, from_target, report.target_weight);
+      const Eigen::Vector3d* level_k = levels.nodes.data() + k * n;
+      typename Traits::Point_3* layer_k = layer_points.data() + k * N;
+      for(std::size_t i = 0; i < N; ++i) // eq. (27)-(28); loop nodes take the level's node exactly
+      {
+        const std::size_t j = loop_node_of_cap_node[i];
+        Eigen::Vector3d x;
+        if(j < n) x = level_k[j];
+        else x = phi_k.source_part * source_nodes[i] + phi_k.target_part * target_nodes[i] + phi_k.translation;
+        if(!internal::is_finite(x))
+        {
+          std::ostringstream msg;
+          msg << "node " << i << " of layer " << k << " is not finite";
+          throw Sweep_error(Error_code::NON_FINITE_RESULT, msg.str());
+        }
+        layer_k[i] = internal::to_point_3(x, traits);
+      }
     }
   }
-  for(const Eigen::Vector3d& p : target_nodes) layer_points.push_back(internal::to_point_3(p, traits));
+  catch(...)
+  {
+    layer_points.clear();
+    throw;
+  }
+  for(std::size_t i = 0; i < N; ++i) layer_points[m * N + i] = internal::to_point_3(target_nodes[i], traits);
   return reports;
 }
 

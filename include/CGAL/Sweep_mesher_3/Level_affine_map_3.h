@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -51,43 +52,42 @@ inline Eigen::Vector3d centroid_of_nodes(const std::vector<Eigen::Vector3d>& x)
   return c / double(x.size());
 }
 
-// Eq. (22): the basis matrix B_i (row i / 3, column i % 3) applied to x.
-inline Eigen::Vector3d apply_spatial_basis(int i, const Eigen::Vector3d& x)
+// Eq. (23) with the basis of eq. (22), B_i = e_{i/3} e_{i%3}^T, in Knupp's coordinates:
+// N_ij = <B_i, B_j> couples only equal rows, so N = I_3 (x) S with S = sum_k x_k x_k^T, and
+// d_i = <B_i, phi> stacks the rows of C = sum_k y_k x_k^T. The 9x9 system is therefore three
+// systems with the same 3x3 matrix, A S = C, and N has the eigenvalues of S (each three times).
+// The fit of eq. (24)-(26) without the regularity check: `reciprocal_condition` tells how
+// singular the system was (0 when it was not solved).
+inline Level_affine_map_3 fit_level_affine_map_unchecked(const std::vector<Eigen::Vector3d>& cap_nodes,
+                                                         const std::vector<Eigen::Vector3d>& level_nodes,
+                                                         double min_reciprocal_condition)
 {
-  Eigen::Vector3d r = Eigen::Vector3d::Zero();
-  r[i / 3] = x[i % 3];
-  return r;
-}
+  Level_affine_map_3 map;
+  map.cap_centroid = centroid_of_nodes(cap_nodes);
+  map.level_centroid = centroid_of_nodes(level_nodes);
 
-// Eq. (23): the 9x9 normal equations over Knupp's coordinates of eq. (24).
-inline void assemble_spatial_normal_equations(const std::vector<Eigen::Vector3d>& shifted_cap,
-                                              const std::vector<Eigen::Vector3d>& shifted_level,
-                                              Eigen::Matrix<double, 9, 9>& N,
-                                              Eigen::Matrix<double, 9, 1>& d)
-{
-  // <B_i, B_j> only couples equal rows, so the sum of outer products is all we need.
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
-  for(std::size_t k = 0; k < shifted_cap.size(); ++k)
+  // Eq. (24): x^ = x - (2 x^c_cap - x^c_k) on the cap, y^ = y - x^c_cap on the level.
+  const Eigen::Vector3d cap_shift = 2 * map.cap_centroid - map.level_centroid;
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero(), C = Eigen::Matrix3d::Zero();
+  for(std::size_t i = 0; i < cap_nodes.size(); ++i)
   {
-    scatter += shifted_cap[k] * shifted_cap[k].transpose();
-    cross += shifted_level[k] * shifted_cap[k].transpose();
+    const Eigen::Vector3d x = cap_nodes[i] - cap_shift, y = level_nodes[i] - map.cap_centroid;
+    S += x * x.transpose();
+    C += y * x.transpose();
   }
-  N.setZero();
-  for(int i = 0; i < 9; ++i)
+  map.reciprocal_condition = reciprocal_condition_number(S);
+  if(!(map.reciprocal_condition >= min_reciprocal_condition) || !C.allFinite())
   {
-    d[i] = cross(i / 3, i % 3);                       // sum_k (B_i x_k)^T y_k
-    for(int j = 0; j < 9; ++j)
-      if(i / 3 == j / 3) N(i, j) = scatter(i % 3, j % 3); // sum_k (B_i x_k)^T (B_j x_k)
+    map.rms_residual = std::numeric_limits<double>::infinity();
+    return map;
   }
-}
+  map.linear_part = S.ldlt().solve(C.transpose()).transpose(); // eq. (23): A S = C, S symmetric
 
-// Eq. (21): A = sum_i lambda_i B_i.
-inline Eigen::Matrix3d linear_map_from_spatial_coefficients(const Eigen::Matrix<double, 9, 1>& lambda)
-{
-  Eigen::Matrix3d A;
-  for(int i = 0; i < 9; ++i) A(i / 3, i % 3) = lambda[i];
-  return A;
+  double squared_misfit = 0; // eq. (20)
+  for(std::size_t i = 0; i < cap_nodes.size(); ++i)
+    squared_misfit += (map(cap_nodes[i]) - level_nodes[i]).squaredNorm();
+  map.rms_residual = std::sqrt(squared_misfit / double(cap_nodes.size()));
+  return map;
 }
 
 } // namespace internal
@@ -124,24 +124,8 @@ fit_level_affine_map(const std::vector<Eigen::Vector3d>& cap_nodes,
     throw Sweep_error(Error_code::TOO_FEW_BOUNDARY_NODES, msg.str());
   }
 
-  Level_affine_map_3 map;
-  map.cap_centroid = internal::centroid_of_nodes(cap_nodes);
-  map.level_centroid = internal::centroid_of_nodes(level_nodes);
-
-  // Eq. (24): x^ = x - (2 x^c_cap - x^c_k) on the cap, y^ = y - x^c_cap on the level.
-  const Eigen::Vector3d cap_shift = 2 * map.cap_centroid - map.level_centroid;
-  std::vector<Eigen::Vector3d> shifted_cap(cap_nodes.size()), shifted_level(level_nodes.size());
-  for(std::size_t i = 0; i < cap_nodes.size(); ++i)
-  {
-    shifted_cap[i] = cap_nodes[i] - cap_shift;
-    shifted_level[i] = level_nodes[i] - map.cap_centroid;
-  }
-
-  Eigen::Matrix<double, 9, 9> N;
-  Eigen::Matrix<double, 9, 1> d;
-  internal::assemble_spatial_normal_equations(shifted_cap, shifted_level, N, d);
-  map.reciprocal_condition = internal::reciprocal_condition_number(N);
-  if(!(map.reciprocal_condition >= min_reciprocal_condition) || !d.allFinite())
+  Level_affine_map_3 map = internal::fit_level_affine_map_unchecked(cap_nodes, level_nodes, min_reciprocal_condition);
+  if(!(map.reciprocal_condition >= min_reciprocal_condition) || !std::isfinite(map.rms_residual))
   {
     std::ostringstream msg;
     msg << "the 3D loops are degenerate: the 9x9 normal matrix of eq. 23 in Knupp's coordinates "
@@ -150,13 +134,6 @@ fit_level_affine_map(const std::vector<Eigen::Vector3d>& cap_nodes,
         << " (the loops are collinear, or planar with the level centroid in the cap plane)";
     throw Sweep_error(Error_code::DEGENERATE_LOOPS_3, msg.str());
   }
-  const Eigen::Matrix<double, 9, 1> lambda = N.ldlt().solve(d); // eq. (23)
-  map.linear_part = internal::linear_map_from_spatial_coefficients(lambda); // eq. (21)
-
-  double squared_misfit = 0; // eq. (20)
-  for(std::size_t i = 0; i < cap_nodes.size(); ++i)
-    squared_misfit += (map(cap_nodes[i]) - level_nodes[i]).squaredNorm();
-  map.rms_residual = std::sqrt(squared_misfit / double(cap_nodes.size()));
   return map;
 }
 
