@@ -6,6 +6,7 @@
 #include <CGAL/Sweep_mesher_3/Inner_layers.h>
 #include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
 #include <CGAL/Sweep_mesher_3/Linking_side_mesh.h>
+#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
 #include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Parametric_surfaces_3.h>
 
@@ -283,6 +284,25 @@ void test_transfinite_interpolation()
   SWEEP_CHECK((grid.point(2, 1) - Eigen::Vector3d(1.5, 3, 3.5)).norm() <= 1e-15);
 }
 
+void test_loop_discretization()
+{
+  const std::vector<Eigen::Vector3d> polyline = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 3, 0)};
+  const std::vector<SW::Polyline_position> nodes = SW::split_polyline_by_arc_length(polyline, 4);
+  SWEEP_CHECK(nodes.size() == 5);
+  const Eigen::Vector3d expected[5] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 2, 0}, {1, 3, 0}};
+  for(int k = 0; k < 5; ++k) SWEEP_CHECK((SW::point_on_polyline(polyline, nodes[k]) - expected[k]).norm() <= 1e-15);
+  SWEEP_CHECK(nodes.back().segment == 1 && nodes.back().t == 1.);
+  SWEEP_CHECK_THROWS_WITH(SW::split_polyline_by_arc_length({polyline[0], polyline[0]}, 3), "zero length");
+  SWEEP_CHECK_THROWS_WITH(SW::split_polyline_by_arc_length(polyline, 0), "at least two vertices and one interval");
+
+  // Counts nearest to length / h; an odd total is made even where it costs least.
+  SWEEP_CHECK((SW::interval_counts({1.0, 2.2, 0.4}, 0.5, false) == std::vector<std::size_t>{2, 4, 1}));
+  SWEEP_CHECK((SW::interval_counts({1.0, 2.2, 0.4}, 0.5, true) == std::vector<std::size_t>{2, 5, 1}));
+  SWEEP_CHECK((SW::interval_counts({0.01}, 0.5, true) == std::vector<std::size_t>{2}));
+  SWEEP_CHECK((SW::interval_counts({3.0, 3.0}, 1.0, true) == std::vector<std::size_t>{3, 3}));
+  SWEEP_CHECK_THROWS_WITH(SW::interval_counts({1.0}, 0., true), "element size must be positive");
+}
+
 } // namespace
 
 int main()
@@ -296,5 +316,6 @@ int main()
   test_level_map_bad_input();
   test_layers_fallback();
   test_transfinite_interpolation();
+  test_loop_discretization();
   return sweep_test::finish("test_stages");
 }

@@ -1,0 +1,125 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_LOOP_DISCRETIZATION_H
+#define CGAL_SWEEP_MESHER_3_LOOP_DISCRETIZATION_H
+
+// Discretization of the curves that bound the linking faces: how many intervals each logical
+// side gets for an element size h (opposite sides alike, an even total on each cap), and where
+// the nodes fall along a polyline, spaced by arc length.
+
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// A point of a polyline: `t` in [0, 1] along the segment from vertex `segment` to `segment + 1`.
+/// Points of a triangulated surface's edges carry over to any piecewise-linear parameterization
+/// of that surface by the same interpolation.
+struct Polyline_position
+{
+  std::size_t segment = 0;
+  double t = 0;
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// The `intervals + 1` positions that split the open polyline `polyline` into `intervals` pieces
+/// of equal arc length; the first and last are its end vertices exactly.
+///
+/// \param polyline the polyline's vertices, at least two, not all equal
+/// \param intervals the number of pieces, at least one
+/// \throws Sweep_error with `TOO_FEW_BOUNDARY_NODES` for fewer than two vertices or no interval,
+/// `DEGENERATE_LOOPS_3` for a polyline of zero length.
+inline std::vector<Polyline_position>
+split_polyline_by_arc_length(const std::vector<Eigen::Vector3d>& polyline, std::size_t intervals)
+{
+  if(polyline.size() < 2 || intervals < 1)
+    throw Sweep_error(Error_code::TOO_FEW_BOUNDARY_NODES,
+                      "a curve to discretize needs at least two vertices and one interval");
+  std::vector<double> length(polyline.size(), 0.);
+  for(std::size_t i = 1; i < polyline.size(); ++i) length[i] = length[i - 1] + (polyline[i] - polyline[i - 1]).norm();
+  if(!(length.back() > 0))
+    throw Sweep_error(Error_code::DEGENERATE_LOOPS_3, "a curve to discretize has zero length");
+
+  std::vector<Polyline_position> nodes;
+  nodes.reserve(intervals + 1);
+  std::size_t segment = 0;
+  for(std::size_t k = 0; k <= intervals; ++k)
+  {
+    const double wanted = length.back() * double(k) / double(intervals);
+    while(segment + 2 < polyline.size() && length[segment + 1] < wanted) ++segment;
+    const double piece = length[segment + 1] - length[segment];
+    Polyline_position p;
+    p.segment = segment;
+    p.t = piece > 0 ? std::min(1., std::max(0., (wanted - length[segment]) / piece)) : 0.;
+    nodes.push_back(p);
+  }
+  nodes.front() = Polyline_position{0, 0.};
+  nodes.back() = Polyline_position{polyline.size() - 2, 1.};
+  return nodes;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// The point of `polyline` at `position`.
+inline Eigen::Vector3d point_on_polyline(const std::vector<Eigen::Vector3d>& polyline, const Polyline_position& position)
+{
+  return (1 - position.t) * polyline[position.segment] + position.t * polyline[position.segment + 1];
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Interval counts for curves of the given lengths and element size `h`: each count is the
+/// nearest integer to length / h, at least 1. With `even_total`, when the sum is odd, the one
+/// count whose change by one (up or down, never below 1) moves its element size least away
+/// from `h` is changed, so that an all-quadrilateral cap mesh exists.
+///
+/// \param lengths the length of each curve (for a linking face, the longer of its source and
+///        target sides, which receive the same count)
+/// \param h the target element size, positive
+/// \param even_total whether the sum of the counts must be even
+/// \throws Sweep_error with `TOO_FEW_BOUNDARY_NODES` for a non-positive or non-finite `h`.
+inline std::vector<std::size_t> interval_counts(const std::vector<double>& lengths, double h, bool even_total)
+{
+  if(!(h > 0) || !std::isfinite(h))
+  {
+    std::ostringstream msg;
+    msg << "the element size must be positive and finite, not " << h;
+    throw Sweep_error(Error_code::TOO_FEW_BOUNDARY_NODES, msg.str());
+  }
+  std::vector<std::size_t> counts;
+  std::size_t total = 0;
+  for(double length : lengths)
+  {
+    counts.push_back(std::max<std::size_t>(1, std::size_t(std::llround(length / h))));
+    total += counts.back();
+  }
+  if(!even_total || total % 2 == 0 || counts.empty()) return counts;
+
+  // Relative deviation of the element size from h after changing count i by `change`.
+  const auto deviation = [&](std::size_t i, int change) {
+    return std::abs(lengths[i] / double(long(counts[i]) + change) - h) / h;
+  };
+  std::size_t best = 0;
+  int best_change = 1;
+  double best_deviation = deviation(0, 1);
+  for(std::size_t i = 0; i < counts.size(); ++i)
+    for(int change : {1, -1})
+    {
+      if(change < 0 && counts[i] == 1) continue;
+      const double d = deviation(i, change);
+      if(d < best_deviation) { best = i; best_change = change; best_deviation = d; }
+    }
+  counts[best] = std::size_t(long(counts[best]) + best_change);
+  return counts;
+}
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_LOOP_DISCRETIZATION_H
