@@ -23,7 +23,9 @@ set(sweep_tests
   test_sweep_mesher
   test_concepts
   test_quality
-  test_io)
+  test_io
+  test_solid_input
+  test_sweep_topology)
 foreach(t ${sweep_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     create_single_source_cgal_program(${t}.cpp)

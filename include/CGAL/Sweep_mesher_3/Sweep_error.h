@@ -23,7 +23,19 @@ enum class Error_code
   TOO_FEW_LEVELS,           ///< fewer than one layer of hexahedra (m < 1)
   INVALID_SOURCE_MESH,      ///< the source cap mesh is not a valid quadrilateral mesh
   NON_FINITE_RESULT,        ///< a computed coordinate is not finite
-  IO_ERROR                  ///< a file could not be written
+  IO_ERROR,                 ///< a file could not be written
+  FILE_NOT_FOUND,           ///< an input file does not exist
+  UNREADABLE_FILE,          ///< an input file cannot be opened or parsed (or indexes a missing vertex)
+  UNKNOWN_FORMAT,           ///< an input file's extension names no format that is read
+  EMPTY_MESH,               ///< an input surface has no face
+  NON_FINITE_COORDINATE,    ///< an input point has a NaN or infinite coordinate
+  OPEN_BOUNDARY,            ///< an input surface has border edges: it is not closed
+  NON_MANIFOLD,             ///< an input surface has edges with more than two faces or pinched vertices
+  SELF_INTERSECTING,        ///< an input surface intersects itself
+  DEGENERATE_FACES,         ///< an input surface has faces of zero area
+  MULTIPLE_COMPONENTS,      ///< an input surface has more than one connected component
+  NON_ORIENTABLE,           ///< an input surface cannot be oriented consistently
+  NOT_SWEEPABLE             ///< no pair of faces of the solid (or not the named pair) bounds a one-to-one sweep
 };
 
 /// \ingroup PkgSweepMesher3Ref

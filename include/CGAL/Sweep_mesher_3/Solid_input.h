@@ -1,0 +1,649 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_SOLID_INPUT_H
+#define CGAL_SWEEP_MESHER_3_SOLID_INPUT_H
+
+// The first stage of meshing a solid given by its boundary: read a closed triangulated surface
+// from an OFF, OBJ, STL (ASCII or binary) or PLY file, repair what can be repaired without
+// guessing (merge equal points, drop repeated faces and unused points, triangulate polygons,
+// orient the faces outward) and refuse, with a message naming the problem, everything else.
+//
+// The file is read as a polygon soup with CGAL's readers and validated on the soup, before
+// CGAL::Polygon_mesh_processing::orient_polygon_soup() gets a chance to hide non-manifold edges
+// and vertices by duplicating them (what PMP::IO::read_polygon_mesh() silently does in 5.5.1).
+
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// What `read_solid()` (or `solid_from_polygon_soup()`) read, repaired and measured.
+///
+/// The repairs counted here are the only ones made; anything else that is wrong with the input
+/// is refused with a `Sweep_error`.
+struct Solid_input_report
+{
+  std::string filename; ///< the file as given to `read_solid()`; empty for `solid_from_polygon_soup()`
+  /// "OFF", "OBJ", "STL (ASCII)", "STL (binary)" or "PLY"; empty for `solid_from_polygon_soup()`
+  std::string format;
+  /// vertices as read (an STL reader already merges the equal corners of its facets)
+  std::size_t number_of_input_vertices = 0;
+  std::size_t number_of_input_faces = 0;     ///< faces (polygons) as read
+  std::size_t merged_duplicate_vertices = 0; ///< vertices removed because another one has the same point
+  std::size_t removed_duplicate_faces = 0;   ///< faces removed because another one has the same vertices
+  std::size_t removed_isolated_vertices = 0; ///< vertices removed because no face uses them
+  std::size_t triangulated_faces = 0;        ///< input faces with more than three vertices, triangulated
+  bool reoriented = false;                   ///< `true` when the surface was inward oriented and was reversed
+  std::size_t number_of_vertices = 0;        ///< vertices of the output mesh
+  std::size_t number_of_edges = 0;           ///< edges of the output mesh
+  std::size_t number_of_faces = 0;           ///< triangles of the output mesh
+  Bbox_3 bbox;                               ///< bounding box of the output mesh
+  double bbox_diagonal = 0;                  ///< length of the diagonal of `bbox`
+  double volume = 0;                         ///< enclosed volume (`PMP::volume()`), positive
+
+  /// One line for a user: counts, volume, and every repair that was made.
+  std::string summary() const
+  {
+    std::ostringstream out;
+    if(!filename.empty()) out << filename << (format.empty() ? "" : " (" + format + ")") << ": ";
+    out << number_of_vertices << " vertices, " << number_of_faces << " triangles, volume " << volume
+        << ", bounding-box diagonal " << bbox_diagonal;
+    if(merged_duplicate_vertices > 0) out << "; merged " << merged_duplicate_vertices << " duplicate vertices";
+    if(removed_duplicate_faces > 0) out << "; removed " << removed_duplicate_faces << " duplicate faces";
+    if(removed_isolated_vertices > 0) out << "; removed " << removed_isolated_vertices << " unused vertices";
+    if(triangulated_faces > 0) out << "; triangulated " << triangulated_faces << " polygonal faces";
+    if(reoriented) out << "; reoriented (the faces were oriented inward)";
+    return out.str();
+  }
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// At most this many pairs of intersecting faces are searched for (and counted in the message)
+/// when a surface is found to intersect itself.
+constexpr unsigned int maximum_reported_self_intersections = 1000;
+
+namespace internal {
+
+template <class Point_3>
+std::string point_string(const Point_3& p)
+{
+  std::ostringstream out;
+  out.precision(10);
+  out << "(" << CGAL::to_double(p.x()) << ", " << CGAL::to_double(p.y()) << ", " << CGAL::to_double(p.z()) << ")";
+  return out.str();
+}
+
+template <class Point_3>
+std::string points_edge_string(const Point_3& a, const Point_3& b)
+{
+  return "from " + point_string(a) + " to " + point_string(b);
+}
+
+inline std::string plural(std::size_t n, const std::string& singular, const std::string& plural_form)
+{
+  return std::to_string(n) + " " + (n == 1 ? singular : plural_form);
+}
+
+// Union-find over 0..n-1 with path halving.
+struct Union_find
+{
+  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t(0)); }
+  std::size_t find(std::size_t i)
+  {
+    while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
+    return i;
+  }
+  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
+  std::vector<std::size_t> parent;
+};
+
+// The extension of the last path component, lower case, without the dot; empty if none.
+inline std::string lowercase_extension(const std::string& filename)
+{
+  const std::string name = std::filesystem::path(filename).filename().string();
+  const std::size_t dot = name.find_last_of('.');
+  if(dot == std::string::npos || dot == 0 || dot + 1 == name.size()) return std::string();
+  std::string ext = name.substr(dot + 1);
+  for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// CGAL's STL reader takes a file as binary when its size is 84 + 50 * (facet count of the header)
+// or when it does not start with "solid"; the same rule tells the report which one it was.
+inline bool is_binary_STL(const std::string& filename, std::uintmax_t size)
+{
+  std::ifstream in(filename, std::ios::binary);
+  char header[84];
+  if(size < 84 || !in.read(header, 84)) return false;
+  std::uint32_t n = 0;
+  std::memcpy(&n, header + 80, 4); // little endian, as on every platform we build on
+  if(size == 84 + 50 * std::uintmax_t(n)) return true;
+  std::size_t i = 0;
+  while(i < 80 && std::isspace(static_cast<unsigned char>(header[i]))) ++i;
+  return std::string(header + i, header + std::min<std::size_t>(i + 5, 84)) != "solid";
+}
+
+// CGAL's binary STL reader merges equal points in a std::map ordered by coordinates, where a
+// NaN compares equivalent to anything: a NaN corner is silently welded to another point. So the
+// facets of a binary STL file are checked before CGAL reads them. Returns false if all corners
+// are finite, otherwise the facet, corner and coordinates of the first non-finite one.
+inline bool find_non_finite_binary_STL_corner(const std::string& filename, std::size_t& facet,
+                                              std::size_t& corner, std::string& where)
+{
+  std::ifstream in(filename, std::ios::binary);
+  char header[84];
+  if(!in.read(header, 84)) return false;
+  std::uint32_t n = 0;
+  std::memcpy(&n, header + 80, 4);
+  char record[50];
+  for(std::uint32_t f = 0; f < n && in.read(record, 50); ++f)
+    for(int c = 0; c < 3; ++c)
+    {
+      float xyz[3];
+      std::memcpy(xyz, record + 12 + 12 * c, 12);
+      if(!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
+      {
+        std::ostringstream out;
+        out << "(" << xyz[0] << ", " << xyz[1] << ", " << xyz[2] << ")";
+        facet = f;
+        corner = std::size_t(c);
+        where = out.str();
+        return true;
+      }
+    }
+  return false;
+}
+
+// CGAL's text readers (OFF, OBJ, ASCII STL and PLY) fail on "nan", "inf" and numbers beyond the
+// double range, with no word on why. When a read failed, this finds the first such token outside
+// comments and headers, so that the refusal can name its line.
+inline bool find_non_finite_token(const std::string& filename, std::size_t& line_number, std::string& token)
+{
+  std::ifstream in(filename);
+  std::string line;
+  std::size_t number = 0;
+  bool in_ply_header = false;
+  while(std::getline(in, line))
+  {
+    ++number;
+    std::istringstream words(line);
+    std::string word;
+    if(!(words >> word)) continue;
+    if(number == 1 && word == "ply") { in_ply_header = true; continue; }
+    if(in_ply_header) { if(word == "end_header") in_ply_header = false; continue; }
+    if(word[0] == '#' || word == "solid" || word == "endsolid") continue;
+    do
+    {
+      if(word[0] == '#') break;
+      const char* begin = word.c_str();
+      char* end = nullptr;
+      errno = 0;
+      const double value = std::strtod(begin, &end);
+      if(end != begin && *end == '\0' && !std::isfinite(value))
+      {
+        line_number = number;
+        token = word;
+        return true;
+      }
+    }
+    while(words >> word);
+  }
+  return false;
+}
+
+// The soup checks that orient_polygon_soup() would otherwise paper over.
+struct Soup_edge
+{
+  std::size_t a, b;               // a < b
+  std::size_t corner_a, corner_b; // the corners of the face at a and at b
+  bool operator<(const Soup_edge& other) const
+  {
+    return a < other.a || (a == other.a && b < other.b);
+  }
+};
+
+template <class Point_3>
+void check_soup_topology(const std::vector<Point_3>& points,
+                         const std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::vector<std::size_t> first_corner(polygons.size() + 1, 0);
+  for(std::size_t f = 0; f < polygons.size(); ++f) first_corner[f + 1] = first_corner[f] + polygons[f].size();
+  std::vector<std::size_t> vertex_of_corner(first_corner.back());
+
+  std::vector<Soup_edge> edges;
+  edges.reserve(first_corner.back());
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+  {
+    const std::size_t n = polygons[f].size();
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const std::size_t i = polygons[f][k], j = polygons[f][(k + 1) % n];
+      const std::size_t ci = first_corner[f] + k, cj = first_corner[f] + (k + 1) % n;
+      vertex_of_corner[ci] = i;
+      if(i < j) edges.push_back(Soup_edge{i, j, ci, cj});
+      else      edges.push_back(Soup_edge{j, i, cj, ci});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+
+  // The faces around a vertex form one fan when their corners there are joined through the
+  // edges they share; border edges are unions of holes.
+  Union_find corners(first_corner.back()), border_vertices(points.size());
+  std::size_t non_manifold_edges = 0, border_edges = 0;
+  std::string non_manifold_example, border_example;
+  std::vector<bool> on_border(points.size(), false);
+  for(std::size_t r = 0; r < edges.size();)
+  {
+    std::size_t s = r + 1;
+    while(s < edges.size() && edges[s].a == edges[r].a && edges[s].b == edges[r].b) ++s;
+    const std::size_t count = s - r;
+    const std::string where = points_edge_string(points[edges[r].a], points[edges[r].b]);
+    if(count == 1)
+    {
+      if(border_edges++ == 0) border_example = where;
+      border_vertices.unite(edges[r].a, edges[r].b);
+      on_border[edges[r].a] = on_border[edges[r].b] = true;
+    }
+    else if(count > 2 && non_manifold_edges++ == 0)
+      non_manifold_example = where + " is shared by " + std::to_string(count) + " faces";
+    for(std::size_t t = r + 1; t < s; ++t)
+    {
+      corners.unite(edges[t].corner_a, edges[r].corner_a);
+      corners.unite(edges[t].corner_b, edges[r].corner_b);
+    }
+    r = s;
+  }
+
+  std::vector<std::size_t> fan_of_vertex(points.size(), std::size_t(-1));
+  std::vector<bool> counted(points.size(), false);
+  std::size_t non_manifold_vertices = 0;
+  std::string non_manifold_vertex_example;
+  for(std::size_t c = 0; c < vertex_of_corner.size(); ++c)
+  {
+    const std::size_t v = vertex_of_corner[c], fan = corners.find(c);
+    if(fan_of_vertex[v] == std::size_t(-1)) fan_of_vertex[v] = fan;
+    else if(fan_of_vertex[v] != fan && !counted[v])
+    {
+      counted[v] = true;
+      if(non_manifold_vertices++ == 0) non_manifold_vertex_example = "vertex " + point_string(points[v]);
+    }
+  }
+
+  if(non_manifold_edges > 0 || non_manifold_vertices > 0)
+  {
+    std::ostringstream msg;
+    msg << "the surface is not a 2-manifold: it has "
+        << plural(non_manifold_edges, "non-manifold edge", "non-manifold edges") << " (shared by more than two faces) and "
+        << plural(non_manifold_vertices, "non-manifold vertex", "non-manifold vertices")
+        << " (where separate fans of faces touch); for example ";
+    if(non_manifold_edges > 0) msg << "the edge " << non_manifold_example;
+    else msg << non_manifold_vertex_example;
+    msg << ". Remove the extra faces there, or separate the parts that touch";
+    throw Sweep_error(Error_code::NON_MANIFOLD, msg.str());
+  }
+  if(border_edges > 0)
+  {
+    std::size_t holes = 0;
+    for(std::size_t v = 0; v < points.size(); ++v)
+      if(on_border[v] && border_vertices.find(v) == v) ++holes;
+    std::ostringstream msg;
+    msg << "the surface is not closed: it has " << plural(border_edges, "border edge", "border edges")
+        << " (edges of only one face) forming " << plural(holes, "hole", "holes")
+        << "; for example the edge " << border_example << ". Close the holes (or weld the points along them)";
+    throw Sweep_error(Error_code::OPEN_BOUNDARY, msg.str());
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// Turns a polygon soup into a valid, closed, outward-oriented triangle mesh of one solid, or
+/// refuses it. This is the validation of `read_solid()`, for a soup already in memory.
+///
+/// In this order:
+/// 1. a soup without faces is refused (`Error_code::EMPTY_MESH`);
+/// 2. an index out of range is refused (`Error_code::UNREADABLE_FILE`);
+/// 3. a non-finite coordinate is refused (`Error_code::NON_FINITE_COORDINATE`), naming the vertex;
+/// 4. vertices at the same point are merged;
+/// 5. faces with fewer than three distinct vertices, and triangles whose corners are collinear,
+///    are refused (`Error_code::DEGENERATE_FACES`), naming the first one (its index in the input);
+/// 6. faces with the same vertices as another face are removed, then unused vertices;
+/// 7. non-manifold edges (more than two faces) and vertices (separate fans of faces) are refused
+///    (`Error_code::NON_MANIFOLD`), then border edges (`Error_code::OPEN_BOUNDARY`);
+/// 8. the faces are oriented consistently; a surface that cannot be is refused
+///    (`Error_code::NON_ORIENTABLE`);
+/// 9. faces with more than three vertices are triangulated (`PMP::triangulate_faces()`); a
+///    face that cannot be, or a degenerate triangle that results, is refused
+///    (`Error_code::DEGENERATE_FACES`);
+/// 10. more than one connected component is refused (`Error_code::MULTIPLE_COMPONENTS`): one
+///    solid per call, and a solid with an inner cavity counts as two components;
+/// 11. self-intersections are refused (`Error_code::SELF_INTERSECTING`), with the number of
+///    intersecting face pairs (at most `maximum_reported_self_intersections` are searched for);
+/// 12. an inward-oriented surface is reversed (`Solid_input_report::reoriented`).
+///
+/// \tparam Point_3 a point type of a CGAL kernel
+///
+/// \param points the points of the soup; faces index into it
+/// \param polygons the faces, each a list of at least three point indices, in either orientation
+/// \param mesh receives the solid on success; it is cleared first, so it is empty on failure
+///
+/// \returns the report, with `filename` and `format` empty
+/// \throws Sweep_error with one of the codes above and a message a user can act on
+template <class Point_3>
+Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
+                                           std::vector<std::vector<std::size_t>> polygons,
+                                           Surface_mesh<Point_3>& mesh)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename Kernel_traits<Point_3>::Kernel Kernel;
+  typedef Surface_mesh<Point_3> Mesh;
+  typedef typename Mesh::Face_index Face_index;
+
+  mesh.clear();
+  Solid_input_report report;
+  report.number_of_input_vertices = points.size();
+  report.number_of_input_faces = polygons.size();
+
+  if(polygons.empty())
+    throw Sweep_error(Error_code::EMPTY_MESH, "the surface is empty: " +
+                      internal::plural(points.size(), "vertex", "vertices") + " and no face");
+
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t v : polygons[f])
+      if(v >= points.size())
+        throw Sweep_error(Error_code::UNREADABLE_FILE, "face " + std::to_string(f) + " refers to vertex " +
+                          std::to_string(v) + " but there are only " +
+                          internal::plural(points.size(), "vertex", "vertices") + " (indices start at 0)");
+
+  {
+    std::size_t non_finite = 0, first = 0;
+    for(std::size_t v = 0; v < points.size(); ++v)
+    {
+      const Point_3& p = points[v];
+      if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+         !std::isfinite(CGAL::to_double(p.z())))
+        if(non_finite++ == 0) first = v;
+    }
+    if(non_finite > 0)
+    {
+      std::ostringstream msg;
+      msg << internal::plural(non_finite, "vertex has", "vertices have") << " a non-finite coordinate: the first is vertex "
+          << first << " (counted from 0)";
+      for(std::size_t f = 0; f < polygons.size(); ++f)
+      {
+        const auto it = std::find(polygons[f].begin(), polygons[f].end(), first);
+        if(it != polygons[f].end())
+        {
+          msg << ", corner " << (it - polygons[f].begin()) << " of face " << f;
+          break;
+        }
+      }
+      msg << ", at " << internal::point_string(points[first]) << ". Fix or remove it in the file";
+      throw Sweep_error(Error_code::NON_FINITE_COORDINATE, msg.str());
+    }
+  }
+
+  report.merged_duplicate_vertices = PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+
+  {
+    const Kernel kernel;
+    std::size_t degenerate = 0, first = 0;
+    std::string why;
+    for(std::size_t f = 0; f < polygons.size(); ++f)
+    {
+      const std::vector<std::size_t>& polygon = polygons[f];
+      std::vector<std::size_t> sorted(polygon);
+      std::sort(sorted.begin(), sorted.end());
+      const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+      const bool collinear = !repeated && polygon.size() == 3 &&
+        kernel.collinear_3_object()(points[polygon[0]], points[polygon[1]], points[polygon[2]]);
+      if(polygon.size() < 3 || repeated || collinear)
+        if(degenerate++ == 0)
+        {
+          first = f;
+          why = polygon.size() < 3 ? "it has fewer than three vertices"
+              : repeated ? "a point appears twice in it"
+              : "its corners " + internal::point_string(points[polygon[0]]) + ", " +
+                internal::point_string(points[polygon[1]]) + ", " + internal::point_string(points[polygon[2]]) +
+                " are collinear";
+        }
+    }
+    if(degenerate > 0)
+      throw Sweep_error(Error_code::DEGENERATE_FACES,
+                        "the surface has " + internal::plural(degenerate, "degenerate face", "degenerate faces") +
+                        " (of zero area): the first is face " + std::to_string(first) + " (counted from 0), " + why +
+                        ". Remove it and close the surface without it");
+  }
+
+  report.removed_duplicate_faces = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
+  report.removed_isolated_vertices = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
+
+  internal::check_soup_topology(points, polygons);
+
+  if(!PMP::orient_polygon_soup(points, polygons) || !PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    throw Sweep_error(Error_code::NON_ORIENTABLE,
+                      "the surface is not orientable (like a Klein bottle): no choice of face orientations "
+                      "makes every edge be traversed once in each direction, so it bounds no solid");
+
+  Mesh solid;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, solid);
+
+  for(Face_index f : faces(solid))
+    if(solid.degree(f) != 3) ++report.triangulated_faces;
+  if(report.triangulated_faces > 0 && !PMP::triangulate_faces(solid))
+    throw Sweep_error(Error_code::DEGENERATE_FACES,
+                      "a polygonal face could not be triangulated (it is degenerate or far from planar): "
+                      "split the polygons into triangles");
+  if(report.triangulated_faces > 0)
+  {
+    std::vector<Face_index> degenerate;
+    PMP::degenerate_faces(solid, std::back_inserter(degenerate));
+    if(!degenerate.empty())
+      throw Sweep_error(Error_code::DEGENERATE_FACES,
+                        "triangulating the polygonal faces gave " +
+                        internal::plural(degenerate.size(), "degenerate triangle", "degenerate triangles") +
+                        ": remove the collinear vertices of the polygons, or split them into triangles");
+  }
+
+  {
+    auto component = solid.template add_property_map<Face_index, std::size_t>("f:sweep_input_component", 0).first;
+    const std::size_t n = PMP::connected_components(solid, component);
+    if(n > 1)
+    {
+      std::vector<std::size_t> sizes(n, 0);
+      for(Face_index f : faces(solid)) ++sizes[get(component, f)];
+      std::sort(sizes.begin(), sizes.end(), std::greater<std::size_t>());
+      std::ostringstream msg;
+      msg << "the surface has " << n << " connected components (of ";
+      for(std::size_t i = 0; i < n && i < 5; ++i) msg << (i > 0 ? ", " : "") << sizes[i];
+      msg << (n > 5 ? ", ..." : "") << " triangles): give one solid per file "
+          << "(a solid with an inner cavity is not supported either)";
+      throw Sweep_error(Error_code::MULTIPLE_COMPONENTS, msg.str());
+    }
+    solid.remove_property_map(component);
+  }
+
+  {
+    std::vector<std::pair<Face_index, Face_index>> pairs;
+    PMP::self_intersections(faces(solid), solid, std::back_inserter(pairs),
+                            parameters::maximum_number(maximum_reported_self_intersections));
+    if(!pairs.empty())
+    {
+      const Face_index f = pairs.front().first;
+      Point_3 a[3];
+      int k = 0;
+      for(auto v : vertices_around_face(solid.halfedge(f), solid)) a[k++] = solid.point(v);
+      std::ostringstream msg;
+      msg << "the surface intersects itself: "
+          << (pairs.size() >= maximum_reported_self_intersections ? "at least " : "")
+          << internal::plural(pairs.size(), "pair", "pairs") << " of faces intersect; for example near "
+          << internal::point_string(Kernel().construct_centroid_3_object()(a[0], a[1], a[2])) << ". Fix the surface so that it bounds a solid";
+      throw Sweep_error(Error_code::SELF_INTERSECTING, msg.str());
+    }
+  }
+
+  if(!PMP::is_outward_oriented(solid))
+  {
+    PMP::reverse_face_orientations(solid);
+    report.reoriented = true;
+  }
+
+  report.number_of_vertices = solid.number_of_vertices();
+  report.number_of_edges = solid.number_of_edges();
+  report.number_of_faces = solid.number_of_faces();
+  Bbox_3 box;
+  for(auto v : vertices(solid)) box += solid.point(v).bbox();
+  report.bbox = box;
+  report.bbox_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                   CGAL::square(box.zmax() - box.zmin()));
+  report.volume = CGAL::to_double(PMP::volume(solid));
+
+  mesh = std::move(solid);
+  return report;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Reads a solid from its boundary surface: OFF, OBJ, STL (ASCII or binary) or PLY, chosen by
+/// the extension of `filename` (letter case ignored).
+///
+/// The file is read with `CGAL::IO::read_polygon_soup()` and is never written to. The soup is
+/// validated and repaired by `solid_from_polygon_soup()`: equal points are merged (an STL
+/// file needs it), repeated faces and unused vertices are removed, polygonal faces are
+/// triangulated, and an inward-oriented surface is reversed; the report counts each repair.
+/// Everything else is refused with a `Sweep_error` whose message starts with `filename`.
+///
+/// Refused, beyond the cases of `solid_from_polygon_soup()`:
+/// - a file that does not exist (`Error_code::FILE_NOT_FOUND`);
+/// - a directory, a file that cannot be opened, or a file that CGAL's reader cannot parse
+///   (`Error_code::UNREADABLE_FILE`);
+/// - an extension other than `.off`, `.obj`, `.stl` and `.ply` (`Error_code::UNKNOWN_FORMAT`);
+/// - a file of zero bytes, or one without faces (`Error_code::EMPTY_MESH`);
+/// - a file with `nan`, `inf` or a number beyond the `double` range in a text format, which
+///   CGAL's text readers cannot parse (`Error_code::NON_FINITE_COORDINATE`, naming the line),
+///   and non-finite coordinates in a binary file (the same code, naming the facet of a binary
+///   STL file, or the vertex of a binary PLY file).
+///
+/// \tparam Point_3 a point type of a CGAL kernel
+///
+/// \param filename the file to read
+/// \param mesh receives the closed, outward-oriented triangle mesh; it is cleared first, so it is
+///        empty when the function throws
+///
+/// \returns the report on what was read and repaired, with the counts, bounding box and volume
+///          of `mesh`
+/// \throws Sweep_error with a message a user can act on
+template <class Point_3>
+Solid_input_report read_solid(const std::string& filename, Surface_mesh<Point_3>& mesh)
+{
+  mesh.clear();
+  auto fail = [&filename](Error_code code, const std::string& what) -> Sweep_error {
+    return Sweep_error(code, filename + ": " + what);
+  };
+
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(filename, ec);
+  if(!std::filesystem::exists(status))
+    throw fail(Error_code::FILE_NOT_FOUND, "no such file");
+  if(std::filesystem::is_directory(status))
+    throw fail(Error_code::UNREADABLE_FILE, "is a directory, not a file");
+  {
+    errno = 0;
+    std::ifstream probe(filename, std::ios::binary);
+    if(!probe)
+      throw fail(Error_code::UNREADABLE_FILE, std::string("cannot be opened for reading (") +
+                 (errno != 0 ? std::strerror(errno) : "unknown reason") + ")");
+  }
+
+  const std::string accepted = "accepted formats are .off, .obj, .stl (ASCII or binary) and .ply, letter case ignored";
+  const std::string ext = internal::lowercase_extension(filename);
+  if(ext.empty())
+    throw fail(Error_code::UNKNOWN_FORMAT, "the file name has no extension to tell its format; " + accepted);
+  if(ext != "off" && ext != "obj" && ext != "stl" && ext != "ply")
+    throw fail(Error_code::UNKNOWN_FORMAT, "unknown format '." + ext + "'; " + accepted);
+
+  const std::uintmax_t size = std::filesystem::file_size(filename, ec);
+  if(!ec && size == 0)
+    throw fail(Error_code::EMPTY_MESH, "the file is empty (0 bytes)");
+
+  std::string format = ext == "off" ? "OFF" : ext == "obj" ? "OBJ" : ext == "ply" ? "PLY" : "STL";
+  const bool binary_stl = ext == "stl" && internal::is_binary_STL(filename, size);
+  if(ext == "stl") format += binary_stl ? " (binary)" : " (ASCII)";
+
+  if(binary_stl)
+  {
+    std::size_t facet = 0, corner = 0;
+    std::string where;
+    if(internal::find_non_finite_binary_STL_corner(filename, facet, corner, where))
+      throw fail(Error_code::NON_FINITE_COORDINATE, "facet " + std::to_string(facet) + ", corner " +
+                 std::to_string(corner) + ", has the non-finite coordinate " + where +
+                 " (facets and corners counted from 0). Fix or remove that facet");
+  }
+
+  std::vector<Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  if(!CGAL::IO::read_polygon_soup(filename, points, polygons))
+  {
+    std::size_t line = 0;
+    std::string token;
+    if(!binary_stl && internal::find_non_finite_token(filename, line, token))
+      throw fail(Error_code::NON_FINITE_COORDINATE, "line " + std::to_string(line) + " has the non-finite number '" +
+                 token + "'; every coordinate must be a finite number. Fix or remove that vertex");
+    throw fail(Error_code::UNREADABLE_FILE, "could not be read as " + format +
+               ": CGAL's reader rejected it (wrong header, truncated data or a syntax error)");
+  }
+
+  Solid_input_report report;
+  try
+  {
+    report = solid_from_polygon_soup(std::move(points), std::move(polygons), mesh);
+  }
+  catch(const Sweep_error& e)
+  {
+    mesh.clear();
+    throw fail(e.code(), e.what());
+  }
+  report.filename = filename;
+  report.format = format;
+  return report;
+}
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_SOLID_INPUT_H
