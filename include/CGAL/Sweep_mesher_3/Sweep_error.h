@@ -35,7 +35,9 @@ enum class Error_code
   DEGENERATE_FACES,         ///< an input surface has faces of zero area
   MULTIPLE_COMPONENTS,      ///< an input surface has more than one connected component
   NON_ORIENTABLE,           ///< an input surface cannot be oriented consistently
-  NOT_SWEEPABLE             ///< no pair of faces of the solid (or not the named pair) bounds a one-to-one sweep
+  NOT_SWEEPABLE,            ///< no pair of faces of the solid (or not the named pair) bounds a one-to-one sweep
+  PARAMETERIZATION_FAILED,  ///< a face of the solid is not a disc (with holes) or annulus as its role needs, or no parameterizer mapped it one to one
+  ODD_NUMBER_OF_BOUNDARY_NODES ///< the boundary loops of a domain to mesh with quads have an odd total number of nodes
 };
 
 /// \ingroup PkgSweepMesher3Ref
