@@ -1,0 +1,268 @@
+// Tests of Quad_mesh_of_uv_domain.h: all-quadrilateral meshes of planar uv domains with imposed
+// boundary nodes (concave, with holes, uneven spacing, thin, odd loops, very few nodes), and the
+// refusal of an odd total. Each case checks all-quad, the boundary nodes (coordinates, count,
+// cyclic order), no inverted quad, the Euler characteristic and the lifted points.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
+
+#include "sweep_test_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace SM = CGAL::Sweep_3;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_2 Point_2;
+typedef K::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef std::vector<std::vector<Point_2>> Loops;
+
+namespace {
+
+const double pi = std::acos(-1.);
+
+// A curved cap, so that lifting is not the identity.
+struct Bumpy_cap
+{
+  Point_3 point(const Point_2& p) const
+  {
+    return Point_3(p.x(), p.y(), 0.3 * p.x() * p.x() + 0.2 * std::sin(3 * p.y()));
+  }
+};
+
+// Nodes on the segment [a, b), `count` of them, equally spaced.
+void add_side(std::vector<Point_2>& loop, const Point_2& a, const Point_2& b, int count)
+{
+  for(int i = 0; i < count; ++i)
+  {
+    const double t = double(i) / count;
+    loop.push_back(Point_2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y())));
+  }
+}
+
+std::vector<Point_2> polygon(const std::vector<Point_2>& corners, const std::vector<int>& counts)
+{
+  std::vector<Point_2> loop;
+  for(std::size_t i = 0; i < corners.size(); ++i) add_side(loop, corners[i], corners[(i + 1) % corners.size()], counts[i]);
+  return loop;
+}
+
+std::vector<Point_2> circle(double cu, double cv, double r, int n, bool counterclockwise, double unevenness = 0)
+{
+  std::vector<Point_2> loop;
+  for(int i = 0; i < n; ++i)
+  {
+    const double t = 2 * pi * i / n;
+    const double a = (t + unevenness * std::sin(t)) * (counterclockwise ? 1 : -1);
+    loop.push_back(Point_2(cu + r * std::cos(a), cv + r * std::sin(a)));
+  }
+  return loop;
+}
+
+struct Case_result
+{
+  double min_quality = 0, mean_quality = 0;
+  std::size_t quads = 0;
+};
+
+// Runs the mesher and checks every property the header promises.
+template <class Sizing>
+Case_result check_case(const std::string& name, const Loops& loops, const Sizing& sizing, double quality_floor)
+{
+  Mesh mesh;
+  const Bumpy_cap cap;
+  Case_result result;
+  SM::Quad_mesh_of_uv_domain_report report;
+  try
+  {
+    report = SM::make_quad_mesh_of_uv_domain(mesh, loops, sizing, cap);
+  }
+  catch(const std::exception& e)
+  {
+    sweep_test::report("make_quad_mesh_of_uv_domain succeeds", __FILE__, __LINE__, name + ": " + e.what());
+    return result;
+  }
+  auto uv = mesh.property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
+  const std::size_t holes = loops.size() - 1;
+  std::size_t total = 0;
+  for(const auto& loop : loops) total += loop.size();
+
+  // All quads, each strictly convex and counterclockwise in uv.
+  double worst = 1, sum = 0;
+  std::size_t non_quads = 0;
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    std::vector<Point_2> corners;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.push_back(uv[v]);
+    if(corners.size() != 4) { ++non_quads; continue; }
+    const double j = SM::quad_scaled_jacobian_in_uv(corners[0], corners[1], corners[2], corners[3]);
+    worst = (std::min)(worst, j);
+    sum += j;
+  }
+  SWEEP_CHECK(non_quads == 0);
+  SWEEP_CHECK(mesh.number_of_faces() > 0);
+  result.quads = mesh.number_of_faces();
+  result.min_quality = worst;
+  result.mean_quality = sum / double((std::max)(std::size_t(1), std::size_t(mesh.number_of_faces())));
+  SWEEP_CHECK(worst > 0);
+  if(!(worst >= quality_floor))
+    sweep_test::report("min quad scaled Jacobian >= floor", __FILE__, __LINE__,
+                       name + ": " + std::to_string(worst) + " < " + std::to_string(quality_floor));
+  SWEEP_CHECK_NEAR(report.min_scaled_jacobian, worst, 1e-12);
+  SWEEP_CHECK_NEAR(report.mean_scaled_jacobian, result.mean_quality, 1e-12);
+  SWEEP_CHECK(report.number_of_quads == mesh.number_of_faces());
+
+  // Boundary: one border cycle per loop, visiting exactly its nodes, with their input
+  // coordinates, in the input cyclic order (either direction).
+  SWEEP_CHECK(report.loop_first_vertex.size() == loops.size());
+  std::set<Mesh::Halfedge_index> seen;
+  std::size_t cycles = 0, border_vertices = 0;
+  std::vector<int> loop_matched(loops.size(), 0);
+  for(Mesh::Halfedge_index h : mesh.halfedges())
+  {
+    if(!mesh.is_border(h) || seen.count(h)) continue;
+    ++cycles;
+    std::vector<std::size_t> cycle;
+    Mesh::Halfedge_index g = h;
+    do { seen.insert(g); cycle.push_back(std::size_t(mesh.source(g))); g = mesh.next(g); } while(g != h);
+    border_vertices += cycle.size();
+    std::size_t k = 0;
+    while(k + 1 < loops.size() && cycle[0] >= report.loop_first_vertex[k + 1]) ++k;
+    const std::size_t first = report.loop_first_vertex[k], n = loops[k].size();
+    bool in_order = cycle.size() == n;
+    int direction = 0;
+    for(std::size_t i = 0; i < cycle.size() && in_order; ++i)
+    {
+      if(cycle[i] < first || cycle[i] >= first + n) { in_order = false; break; }
+      const std::size_t a = cycle[i] - first, b = cycle[(i + 1) % cycle.size()] - first;
+      const int step = (b == (a + 1) % n) ? 1 : ((a == (b + 1) % n) ? -1 : 0);
+      if(step == 0 || (direction != 0 && step != direction)) in_order = false;
+      direction = step;
+      const Point_2& p = uv[Mesh::Vertex_index(Mesh::size_type(cycle[i]))];
+      if(p != loops[k][a]) in_order = false;
+    }
+    if(!in_order)
+      sweep_test::report("a border cycle visits one loop's nodes in order", __FILE__, __LINE__, name);
+    ++loop_matched[k];
+  }
+  SWEEP_CHECK(cycles == loops.size());
+  SWEEP_CHECK(border_vertices == total);
+  for(int m : loop_matched) SWEEP_CHECK(m == 1);
+  for(std::size_t k = 0; k < loops.size(); ++k)
+    for(std::size_t i = 0; i < loops[k].size(); ++i)
+    {
+      const Mesh::Vertex_index v(Mesh::size_type(report.loop_first_vertex[k] + i));
+      SWEEP_CHECK(uv[v] == loops[k][i]);
+      SWEEP_CHECK(mesh.is_border(v));
+    }
+
+  // Euler characteristic of a disc with `holes` holes, no isolated vertex, lifted points.
+  const long long chi = (long long)mesh.number_of_vertices() - (long long)mesh.number_of_edges() +
+                        (long long)mesh.number_of_faces();
+  SWEEP_CHECK(chi == 1 - (long long)holes);
+  std::size_t lifted_wrong = 0, isolated = 0;
+  for(Mesh::Vertex_index v : mesh.vertices())
+  {
+    if(mesh.is_isolated(v)) ++isolated;
+    if(mesh.point(v) != cap.point(uv[v])) ++lifted_wrong;
+  }
+  SWEEP_CHECK(isolated == 0);
+  SWEEP_CHECK(lifted_wrong == 0);
+  SWEEP_CHECK(report.number_of_interior_vertices == mesh.number_of_vertices() - total);
+
+  std::cout << std::left << std::setw(34) << name << " nodes " << std::setw(5) << total << " quads "
+            << std::setw(6) << result.quads << " interior " << std::setw(6) << report.number_of_interior_vertices
+            << " parity paths " << report.number_of_parity_paths << std::fixed << std::setprecision(3)
+            << "  min SJ " << worst << "  mean SJ " << result.mean_quality << std::endl;
+  return result;
+}
+
+} // namespace
+
+int main()
+{
+  // L-shaped domain with a re-entrant corner, nodes every 0.1.
+  const std::vector<Point_2> l_corners = {Point_2(0, 0), Point_2(2, 0), Point_2(2, 1),
+                                          Point_2(1, 1), Point_2(1, 2), Point_2(0, 2)};
+  check_case("L-shape", Loops{polygon(l_corners, {20, 10, 10, 10, 10, 20})}, 0.1, 0.3);
+  // The same, clockwise, with an odd number of nodes on every side (6 flipped coarse edges).
+  {
+    std::vector<Point_2> loop = polygon(l_corners, {15, 7, 7, 7, 7, 15});
+    std::reverse(loop.begin(), loop.end());
+    check_case("L-shape, odd sides, clockwise", Loops{loop}, 0.14, 0.2);
+  }
+  // Square with two circular holes of 19 nodes each (two odd loops: one parity path).
+  check_case("square with 2 holes (19 + 19)",
+             Loops{polygon({Point_2(0, 0), Point_2(4, 0), Point_2(4, 4), Point_2(0, 4)}, {20, 20, 20, 20}),
+                   circle(1, 2, 0.6, 19, true), circle(3, 2, 0.6, 19, false)},
+             0.2, 0.2);
+  // Disc with boundary nodes spaced unevenly (ratio 3 between largest and smallest gaps).
+  check_case("disc, uneven nodes", Loops{circle(0, 0, 1, 48, true, 0.5)}, 2 * pi / 48, 0.2);
+  // Thin annulus: about 1.7 target lengths across.
+  check_case("thin annulus", Loops{circle(0, 0, 1, 72, true), circle(0, 0, 0.85, 62, true)}, 2 * pi / 72, 0.2);
+  // Odd loops: 13 outer nodes and a 7-node hole.
+  check_case("odd loops (13 + 7)", Loops{circle(0, 0, 1, 13, true), circle(0.1, 0, 0.35, 7, false)},
+             2 * pi / 13, 0.2);
+  // Very few nodes.
+  check_case("quad, 4 nodes", Loops{{Point_2(0, 0), Point_2(1, 0), Point_2(1.2, 0.9), Point_2(0.1, 1)}}, 0.3, 0.3);
+  check_case("hexagon, 6 nodes", Loops{circle(0, 0, 1, 6, true)}, 1., 0.3);
+  check_case("hexagon, 6 nodes, small h", Loops{circle(0, 0, 1, 6, true)}, 0.25, 0.1);
+  // Small holes of 3, 4 and 5 nodes (coarse edges spanning one fine edge).
+  check_case("square with 3-, 4-, 5-node holes",
+             Loops{polygon({Point_2(0, 0), Point_2(3, 0), Point_2(3, 3), Point_2(0, 3)}, {12, 12, 12, 12}),
+                   circle(0.8, 0.8, 0.3, 3, true), circle(2.2, 0.8, 0.3, 4, true), circle(1.5, 2.2, 0.3, 5, true)},
+             0.25, 0.1);
+  // Gear-like outer loop (12 teeth, re-entrant corners) with a central hole.
+  {
+    std::vector<Point_2> gear_corners;
+    for(int t = 0; t < 12; ++t)
+      for(int c = 0; c < 4; ++c)
+      {
+        const double a = 2 * pi * (t + c / 4.) / 12;
+        const double r = (c == 1 || c == 2) ? 1.25 : 1.;
+        gear_corners.push_back(Point_2(r * std::cos(a), r * std::sin(a)));
+      }
+    std::vector<int> counts(gear_corners.size());
+    for(std::size_t i = 0; i < counts.size(); ++i) counts[i] = (i % 2 == 0) ? 2 : 3;
+    counts[0] = 3; // 121 nodes: with the 21-node hole, two odd loops
+    check_case("gear with a hole", Loops{polygon(gear_corners, counts), circle(0, 0, 0.4, 21, false)}, 0.1, 0.2);
+  }
+  // A graded sizing field.
+  check_case("square, graded sizing",
+             Loops{polygon({Point_2(0, 0), Point_2(2, 0), Point_2(2, 2), Point_2(0, 2)}, {20, 20, 20, 20})},
+             [](const Point_2& p) { return 0.1 + 0.1 * p.x(); }, 0.2);
+
+  // Refusals.
+  {
+    Mesh mesh;
+    SWEEP_CHECK_THROWS_WITH(SM::make_quad_mesh_of_uv_domain(mesh, Loops{circle(0, 0, 1, 13, true)}, 0.5, Bumpy_cap()),
+                            "odd number");
+    try
+    {
+      SM::make_quad_mesh_of_uv_domain(mesh, Loops{circle(0, 0, 1, 12, true), circle(0, 0, 0.3, 5, true)}, 0.5, Bumpy_cap());
+      sweep_test::report("odd total refused", __FILE__, __LINE__, "no exception");
+    }
+    catch(const SM::Sweep_error& e)
+    {
+      SWEEP_CHECK(e.code() == SM::Error_code::ODD_NUMBER_OF_BOUNDARY_NODES);
+      SWEEP_CHECK(std::string(e.what()).find("17 nodes") != std::string::npos);
+    }
+    SWEEP_CHECK_THROWS_WITH(SM::make_quad_mesh_of_uv_domain(mesh, Loops{{Point_2(0, 0), Point_2(1, 0)}}, 0.5, Bumpy_cap()),
+                            "at least 3");
+    SWEEP_CHECK_THROWS_WITH(SM::make_quad_mesh_of_uv_domain(
+                              mesh, Loops{circle(0, 0, 1, 12, true), circle(3, 0, 0.3, 6, true)}, 0.5, Bumpy_cap()),
+                            "not inside the outer loop");
+    std::vector<Point_2> crossing_hole = circle(0.8, 0, 0.3, 6, true); // sticks out of the outer loop
+    std::rotate(crossing_hole.begin(), crossing_hole.begin() + 3, crossing_hole.end()); // node 0 inside
+    SWEEP_CHECK_THROWS_WITH(
+      SM::make_quad_mesh_of_uv_domain(mesh, Loops{circle(0, 0, 1, 12, true), crossing_hole}, 0.5, Bumpy_cap()),
+      "cross or touch");
+  }
+  return sweep_test::finish("test_quad_mesh_of_uv_domain");
+}
