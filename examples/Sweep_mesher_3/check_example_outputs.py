@@ -4,6 +4,7 @@
 - elliptic_loft.vtu and twisted_tube.vtu (VTK's XML reader): cell count, and the
   "scaled_jacobian" array written by Sweep_mesher_3 against VTK's own Verdict
   (vtkMeshQuality) computed on the same cells, to 1e-9; no inverted cell.
+- toothed_prism.vtu and toothed_prism.json from sweep_mesh: the report's counts against the mesh.
 - bent_rod.vtu / .msh / .mesh (meshio): the same points and hexahedra in all three files,
   and the counts the example reports (768 hexahedra, 949 vertices, 320 boundary quads).
 Exit status 1 on any mismatch.
@@ -43,6 +44,7 @@ def check_quality(path, expected_cells, min_scaled_jacobian):
           f"{path}: Verdict minimum scaled Jacobian {verdict.min()} < {min_scaled_jacobian}")
     print(f"{path}: {len(verdict)} hexahedra, Verdict scaled Jacobian min {verdict.min():.4f} "
           f"mean {verdict.mean():.4f}, agrees with ours to {worst:.1e}")
+    return verdict.min()
 
 
 def cells_of(mesh, kind):
@@ -67,6 +69,15 @@ def check_formats(basename, hexahedra, vertices, quads):
 check_quality("elliptic_loft.vtu", 2112, 0.5)
 check_quality("twisted_tube.vtu", 1280, 0.2)
 check_formats("bent_rod", 768, 949, 320)
+
+# sweep_mesh on the bundled toothed prism: its mesh and its JSON report agree.
+import json
+with open("toothed_prism.json") as f:
+    report = json.load(f)
+check(report["inverted"] == 0, f"toothed_prism.json: {report['inverted']} inverted")
+verdict_min = check_quality("toothed_prism.vtu", report["hexahedra"], 0.2)
+check(abs(report["min_scaled_jacobian"] - verdict_min) <= 1e-9,
+      f"toothed_prism.json: min scaled Jacobian {report['min_scaled_jacobian']} but VTK finds {verdict_min}")
 for f in failures:
     print("FAILED:", f, file=sys.stderr)
 sys.exit(1 if failures else 0)

@@ -27,7 +27,8 @@ set(sweep_tests
   test_solid_input
   test_sweep_topology
   test_triangle_patch_parameterization
-  test_quad_mesh_of_uv_domain)
+  test_quad_mesh_of_uv_domain
+  test_solid_sweep)
 foreach(t ${sweep_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     create_single_source_cgal_program(${t}.cpp)

@@ -32,6 +32,14 @@ typedef std::vector<Face> Faces;
 typedef CGAL::Sweep_3::Triangle_patch_surface_3<Point_3> Surface;
 namespace S3 = CGAL::Sweep_3;
 
+// The disc parameterizers, for planar test patches that would otherwise get their plane coordinates.
+S3::Triangle_patch_parameterization_options disc_options()
+{
+  S3::Triangle_patch_parameterization_options options;
+  options.planar_tolerance = 0;
+  return options;
+}
+
 const double pi = 3.14159265358979323846;
 
 void add_triangle(Mesh& m, Faces& out, Vertex a, Vertex b, Vertex c, bool reversed)
@@ -115,6 +123,12 @@ double signed_area(const Point_2& a, const Point_2& b, const Point_2& c)
 
 // Checks shared by every patch: bijective counterclockwise uv, vertices reproduced, random
 // interior parameters land on the patch triangles (within `surface_tolerance`).
+// Caps have the disc or their plane as domain, linking faces and bands the unit square.
+bool is_cap(const Surface& s)
+{
+  return s.domain() == S3::Patch_domain::UNIT_DISC || s.domain() == S3::Patch_domain::PLANAR_CAP;
+}
+
 void check_common(const std::string& name, const Surface& surface, const Mesh& mesh, const Faces& faces,
                   double surface_tolerance,
                   const std::function<double(const Point_3&)>& analytic_error = nullptr,
@@ -139,8 +153,8 @@ void check_common(const std::string& name, const Surface& surface, const Mesh& m
     area += a;
   }
   SWEEP_CHECK(bad == 0);
-  double domain_area = surface.domain() == S3::Patch_domain::UNIT_DISC ? 0 : 1;
-  if(surface.domain() == S3::Patch_domain::UNIT_DISC)
+  double domain_area = is_cap(surface) ? 0 : 1;
+  if(is_cap(surface))
   {
     std::vector<Point_2> outer = surface.border_loops()[0].uv;
     domain_area = CGAL::polygon_area_2(outer.begin(), outer.end(), K());
@@ -175,7 +189,7 @@ void check_common(const std::string& name, const Surface& surface, const Mesh& m
   while(samples < 500)
   {
     Point_2 uv(random.get_double(-1, 1), random.get_double(-1, 1));
-    if(surface.domain() != S3::Patch_domain::UNIT_DISC)
+    if(!is_cap(surface))
       uv = Point_2(random.get_double(0, 1), random.get_double(0, 1));
     else
     {
@@ -204,7 +218,7 @@ void check_common(const std::string& name, const Surface& surface, const Mesh& m
   const Point_2 b = surface.border_loops()[0].uv[0];
   const Vertex bv = surface.border_loops()[0].vertices[0];
   const double len = std::sqrt(b.x() * b.x() + b.y() * b.y());
-  const Point_2 just_out = surface.domain() == S3::Patch_domain::UNIT_DISC
+  const Point_2 just_out = is_cap(surface)
                              ? Point_2(b.x() * (1 + 1e-12 / len), b.y() * (1 + 1e-12 / len))
                              : Point_2(b.x() - 1e-12, b.y() - 1e-12);
   SWEEP_CHECK(distance(surface.point(just_out), mesh.point(bv)) <= 1e-9);
@@ -230,7 +244,7 @@ void test_planar_disc()
   const Faces faces = add_polar_patch(mesh, radii(0, 1, 5), 24, [](double r, double t) {
     return Point_3(2 * r * std::cos(t), 2 * r * std::sin(t), 0); // radius 2: uv is rescaled
   });
-  const Surface s = S3::parameterize_cap_patch(mesh, faces);
+  const Surface s = S3::parameterize_cap_patch(mesh, faces, disc_options());
   SWEEP_CHECK(s.domain() == S3::Patch_domain::UNIT_DISC);
   SWEEP_CHECK(s.parameterizer_used() == S3::Patch_parameterizer::MEAN_VALUE);
   SWEEP_CHECK(s.border_loops().size() == 1 && s.border_loops()[0].vertices.size() == 24);
@@ -253,7 +267,7 @@ void test_spherical_cap()
     const double phi = r * phi_max;
     return Point_3(std::sin(phi) * std::cos(t), std::sin(phi) * std::sin(t), std::cos(phi));
   });
-  const Surface s = S3::parameterize_cap_patch(mesh, faces);
+  const Surface s = S3::parameterize_cap_patch(mesh, faces, disc_options());
   check_on_unit_circle(s);
   // chord error of the triangles: a triangle of circumradius rc is at most R - sqrt(R^2 - rc^2)
   // below the sphere; the longest edges here are the outer ring's, 2 sin(phi_max) sin(pi / n).
@@ -277,7 +291,7 @@ void test_annulus_cap()
 {
   Mesh mesh;
   const Faces faces = annulus(mesh, 0.4, 4, 32);
-  const Surface s = S3::parameterize_cap_patch(mesh, faces);
+  const Surface s = S3::parameterize_cap_patch(mesh, faces, disc_options());
   SWEEP_CHECK(s.border_loops().size() == 2);
   check_on_unit_circle(s);
   check_common("annulus cap", s, mesh, faces, 1e-12,
@@ -288,10 +302,36 @@ void test_annulus_cap()
   // naming the outer loop by a vertex of the hole puts the hole on the unit circle and leaves
   // the real outer loop free: a valid, inverted, parameterization of the annulus
   const Vertex on_hole = *mesh.vertices().begin(); // the first ring made is the hole's
-  const Surface inverted = S3::parameterize_cap_patch(mesh, faces, S3::Triangle_patch_parameterization_options(), on_hole);
+  const Surface inverted = S3::parameterize_cap_patch(mesh, faces, disc_options(), on_hole);
   SWEEP_CHECK(inverted.border_loops()[0].vertices[0] == on_hole);
   check_on_unit_circle(inverted);
   check_common("annulus cap, hole as the outer loop", inverted, mesh, faces, 1e-12);
+}
+
+// A planar cap keeps its shape: uv distances are 3D distances over one scale factor.
+void test_planar_cap_projection()
+{
+  Mesh mesh;
+  const Faces faces = annulus(mesh, 0.4, 4, 32);
+  const Surface s = S3::parameterize_cap_patch(mesh, faces);
+  SWEEP_CHECK(s.domain() == S3::Patch_domain::PLANAR_CAP);
+  SWEEP_CHECK(s.parameterizer_used() == S3::Patch_parameterizer::PLANE_PROJECTION);
+  SWEEP_CHECK(s.border_loops().size() == 2);
+  double lo = 1e300, hi = 0;
+  for(auto e : mesh.edges())
+  {
+    const Vertex a = mesh.vertex(e, 0), b = mesh.vertex(e, 1);
+    const double ratio = std::sqrt(CGAL::squared_distance(s.uv_of(a), s.uv_of(b)) / CGAL::squared_distance(mesh.point(a), mesh.point(b)));
+    lo = (std::min)(lo, ratio);
+    hi = (std::max)(hi, ratio);
+  }
+  SWEEP_CHECK(hi - lo <= 1e-12 * hi);
+  check_common("planar annulus cap", s, mesh, faces, 1e-12);
+  // A curved cap is not planar: the disc parameterizers take over.
+  Mesh bent;
+  const Faces bent_faces = annulus(bent, 0.4, 4, 32);
+  for(auto v : bent.vertices()) bent.point(v) = Point_3(bent.point(v).x(), bent.point(v).y(), 0.1 * bent.point(v).x() * bent.point(v).x());
+  SWEEP_CHECK(S3::parameterize_cap_patch(bent, bent_faces).domain() == S3::Patch_domain::UNIT_DISC);
 }
 
 double min_uv_area(const Surface& s)
@@ -320,7 +360,7 @@ void test_fallback()
   const Faces faces = add_polar_patch(mesh, rho, 16, [](double r, double t) {
     return Point_3(r * std::cos(t), r * std::sin(t), 0);
   });
-  S3::Triangle_patch_parameterization_options options;
+  S3::Triangle_patch_parameterization_options options = disc_options();
   options.parameterizers = {S3::Patch_parameterizer::MEAN_VALUE};
   const double mean_value = min_uv_area(S3::parameterize_cap_patch(mesh, faces, options));
   options.parameterizers = {S3::Patch_parameterizer::TUTTE_BARYCENTRIC};
@@ -410,7 +450,7 @@ void test_box_face()
   SWEEP_CHECK(CGAL::is_closed(box.mesh) && box.mesh.number_of_faces() == 6 * 50);
   for(int f = 0; f < 6; ++f)
   {
-    S3::Triangle_patch_parameterization_options options;
+    S3::Triangle_patch_parameterization_options options = disc_options();
     options.patch_name = "box face " + std::to_string(f);
     const Surface s = S3::parameterize_linking_patch(box.mesh, box.faces[f], box.corners[f], options);
     SWEEP_CHECK(s.domain() == S3::Patch_domain::UNIT_SQUARE);
@@ -420,7 +460,7 @@ void test_box_face()
     else SWEEP_CHECK(s.attempts().back().accepted);
   }
   // the box face as a cap (a disc)
-  const Surface cap = S3::parameterize_cap_patch(box.mesh, box.faces[0]);
+  const Surface cap = S3::parameterize_cap_patch(box.mesh, box.faces[0], disc_options());
   check_on_unit_circle(cap);
   check_common("box face as a cap", cap, box.mesh, box.faces[0], 1e-12);
   // corners given clockwise: refused
@@ -494,7 +534,7 @@ void test_cylinder_band()
   }
   SWEEP_CHECK(CGAL::is_closed(mesh));
 
-  S3::Triangle_patch_parameterization_options options;
+  S3::Triangle_patch_parameterization_options options = disc_options();
   options.patch_name = "face 2";
   const Surface s = S3::parameterize_band_patch(mesh, band, options, rings[0][3]);
   SWEEP_CHECK(s.domain() == S3::Patch_domain::SEAMED_BAND);
@@ -542,11 +582,11 @@ void test_cylinder_band()
   SWEEP_CHECK(flipped.attempts().back().accepted);
 
   // the caps of the same solid (bottom reversed: outward is -z) are counterclockwise in uv
-  const Surface bottom_cap = S3::parameterize_cap_patch(mesh, bottom);
+  const Surface bottom_cap = S3::parameterize_cap_patch(mesh, bottom, disc_options());
   check_on_unit_circle(bottom_cap);
   check_common("cylinder bottom cap", bottom_cap, mesh, bottom, 1e-12);
   // a cap asked of the band: the band is an annulus, so it is a cap with one hole
-  const Surface band_as_cap = S3::parameterize_cap_patch(mesh, band);
+  const Surface band_as_cap = S3::parameterize_cap_patch(mesh, band, disc_options());
   SWEEP_CHECK(band_as_cap.border_loops().size() == 2);
   std::cout << "band as a cap: " << S3::to_string(band_as_cap.parameterizer_used()) << std::endl;
 }
@@ -558,6 +598,7 @@ int main()
   test_planar_disc();
   test_spherical_cap();
   test_annulus_cap();
+  test_planar_cap_projection();
   test_fallback();
   test_box_face();
   test_curved_quad();

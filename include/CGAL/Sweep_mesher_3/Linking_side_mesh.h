@@ -27,6 +27,19 @@ namespace Sweep_3 {
 /// `left` and `right` run from the source (level 0) to the target (level m). Corners are
 /// shared: `bottom.front() == left.front()`, `bottom.back() == right.front()`,
 /// `top.front() == left.back()`, `top.back() == right.back()`.
+/// \ingroup PkgSweepMesher3Ref
+/// How the nodes of the inner levels of a linking side are placed along their level.
+enum class Level_spacing
+{
+  /// where transfinite interpolation puts them in the parameter space (exact for analytic sides
+  /// whose parameterization is uniform along the levels)
+  TRANSFINITE,
+  /// then moved along each inner level so that their arc-length fractions blend those of the
+  /// bottom and top nodes: with a parameterization that distorts lengths (a harmonic map of a
+  /// bent band), the columns stay straight instead of shearing half way
+  ARC_LENGTH
+};
+
 template <class ParametricSurface>
 struct Linking_side
 {
@@ -34,6 +47,7 @@ struct Linking_side
 
   ParametricSurface surface;
   std::vector<Point_2> bottom, right, top, left;
+  Level_spacing level_spacing = Level_spacing::TRANSFINITE;
 };
 
 /// \ingroup PkgSweepMesher3Ref
@@ -160,8 +174,55 @@ transfinite_interpolation(const std::vector<Eigen::Vector2d>& bottom,
   return grid;
 }
 
+namespace internal {
+
+inline std::vector<double> normalized_arc_lengths(const std::vector<Eigen::Vector3d>& p)
+{
+  std::vector<double> s(p.size(), 0.);
+  for(std::size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+  for(double& x : s) x = s.back() > 0 ? x / s.back() : 0.;
+  return s;
+}
+
+// Moves the nodes of each inner level along the level (the polyline of its nodes, in parameter
+// space between them) to arc-length fractions blended from the bottom's and the top's.
+template <class ParametricSurface, class Traits>
+void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits)
+{
+  const std::size_t columns = grid.columns, levels = grid.levels;
+  const auto row_points = [&](std::size_t k) {
+    return std::vector<Eigen::Vector3d>(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
+  };
+  std::vector<Eigen::Vector3d> left, right;
+  for(std::size_t k = 0; k < levels; ++k) { left.push_back(grid.point(0, k)); right.push_back(grid.point(columns - 1, k)); }
+  const std::vector<double> f_bottom = normalized_arc_lengths(row_points(0)), f_top = normalized_arc_lengths(row_points(levels - 1));
+  const std::vector<double> t_left = normalized_arc_lengths(left), t_right = normalized_arc_lengths(right);
+  for(std::size_t k = 1; k + 1 < levels; ++k)
+    for(int pass = 0; pass < 2; ++pass) // the second pass measures the level on the moved nodes
+    {
+      const std::vector<Eigen::Vector3d> row = row_points(k);
+      const std::vector<double> f_row = normalized_arc_lengths(row);
+      const std::vector<Eigen::Vector2d> row_uv(grid.uv.begin() + k * columns, grid.uv.begin() + (k + 1) * columns);
+      const double t = 0.5 * (t_left[k] + t_right[k]);
+      std::size_t segment = 0;
+      for(std::size_t i = 1; i + 1 < columns; ++i)
+      {
+        const double wanted = (1 - t) * f_bottom[i] + t * f_top[i];
+        while(segment + 2 < columns && f_row[segment + 1] < wanted) ++segment;
+        const double piece = f_row[segment + 1] - f_row[segment];
+        const double w = piece > 0 ? std::min(1., std::max(0., (wanted - f_row[segment]) / piece)) : 0.;
+        const Eigen::Vector2d uv = (1 - w) * row_uv[segment] + w * row_uv[segment + 1];
+        grid.uv[k * columns + i] = uv;
+        grid.points[k * columns + i] = to_eigen(surface.point(to_point_2(uv, traits)), traits);
+      }
+    }
+}
+
+} // namespace internal
+
 /// \ingroup PkgSweepMesher3Ref
-/// Meshes a linking side: TFI in its parameter space, then lifting by its surface's phi.
+/// Meshes a linking side: TFI in its parameter space, then lifting by its surface's phi, and
+/// with `Level_spacing::ARC_LENGTH` the inner levels respaced along themselves.
 template <class ParametricSurface, class Traits>
 Structured_side_grid mesh_linking_side(const Linking_side<ParametricSurface>& side, const Traits& traits)
 {
@@ -187,6 +248,8 @@ Structured_side_grid mesh_linking_side(const Linking_side<ParametricSurface>& si
       throw Sweep_error(Error_code::NON_FINITE_RESULT, msg.str());
     }
   }
+  if(side.level_spacing == Level_spacing::ARC_LENGTH)
+    internal::respace_inner_levels_by_arc_length(grid, side.surface, traits);
   return grid;
 }
 

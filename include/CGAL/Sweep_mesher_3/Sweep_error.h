@@ -37,7 +37,8 @@ enum class Error_code
   NON_ORIENTABLE,           ///< an input surface cannot be oriented consistently
   NOT_SWEEPABLE,            ///< no pair of faces of the solid (or not the named pair) bounds a one-to-one sweep
   PARAMETERIZATION_FAILED,  ///< a face of the solid is not a disc (with holes) or annulus as its role needs, or no parameterizer mapped it one to one
-  ODD_NUMBER_OF_BOUNDARY_NODES ///< the boundary loops of a domain to mesh with quads have an odd total number of nodes
+  ODD_NUMBER_OF_BOUNDARY_NODES, ///< the boundary loops of a domain to mesh with quads have an odd total number of nodes
+  PROJECTION_OUTSIDE_TARGET     ///< a projected source node falls outside a target cap defined on a bounded domain
 };
 
 /// \ingroup PkgSweepMesher3Ref

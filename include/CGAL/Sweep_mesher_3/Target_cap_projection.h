@@ -12,6 +12,7 @@
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
 
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
@@ -54,7 +55,15 @@ Target_cap_nodes project_onto_target_cap(const Cap_quad_mesh& source_cap,
   target.points.resize(target.uv.size());
   for(std::size_t i = 0; i < target.uv.size(); ++i) // eq. (15)
   {
-    target.points[i] = internal::to_eigen(target_surface.point(internal::to_point_2(target.uv[i], traits)), traits);
+    try { target.points[i] = internal::to_eigen(target_surface.point(internal::to_point_2(target.uv[i], traits)), traits); }
+    catch(const std::out_of_range& e) // a surface defined on a bounded domain
+    {
+      std::ostringstream msg;
+      msg << "source node " << i << " maps to the target parameter (" << target.uv[i][0] << ", " << target.uv[i][1]
+          << "), outside the target cap (" << e.what()
+          << "): the caps differ too much for the affine projection of eq. 14; the target needs smoothing";
+      throw Sweep_error(Error_code::PROJECTION_OUTSIDE_TARGET, msg.str());
+    }
     if(!internal::is_finite(target.points[i]))
     {
       std::ostringstream msg;

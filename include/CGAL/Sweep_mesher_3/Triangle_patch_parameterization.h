@@ -38,6 +38,8 @@
 
 #include <algorithm>
 #include <array>
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -60,6 +62,9 @@ namespace Sweep_3 {
 /// lists the ones to try, in order.
 enum class Patch_parameterizer
 {
+  /// a planar cap's own plane coordinates (an isometry, scaled to the cap's size), used first
+  /// for caps that are planar to `Triangle_patch_parameterization_options::planar_tolerance`
+  PLANE_PROJECTION,
   MEAN_VALUE,                  ///< Floater's mean value coordinates (weights always positive)
   TUTTE_BARYCENTRIC,           ///< Tutte's uniform weights (`Barycentric_mapping_parameterizer_3`)
   DISCRETE_AUTHALIC,           ///< `Discrete_authalic_parameterizer_3` (weights may be negative)
@@ -77,6 +82,7 @@ inline std::string to_string(Patch_parameterizer method)
 {
   switch(method)
   {
+    case Patch_parameterizer::PLANE_PROJECTION: return "plane projection";
     case Patch_parameterizer::MEAN_VALUE: return "mean value";
     case Patch_parameterizer::TUTTE_BARYCENTRIC: return "Tutte barycentric";
     case Patch_parameterizer::DISCRETE_AUTHALIC: return "discrete authalic";
@@ -92,6 +98,9 @@ inline std::string to_string(Patch_parameterizer method)
 enum class Patch_domain
 {
   UNIT_DISC,   ///< a cap: the outer loop on the unit circle (center 0, radius 1), holes inside
+  /// a planar cap in its plane's coordinates: centered at the vertices' centroid, scaled so the
+  /// farthest vertex is at distance 1; shapes are kept, so quads meshed in uv keep their shape
+  PLANAR_CAP,
   UNIT_SQUARE, ///< a linking face: \f$ [0,1]^2 \f$, the four corners at the square's corners
   /// a band cut along a seam: \f$ [0,1]^2 \f$, s (= u) along the loops, t (= v) from the first
   /// loop (t = 0) to the second (t = 1); the two copies of the seam are s = 0 and s = 1
@@ -122,6 +131,10 @@ struct Triangle_patch_parameterization_options
   /// A uv triangle is degenerate when its signed area is at most this times the area of the
   /// uv domain (\f$ \pi \f$ for the disc, 1 for the square), flipped when it is negative.
   double min_relative_uv_area = 1e-12;
+  /// A cap is planar, and parameterized by its plane coordinates, when every vertex lies within
+  /// this distance, relative to the cap's bounding-box diagonal, of the plane through the
+  /// centroid normal to the area-weighted normal; 0 disables the plane projection.
+  double planar_tolerance = 1e-9;
   /// `point()` accepts a uv at most this far (in uv units, the domain has size 1) outside the
   /// triangulated domain and evaluates the closest point of the domain; farther it throws.
   /// The triangulated disc is the polygon inscribed in the unit circle: a point of the circle
@@ -740,6 +753,56 @@ struct Triangle_patch_builder
 
   // --- the three kinds of patch -----------------------------------------------------------
 
+  // A planar cap gets its plane coordinates: no distortion at all, and the affine map between
+  // two planar caps related by an affine map of space is exact. Returns false when the cap is
+  // not planar or the projection is not one to one (then the disc parameterizers are tried).
+  bool project_planar_cap(Data& d, halfedge_descriptor outer_h,
+                          const std::vector<std::vector<halfedge_descriptor>>& holes) const
+  {
+    if(!(options.planar_tolerance > 0)) return false;
+    typedef Eigen::Vector3d V;
+    const auto at = [&](vertex_descriptor v) {
+      const Point_3& p = d.mesh.point(v);
+      return V(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    };
+    V centroid = V::Zero(), normal = V::Zero(), lo = V::Constant(HUGE_VAL), hi = V::Constant(-HUGE_VAL);
+    for(vertex_descriptor v : vertices(d.mesh)) { centroid += at(v); lo = lo.cwiseMin(at(v)); hi = hi.cwiseMax(at(v)); }
+    centroid /= double(num_vertices(d.mesh));
+    for(face_descriptor f : faces(d.mesh))
+    {
+      const halfedge_descriptor h = halfedge(f, d.mesh);
+      const V a = at(source(h, d.mesh)), b = at(target(h, d.mesh)), c = at(target(next(h, d.mesh), d.mesh));
+      normal += (b - a).cross(c - a);
+    }
+    if(!(normal.norm() > 0)) return false;
+    normal.normalize();
+    double radius = 0;
+    for(vertex_descriptor v : vertices(d.mesh))
+    {
+      if(!(std::abs((at(v) - centroid).dot(normal)) <= options.planar_tolerance * (hi - lo).norm())) return false;
+      radius = (std::max)(radius, (at(v) - centroid).norm());
+    }
+    // u, v, normal right-handed: an outward cap gets counterclockwise uv triangles.
+    const V any = std::abs(normal[0]) < 0.9 ? V::UnitX() : V::UnitY();
+    const V e_u = normal.cross(any).normalized(), e_v = normal.cross(e_u);
+    d.uv = d.mesh.template add_property_map<vertex_descriptor, Point_2>("v:sweep_uv", Point_2(0, 0)).first;
+    for(vertex_descriptor v : vertices(d.mesh))
+      d.uv[v] = Point_2((at(v) - centroid).dot(e_u) / radius, (at(v) - centroid).dot(e_v) / radius);
+    Patch_parameterization_attempt attempt;
+    attempt.method = Patch_parameterizer::PLANE_PROJECTION;
+    check_bijective(d, total_signed_area(d.mesh, d.uv), attempt);
+    attempt.accepted = attempt.flipped_triangles == 0 && attempt.degenerate_triangles == 0 &&
+                       attempt.crossing_loop_edges == 0;
+    d.attempts.push_back(attempt);
+    if(!attempt.accepted) return false;
+    d.domain = Patch_domain::PLANAR_CAP;
+    d.loops.push_back(make_loop(d, loop_in_patch_direction(d.mesh, outer_h)));
+    for(const auto& hole : holes)
+      d.loops.push_back(make_loop(d, loop_in_patch_direction(d.mesh, hole.front())));
+    d.corners.fill(vertex_descriptor());
+    return true;
+  }
+
   Surface make_cap(const std::vector<face_descriptor>& faces, vertex_descriptor outer_loop_vertex) const
   {
     auto d = std::make_shared<Data>();
@@ -776,6 +839,9 @@ struct Triangle_patch_builder
     for(std::size_t i = 0; i < cycles.size(); ++i)
       if(i != outer) holes.push_back(cycles[i]);
     const halfedge_descriptor outer_h = cycles[outer].front();
+
+    if(project_planar_cap(*d, outer_h, holes))
+      return finish(std::move(d));
 
     // CGAL's circle has center (0.5, 0.5) and radius 0.5: map it onto the unit circle, and
     // mirror v when the triangles came out clockwise.

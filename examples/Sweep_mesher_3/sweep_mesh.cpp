@@ -1,0 +1,235 @@
+// sweep_mesh: a closed triangulated solid in (OFF, OBJ, STL, PLY), an all-hexahedral mesh out.
+//
+// Exit status: 0 success; 1 bad input or unsweepable solid (no output written); 2 bad usage;
+// 3 a mesh was produced but has inverted elements (it is written and the report says so).
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
+#include <CGAL/Sweep_mesher_3/IO/write_hexahedral_mesh.h>
+#include <CGAL/Sweep_mesher_3/Solid_input.h>
+#include <CGAL/Sweep_mesher_3/Solid_sweep.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+namespace SW = CGAL::Sweep_3;
+
+namespace {
+
+const char* const usage_text =
+  "usage: sweep_mesh INPUT [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--layers M] [--sharp-angle DEG]\n"
+  "                  [--source-near x,y,z] [--target-near x,y,z] [--report REPORT.json] [--quiet]\n";
+
+const char* const help_text =
+  "Meshes a one-to-one sweepable solid with hexahedra (Roca, Sarrate and Huerta, IMR 2004).\n"
+  "\n"
+  "  INPUT                 closed triangulated surface: .off, .obj, .stl (ASCII or binary), .ply\n"
+  "  -o OUTPUT             output mesh: .vtu (ParaView), .msh (Gmsh 4.1) or .mesh (MEDIT);\n"
+  "                        default: INPUT with the extension .vtu\n"
+  "  --size H              target element size (default: bounding-box diagonal / 30)\n"
+  "  --layers M            number of hexahedra layers along the sweep (default: from H and the\n"
+  "                        length of the linking edges)\n"
+  "  --sharp-angle DEG     dihedral angle above which an edge splits two faces (default 40)\n"
+  "  --source-near x,y,z   choose as source cap the face nearest to this point\n"
+  "  --target-near x,y,z   choose as target cap the face nearest to this point\n"
+  "  --report FILE.json    write the figures and the stage times as JSON\n"
+  "  --quiet               print nothing but errors\n"
+  "  --help                this text\n"
+  "\n"
+  "Exit status: 0 success; 1 bad input or unsweepable solid (no output written); 2 bad usage;\n"
+  "3 mesh written but with inverted elements.\n";
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+double parse_number(const std::string& option, const std::string& text)
+{
+  std::size_t used = 0;
+  double value = 0;
+  try { value = std::stod(text, &used); }
+  catch(const std::exception&) { used = 0; }
+  if(used != text.size() || !std::isfinite(value))
+    throw Usage_error(option + " expects a number, not '" + text + "'");
+  return value;
+}
+
+Point_3 parse_point(const std::string& option, const std::string& text)
+{
+  std::vector<double> xyz;
+  std::stringstream in(text);
+  std::string item;
+  while(std::getline(in, item, ',')) xyz.push_back(parse_number(option, item));
+  if(xyz.size() != 3) throw Usage_error(option + " expects x,y,z, not '" + text + "'");
+  return Point_3(xyz[0], xyz[1], xyz[2]);
+}
+
+struct Options
+{
+  std::string input, output, report;
+  bool quiet = false;
+  SW::Solid_sweep_options<Point_3> sweep;
+};
+
+Options parse_arguments(int argc, char** argv)
+{
+  Options options;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Usage_error(arg + " needs a value");
+      return argv[++i];
+    };
+    if(arg == "--help" || arg == "-h") { std::cout << usage_text << "\n" << help_text; std::exit(EXIT_SUCCESS); }
+    else if(arg == "-o") options.output = value();
+    else if(arg == "--size")
+    {
+      options.sweep.element_size = parse_number(arg, value());
+      if(!(options.sweep.element_size > 0)) throw Usage_error("--size must be positive");
+    }
+    else if(arg == "--layers")
+    {
+      const double m = parse_number(arg, value());
+      if(!(m >= 1) || m != std::floor(m)) throw Usage_error("--layers must be a positive integer");
+      options.sweep.layers = std::size_t(m);
+    }
+    else if(arg == "--sharp-angle")
+    {
+      options.sweep.sharp_edge_angle = parse_number(arg, value());
+      if(!(options.sweep.sharp_edge_angle > 0 && options.sweep.sharp_edge_angle < 180))
+        throw Usage_error("--sharp-angle must be between 0 and 180 degrees");
+    }
+    else if(arg == "--source-near") options.sweep.source_near = parse_point(arg, value());
+    else if(arg == "--target-near") options.sweep.target_near = parse_point(arg, value());
+    else if(arg == "--report") options.report = value();
+    else if(arg == "--quiet") options.quiet = true;
+    else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option " + arg);
+    else if(options.input.empty()) options.input = arg;
+    else throw Usage_error("more than one input: '" + options.input + "' and '" + arg + "'");
+  }
+  if(options.input.empty()) throw Usage_error("no input file");
+  if(options.output.empty())
+  {
+    const std::size_t dot = options.input.find_last_of('.'), slash = options.input.find_last_of('/');
+    const bool has_extension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    options.output = (has_extension ? options.input.substr(0, dot) : options.input) + ".vtu";
+  }
+  return options;
+}
+
+std::string json_string(const std::string& s)
+{
+  std::ostringstream out;
+  out << '"';
+  for(char c : s)
+  {
+    if(c == '"' || c == '\\') out << '\\' << c;
+    else if(c == '\n') out << "\\n";
+    else if(static_cast<unsigned char>(c) < 0x20) out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
+    else out << c;
+  }
+  out << '"';
+  return out.str();
+}
+
+void write_report(const std::string& filename, const Options& options, const SW::Solid_sweep_report& sweep,
+                  const SW::Quality_summary& quality, std::size_t vertices,
+                  const std::vector<std::pair<std::string, double>>& stage_seconds)
+{
+  std::ostringstream json;
+  json << std::setprecision(17) << "{\n"
+       << "  \"input\": " << json_string(options.input) << ",\n"
+       << "  \"output\": " << json_string(options.output) << ",\n"
+       << "  \"sweep\": " << json_string(sweep.description) << ",\n"
+       << "  \"reoriented_input\": " << (sweep.input_reoriented ? "true" : "false") << ",\n"
+       << "  \"element_size\": " << sweep.element_size << ",\n"
+       << "  \"layers\": " << sweep.layers << ",\n"
+       << "  \"hexahedra\": " << quality.number_of_hexahedra << ",\n"
+       << "  \"vertices\": " << vertices << ",\n"
+       << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"
+       << "  \"mean_scaled_jacobian\": " << quality.mean_scaled_jacobian << ",\n"
+       << "  \"inverted\": " << quality.number_of_inverted << ",\n"
+       << "  \"stage_seconds\": {";
+  for(std::size_t i = 0; i < stage_seconds.size(); ++i)
+    json << (i ? ", " : "") << json_string(stage_seconds[i].first) << ": " << stage_seconds[i].second;
+  json << "}\n}\n";
+  SW::IO::internal::Atomic_output_file file(filename);
+  file.stream() << json.str();
+  file.commit();
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options options;
+  try { options = parse_arguments(argc, argv); }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "sweep_mesh: " << e.what() << "\n" << usage_text;
+    return 2;
+  }
+
+  std::vector<std::pair<std::string, double>> stage_seconds;
+  auto clock = std::chrono::steady_clock::now();
+  const auto stage_done = [&](const std::string& stage, const std::string& what) {
+    const auto now = std::chrono::steady_clock::now();
+    stage_seconds.emplace_back(stage, std::chrono::duration<double>(now - clock).count());
+    clock = now;
+    if(!options.quiet)
+      std::cout << std::left << std::setw(22) << stage << std::right << std::fixed << std::setprecision(3)
+                << stage_seconds.back().second << " s  " << what << std::endl;
+  };
+
+  try
+  {
+    CGAL::Surface_mesh<Point_3> solid;
+    const SW::Solid_input_report input = SW::read_solid(options.input, solid);
+    stage_done("read and validate", input.summary());
+
+    SW::Solid_sweep_report sweep;
+    sweep.input_reoriented = input.reoriented;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = SW::sweep_solid(solid, options.sweep, sweep,
+      [&](const std::string& stage, const std::string& what) { stage_done(stage, what); });
+
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    stage_done("quality", "");
+    SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", SW::scaled_jacobians(mesh)}});
+    stage_done("write", options.output);
+    if(!options.report.empty()) write_report(options.report, options, sweep, quality, mesh.number_of_vertices(), stage_seconds);
+    if(!options.quiet)
+    {
+      std::cout << "hexahedra " << quality.number_of_hexahedra << ", vertices " << mesh.number_of_vertices()
+                << std::setprecision(4) << ", scaled Jacobian min " << quality.min_scaled_jacobian << " mean "
+                << quality.mean_scaled_jacobian << ", inverted " << quality.number_of_inverted << std::endl;
+    }
+    if(quality.number_of_inverted > 0)
+    {
+      std::cerr << "sweep_mesh: the mesh written to " << options.output << " has " << quality.number_of_inverted
+                << " inverted hexahedra" << std::endl;
+      return 3;
+    }
+    return EXIT_SUCCESS;
+  }
+  catch(const SW::Sweep_error& e)
+  {
+    std::cerr << "sweep_mesh: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  }
+  catch(const std::exception& e) // a stage's own precondition: still a clean refusal, no output
+  {
+    std::cerr << "sweep_mesh: " << options.input << ": " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  }
+}

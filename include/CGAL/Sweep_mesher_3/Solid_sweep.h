@@ -1,0 +1,440 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_SOLID_SWEEP_H
+#define CGAL_SWEEP_MESHER_3_SOLID_SWEEP_H
+
+// A triangulated solid swept end to end: find the caps and the linking faces, parameterize them,
+// discretize the loops, mesh the source cap with quadrilaterals, then run the paper's projection
+// and layers (CGAL::Sweep_mesher_3) on the parameterized patches. Each step is a stage of its own
+// header; this one only connects them.
+
+#include <CGAL/Sweep_mesher_3.h>
+#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
+#include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
+#include <CGAL/Sweep_mesher_3/Sweep_topology.h>
+#include <CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// Options of `sweep_solid()`.
+template <class Point_3>
+struct Solid_sweep_options
+{
+  /// Target element size; 0 chooses the bounding-box diagonal / 30.
+  double element_size = 0;
+  /// Layers of hexahedra along the sweep; 0 chooses the mean length of the linking edges / size.
+  std::size_t layers = 0;
+  /// Dihedral angle (degrees) above which an edge separates two faces of the solid.
+  double sharp_edge_angle = default_sharp_edge_angle;
+  /// When set, the source (target) cap is the face nearest to this point.
+  std::optional<Point_3> source_near, target_near;
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// What `sweep_solid()` chose and did.
+struct Solid_sweep_report
+{
+  std::string description;       ///< the caps and linking faces found, and why this pair
+  bool input_reoriented = false; ///< set by the caller when the input surface was reversed
+  double element_size = 0;       ///< the size used
+  std::size_t layers = 0;        ///< m, the layers used
+  std::size_t source_quads = 0;  ///< quadrilaterals of the source (and target) cap
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// A linking face's surface as the sides of a sweep query it: for a band cut along a seam,
+/// u is periodic (u and u + 1 are the same point), so that a side may cross the seam.
+/// Model of `ParametricSurface_3`.
+template <class PatchSurface>
+class Linking_face_surface_3
+{
+public:
+  typedef typename PatchSurface::Point_2 Point_2; ///< a parameter
+  typedef typename PatchSurface::Point_3 Point_3; ///< a point
+
+  /// \param surface the face's parameterization
+  /// \param periodic_u whether u is periodic with period 1 (a band cut along a seam)
+  Linking_face_surface_3(const PatchSurface& surface, bool periodic_u) : surface_(surface), periodic_u_(periodic_u) {}
+
+  /// The point of parameter `uv`.
+  /// \param uv the parameter
+  Point_3 point(const Point_2& uv) const
+  {
+    if(!periodic_u_) return surface_.point(uv);
+    const double u = CGAL::to_double(uv.x());
+    return surface_.point(Point_2(u - std::floor(u), uv.y()));
+  }
+
+private:
+  PatchSurface surface_;
+  bool periodic_u_;
+};
+
+namespace internal {
+
+// The position at arc-length fraction `f` in [0, 1] of a polyline with cumulative lengths `length`.
+inline Polyline_position position_at_fraction(const std::vector<double>& length, double f)
+{
+  const double wanted = f * length.back();
+  std::size_t segment = 0;
+  while(segment + 2 < length.size() && length[segment + 1] < wanted) ++segment;
+  const double piece = length[segment + 1] - length[segment];
+  Polyline_position p;
+  p.segment = segment;
+  p.t = piece > 0 ? (std::min)(1., (std::max)(0., (wanted - length[segment]) / piece)) : 0.;
+  return p;
+}
+
+inline std::vector<double> cumulative_lengths(const std::vector<Eigen::Vector3d>& p)
+{
+  std::vector<double> length(p.size(), 0.);
+  for(std::size_t i = 1; i < p.size(); ++i) length[i] = length[i - 1] + (p[i] - p[i - 1]).norm();
+  return length;
+}
+
+// A band's seam is a path of mesh edges: its ends are where the mesh happens to have vertices,
+// so the seam may lean by up to an edge. The target nodes of an annular band are therefore
+// shifted along the closed target loop (by at most two of its edges, in arc-length fraction)
+// to the shift that makes corresponding source and target nodes closest (least squares): the
+// band's own twist stays, the seam's lean goes.
+inline double least_lean_shift(const std::vector<Eigen::Vector3d>& bottom_nodes, const std::vector<Eigen::Vector3d>& top_loop)
+{
+  const std::vector<double> length = cumulative_lengths(top_loop);
+  double longest_edge = 0;
+  for(std::size_t i = 1; i < top_loop.size(); ++i) longest_edge = (std::max)(longest_edge, length[i] - length[i - 1]);
+  const double range = 2 * longest_edge / length.back();
+  const std::size_t n = bottom_nodes.size(), samples = 80;
+  double best_shift = 0, best_cost = HUGE_VAL;
+  for(std::size_t i = 0; i <= samples; ++i)
+  {
+    const double shift = -range + 2 * range * double(i) / double(samples);
+    double cost = 0;
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      double f = double(k) / double(n) + shift;
+      f -= std::floor(f);
+      cost += (point_on_polyline(top_loop, position_at_fraction(length, f)) - bottom_nodes[k]).squaredNorm();
+    }
+    if(cost < best_cost - 1e-15 * best_cost || (std::abs(cost - best_cost) <= 1e-15 * best_cost && std::abs(shift) < std::abs(best_shift)))
+    {
+      best_cost = cost;
+      best_shift = shift;
+    }
+  }
+  return best_shift;
+}
+
+// The vertices of a chain of halfedges: source of the first, then every target.
+template <class Mesh, class Chain>
+std::vector<typename Mesh::Vertex_index> vertices_of_chain(const Mesh& mesh, const Chain& chain)
+{
+  std::vector<typename Mesh::Vertex_index> vertices;
+  if(chain.empty()) return vertices;
+  vertices.push_back(mesh.source(chain.front()));
+  for(auto h : chain) vertices.push_back(mesh.target(h));
+  return vertices;
+}
+
+template <class Mesh>
+std::vector<Eigen::Vector3d> polyline_of(const Mesh& mesh, const std::vector<typename Mesh::Vertex_index>& vertices)
+{
+  std::vector<Eigen::Vector3d> points;
+  for(auto v : vertices)
+  {
+    const auto& p = mesh.point(v);
+    points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  return points;
+}
+
+inline double polyline_length(const std::vector<Eigen::Vector3d>& p)
+{
+  double length = 0;
+  for(std::size_t i = 1; i < p.size(); ++i) length += (p[i] - p[i - 1]).norm();
+  return length;
+}
+
+// A curve of the solid's edges, split into nodes; the parameter of each node in any
+// piecewise-linear parameterization follows from its vertices' parameters.
+template <class Mesh>
+struct Discretized_curve
+{
+  typedef typename Mesh::Vertex_index Vertex_index;
+  std::vector<Vertex_index> vertices;
+  std::vector<Polyline_position> nodes;
+
+  template <class Point_2, class UvOfVertex>
+  std::vector<Point_2> parameters(UvOfVertex uv_of) const
+  {
+    std::vector<Point_2> uv;
+    for(const Polyline_position& p : nodes)
+    {
+      const Point_2 a = uv_of(vertices[p.segment], p.segment), b = uv_of(vertices[p.segment + 1], p.segment + 1);
+      uv.emplace_back((1 - p.t) * a.x() + p.t * b.x(), (1 - p.t) * a.y() + p.t * b.y());
+    }
+    return uv;
+  }
+};
+
+template <class Mesh>
+Discretized_curve<Mesh> discretize(const Mesh& mesh, std::vector<typename Mesh::Vertex_index> vertices,
+                                   std::size_t intervals)
+{
+  Discretized_curve<Mesh> curve;
+  curve.nodes = split_polyline_by_arc_length(polyline_of(mesh, vertices), intervals);
+  curve.vertices = std::move(vertices);
+  return curve;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// Meshes a closed, valid, outward-oriented triangulated solid with hexahedra by one-to-one
+/// sweeping (see `read_solid()` for the validation). `progress(stage, what)` is called after
+/// each stage, for a command line to print.
+///
+/// \param solid the solid's boundary, a closed triangle mesh without removed elements
+/// \param options sizes, the sharp-edge angle and optionally the caps
+/// \param report filled with the choices made
+/// \param progress called with a stage name and a one-line description after each stage
+/// \throws Sweep_error with `NOT_SWEEPABLE` (and the reason) when the solid is not one-to-one
+///         sweepable, or the code of the stage that failed.
+template <class Point_3>
+Hexahedral_mesh_3<Point_3>
+sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_3>& options,
+            Solid_sweep_report& report,
+            const std::function<void(const std::string&, const std::string&)>& progress =
+              [](const std::string&, const std::string&) {})
+{
+  typedef Surface_mesh<Point_3> Mesh;
+  typedef typename Mesh::Vertex_index Vertex_index;
+  typedef typename Mesh::Face_index Face_index;
+  typedef Triangle_patch_surface_3<Point_3> Patch_surface;
+  typedef typename Patch_surface::Point_2 Point_2;
+  typedef Sweep_topology<Mesh> Topology;
+
+  // Finding the sweep.
+  Sweep_topology_options<Point_3> topology_options;
+  topology_options.sharp_edge_angle = options.sharp_edge_angle;
+  topology_options.source_near = options.source_near;
+  topology_options.target_near = options.target_near;
+  const Topology topology = find_sweep_topology(solid, topology_options);
+  report.description = topology.description;
+  progress("find sweep", topology.description);
+
+  // Parameterizations of the caps and of every linking face.
+  const auto faces_of = [&](std::size_t patch) {
+    return std::vector<Face_index>(topology.patches.patches[patch].faces.begin(),
+                                   topology.patches.patches[patch].faces.end());
+  };
+  const auto named = [](const std::string& what, std::size_t patch) {
+    Triangle_patch_parameterization_options o;
+    o.patch_name = what + " (face " + std::to_string(patch) + ")";
+    return o;
+  };
+  // Each cap's loop longest in 3D goes on the unit circle: the outer loop of an ordinary cap.
+  // Projected target nodes next to the border may fall just outside the triangulated cap (its
+  // border is a polygon): up to 2% of the cap's size they take the closest point of the cap,
+  // and the quality check shows any fold that this makes.
+  Triangle_patch_parameterization_options target_options = named("target cap", topology.target_patch);
+  target_options.outside_tolerance = 0.02;
+  const Patch_surface source_cap = parameterize_cap_patch(solid, faces_of(topology.source_patch),
+                                                          named("source cap", topology.source_patch));
+  const Patch_surface target_cap = parameterize_cap_patch(solid, faces_of(topology.target_patch), target_options);
+  std::vector<std::vector<Patch_surface>> face_surfaces(topology.bands.size());
+  for(std::size_t b = 0; b < topology.bands.size(); ++b)
+  {
+    const auto& band = topology.bands[b];
+    if(band.is_annular())
+    {
+      const Vertex_index on_source = solid.target(band.annular_face->source_boundary.front());
+      face_surfaces[b].push_back(parameterize_band_patch(solid, faces_of(band.annular_face->patch),
+                                                         named("linking face", band.annular_face->patch), on_source));
+    }
+    else
+      for(const auto& face : band.mappable_faces)
+      {
+        // Counterclockwise seen from outside, from the source corner of its left side.
+        const std::array<Vertex_index, 4> corners = {solid.source(face.left.front()), solid.target(face.left.back()),
+                                                     solid.target(face.top.back()), solid.source(face.right.front())};
+        face_surfaces[b].push_back(parameterize_linking_patch(solid, faces_of(face.patch), corners,
+                                                              named("linking face", face.patch)));
+      }
+  }
+  progress("parameterize", std::to_string(2 + topology.number_of_linking_faces()) + " faces");
+
+  // Element size and interval counts: source and target sides of a face alike, an even total.
+  Bbox_3 box;
+  for(Vertex_index v : solid.vertices()) box += solid.point(v).bbox();
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  const double h = options.element_size > 0 ? options.element_size : diagonal / 30;
+  report.element_size = h;
+
+  // The curves of every face: bottom, top (source to target direction of the loops) and the
+  // linking edges, as vertex lists of the solid.
+  struct Face_curves
+  {
+    std::vector<Vertex_index> bottom, top, left, right;
+    bool annular = false;
+  };
+  std::vector<std::vector<Face_curves>> curves(topology.bands.size());
+  std::vector<double> cap_side_lengths;
+  double linking_length = 0;
+  std::size_t linking_edges = 0;
+  for(std::size_t b = 0; b < topology.bands.size(); ++b)
+  {
+    const auto& band = topology.bands[b];
+    if(band.is_annular())
+    {
+      // The band's own border loops in s order (seam vertex first and last), and its seam.
+      const Patch_surface& surface = face_surfaces[b].front();
+      Face_curves c;
+      c.annular = true;
+      c.bottom = surface.border_loops()[0].vertices;
+      c.top = surface.border_loops()[1].vertices;
+      std::vector<std::pair<double, Vertex_index>> seam;
+      for(auto v : surface.patch_mesh().vertices())
+        if(surface.uv_of_copy(v).x() == 0.) seam.emplace_back(CGAL::to_double(surface.uv_of_copy(v).y()), surface.original_vertex(v));
+      std::sort(seam.begin(), seam.end());
+      for(const auto& s : seam) c.left.push_back(s.second);
+      c.right = c.left;
+      curves[b].push_back(c);
+    }
+    else
+      for(const auto& face : band.mappable_faces)
+      {
+        Face_curves c;
+        c.bottom = internal::vertices_of_chain(solid, face.bottom);
+        c.top = internal::vertices_of_chain(solid, face.top);
+        c.left = internal::vertices_of_chain(solid, face.left);
+        c.right = internal::vertices_of_chain(solid, face.right);
+        curves[b].push_back(c);
+      }
+    for(const Face_curves& c : curves[b])
+    {
+      cap_side_lengths.push_back(std::max(internal::polyline_length(internal::polyline_of(solid, c.bottom)),
+                                          internal::polyline_length(internal::polyline_of(solid, c.top))));
+      linking_length += internal::polyline_length(internal::polyline_of(solid, c.left));
+      ++linking_edges;
+    }
+  }
+  const std::vector<std::size_t> counts = interval_counts(cap_side_lengths, h, true);
+  const std::size_t m = options.layers > 0
+                          ? options.layers
+                          : std::max<std::size_t>(1, std::size_t(std::llround(linking_length / double(linking_edges) / h)));
+  report.layers = m;
+
+  // Nodes of every curve, and their parameters in the caps and in the faces.
+  typedef Linking_face_surface_3<Patch_surface> Side_surface;
+  typedef CGAL::Sweep_mesher_3<Patch_surface, Side_surface> Mesher;
+  Mesher mesher;
+  std::vector<std::vector<Point_2>> source_loops_uv, target_loops_uv;
+  std::size_t count_index = 0;
+  for(std::size_t b = 0; b < topology.bands.size(); ++b)
+  {
+    std::vector<typename Mesher::Linking_side> sides;
+    source_loops_uv.emplace_back();
+    target_loops_uv.emplace_back();
+    for(std::size_t q = 0; q < curves[b].size(); ++q)
+    {
+      const Face_curves& c = curves[b][q];
+      const Patch_surface& face = face_surfaces[b][q];
+      const std::size_t n = counts[count_index++];
+      // Harmonic parameterizations distort lengths: levels are respaced by arc length.
+      typename Mesher::Linking_side side{Side_surface(face, c.annular), {}, {}, {}, {}, Level_spacing::ARC_LENGTH};
+      std::vector<Point_2> source_uv, target_uv;
+      const auto bottom = internal::discretize(solid, c.bottom, n);
+      source_uv = bottom.template parameters<Point_2>([&](Vertex_index v, std::size_t) { return source_cap.uv_of(v); });
+      if(!c.annular)
+      {
+        const auto top = internal::discretize(solid, c.top, n);
+        const auto in_face = [&face](Vertex_index v, std::size_t) { return face.uv_of(v); };
+        side.bottom = bottom.template parameters<Point_2>(in_face);
+        side.top = top.template parameters<Point_2>(in_face);
+        side.left = internal::discretize(solid, c.left, m).template parameters<Point_2>(in_face);
+        side.right = internal::discretize(solid, c.right, m).template parameters<Point_2>(in_face);
+        target_uv = top.template parameters<Point_2>([&](Vertex_index v, std::size_t) { return target_cap.uv_of(v); });
+      }
+      else
+      {
+        // The band's uv: s along the loops (the arc-length fraction), t across; the seam is s = 0
+        // and s = 1. Source nodes start at the seam; target nodes at the seam shifted by `lean`.
+        const auto bottom_uv = bottom.template parameters<Point_2>([&](Vertex_index v, std::size_t index) {
+          return face.uv_of(v, index + 1 == c.bottom.size() ? Seam_copy::AT_S_1 : Seam_copy::AT_S_0);
+        });
+        std::vector<Eigen::Vector3d> bottom_points;
+        const std::vector<Eigen::Vector3d> bottom_polyline = internal::polyline_of(solid, c.bottom);
+        for(std::size_t k = 0; k < n; ++k) bottom_points.push_back(point_on_polyline(bottom_polyline, bottom.nodes[k]));
+        const std::vector<Eigen::Vector3d> top_polyline = internal::polyline_of(solid, c.top);
+        const double lean = internal::least_lean_shift(bottom_points, top_polyline);
+        const std::vector<double> top_length = internal::cumulative_lengths(top_polyline);
+        for(std::size_t k = 0; k <= n; ++k)
+        {
+          const double f = double(k) / double(n) + lean;
+          const Polyline_position at = internal::position_at_fraction(top_length, f - std::floor(f));
+          const Point_2 a = target_cap.uv_of(c.top[at.segment]), z = target_cap.uv_of(c.top[at.segment + 1]);
+          target_uv.emplace_back((1 - at.t) * a.x() + at.t * z.x(), (1 - at.t) * a.y() + at.t * z.y());
+          side.top.emplace_back(f, 1.);
+          side.bottom.push_back(bottom_uv[k]);
+        }
+        const auto seam = internal::discretize(solid, c.left, m).template parameters<Point_2>(
+          [&face](Vertex_index v, std::size_t) { return face.uv_of(v); });
+        for(const Point_2& p : seam)
+        {
+          const double t = CGAL::to_double(p.y());
+          side.left.emplace_back(t * lean, t);
+          side.right.emplace_back(1 + t * lean, t);
+        }
+      }
+      sides.push_back(std::move(side));
+      // The caps' boundary nodes: each side's bottom (top) but its last node, which starts the next side.
+      source_loops_uv.back().insert(source_loops_uv.back().end(), source_uv.begin(), source_uv.end() - 1);
+      target_loops_uv.back().insert(target_loops_uv.back().end(), target_uv.begin(), target_uv.end() - 1);
+    }
+    mesher.add_linking_band(sides);
+  }
+  progress("discretize", "element size " + std::to_string(h) + ", " + std::to_string(m) + " layers");
+
+  // Step 1: the source cap's quadrilaterals in its parameter space.
+  double uv_length = 0, length_3 = 0;
+  for(const auto& loop : source_cap.border_loops())
+    for(std::size_t i = 0; i < loop.vertices.size(); ++i)
+    {
+      const std::size_t j = (i + 1) % loop.vertices.size();
+      uv_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(loop.uv[i], loop.uv[j])));
+      length_3 += std::sqrt(CGAL::to_double(CGAL::squared_distance(solid.point(loop.vertices[i]), solid.point(loop.vertices[j]))));
+    }
+  Mesh source_mesh;
+  make_quad_mesh_of_uv_domain(source_mesh, source_loops_uv, h * uv_length / length_3, source_cap);
+  report.source_quads = source_mesh.number_of_faces();
+  progress("mesh source cap", std::to_string(report.source_quads) + " quadrilaterals");
+
+  // Steps 2 and 4: the paper's projection and inner layers.
+  mesher.set_source_cap(source_mesh);
+  mesher.set_target_cap(target_cap, target_loops_uv);
+  Hexahedral_mesh_3<Point_3> hexahedra = mesher.mesh();
+  progress("project and sweep", std::to_string(hexahedra.number_of_hexahedra()) + " hexahedra");
+  return hexahedra;
+}
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_SOLID_SWEEP_H

@@ -1,0 +1,114 @@
+// Triangulated solids swept end to end (read, find the sweep, parameterize, discretize, mesh the
+// source cap, project and sweep): the solids of data/solids/ that the pipeline already meshes
+// without inverted elements, checked against the input surface.
+#include "sweep_test_checks.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
+#include <CGAL/Sweep_mesher_3/Solid_input.h>
+#include <CGAL/Sweep_mesher_3/Solid_sweep.h>
+
+#include <iostream>
+#include <map>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>> Tree;
+namespace SW = CGAL::Sweep_3;
+
+namespace {
+
+// Volume enclosed by the outward boundary quads, each split into two triangles.
+double enclosed_volume(const SW::Hexahedral_mesh_3<Point_3>& mesh)
+{
+  double six_volume = 0;
+  const auto& p = mesh.points();
+  for(const auto& q : mesh.boundary_quads())
+    for(int t = 0; t < 2; ++t)
+    {
+      const Point_3 &a = p[q.vertices[0]], &b = p[q.vertices[1 + t]], &c = p[q.vertices[2 + t]];
+      six_volume += CGAL::scalar_product(a - CGAL::ORIGIN, CGAL::cross_product(b - CGAL::ORIGIN, c - CGAL::ORIGIN));
+    }
+  return six_volume / 6;
+}
+
+void check_solid(const std::string& name, double min_scaled_jacobian)
+{
+  Mesh solid;
+  const SW::Solid_input_report input = SW::read_solid("data/solids/" + name, solid);
+  SW::Solid_sweep_options<Point_3> options;
+  SW::Solid_sweep_report report;
+  const SW::Hexahedral_mesh_3<Point_3> mesh = SW::sweep_solid(solid, options, report);
+  const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+  std::cout << name << ": " << mesh.number_of_hexahedra() << " hexahedra, " << report.layers << " layers, min scaled Jacobian "
+            << quality.min_scaled_jacobian << ", mean " << quality.mean_scaled_jacobian << ", inverted "
+            << quality.number_of_inverted << std::endl;
+  SWEEP_CHECK(quality.number_of_inverted == 0);
+  SWEEP_CHECK(quality.min_scaled_jacobian >= min_scaled_jacobian);
+
+  // Every boundary vertex lies on the input surface.
+  Tree tree(faces(solid).first, faces(solid).second, solid);
+  tree.accelerate_distance_queries();
+  double worst = 0;
+  for(const auto& q : mesh.boundary_quads())
+    for(std::size_t v : q.vertices) worst = std::max(worst, std::sqrt(tree.squared_distance(mesh.points()[v])));
+  std::cout << "  boundary vertices within " << worst << " of the input (diagonal " << input.bbox_diagonal << ")" << std::endl;
+  SWEEP_CHECK(worst <= 1e-9 * input.bbox_diagonal);
+
+  // The volume within 1% of the input's.
+  const double volume = enclosed_volume(mesh), reference = CGAL::Polygon_mesh_processing::volume(solid);
+  std::cout << "  volume " << volume << ", input " << reference << std::endl;
+  SWEEP_CHECK(std::abs(volume - reference) <= 0.01 * reference);
+
+  // Conformity: interior faces shared by two hexahedra, boundary quads exactly the faces used once,
+  // and those form a closed 2-manifold (each edge used once in each direction).
+  static const int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::map<std::array<std::size_t, 4>, int> uses;
+  for(const auto& h : mesh.hexahedra())
+    for(const auto& f : hex_faces)
+    {
+      std::array<std::size_t, 4> key = {h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
+      std::sort(key.begin(), key.end());
+      ++uses[key];
+    }
+  std::size_t once = 0, more = 0;
+  for(const auto& u : uses) { once += u.second == 1; more += u.second > 2; }
+  SWEEP_CHECK(more == 0);
+  SWEEP_CHECK(once == mesh.boundary_quads().size());
+  std::map<std::pair<std::size_t, std::size_t>, int> directed;
+  std::size_t source_quads = 0, target_quads = 0;
+  for(const auto& q : mesh.boundary_quads())
+  {
+    for(int c = 0; c < 4; ++c) ++directed[{q.vertices[c], q.vertices[(c + 1) % 4]}];
+    source_quads += q.tag == SW::Boundary_tag::SOURCE_CAP;
+    target_quads += q.tag == SW::Boundary_tag::TARGET_CAP;
+  }
+  std::size_t unmatched = 0;
+  for(const auto& e : directed)
+    unmatched += e.second != 1 || directed.count({e.first.second, e.first.first}) == 0;
+  SWEEP_CHECK(unmatched == 0);
+  SWEEP_CHECK(source_quads == target_quads && source_quads == report.source_quads);
+}
+
+} // namespace
+
+int main()
+{
+  check_solid("extruded_disc.off", 0.5);
+  check_solid("toothed_prism.off", 0.2);
+  check_solid("l_shaped_prism.off", 0.2);
+  check_solid("curved_cap_cylinder.off", 0.2);
+
+  // A solid that is not sweepable is refused with the reason.
+  Mesh sphere;
+  SW::read_solid("data/solids/sphere.off", sphere);
+  SW::Solid_sweep_options<Point_3> options;
+  SW::Solid_sweep_report report;
+  SWEEP_CHECK_THROWS_WITH(SW::sweep_solid(sphere, options, report), "no pair of opposite faces is joined by mappable linking sides");
+  return sweep_test::finish("test_solid_sweep");
+}
