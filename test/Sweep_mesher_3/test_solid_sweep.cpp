@@ -2,6 +2,7 @@
 // source cap, project and sweep): the solids of data/solids/ that the pipeline already meshes
 // without inverted elements, checked against the input surface.
 #include "sweep_test_checks.h"
+#include "sweep_test_conformity.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -65,33 +66,13 @@ void check_solid(const std::string& name, double min_scaled_jacobian)
   std::cout << "  volume " << volume << ", input " << reference << std::endl;
   SWEEP_CHECK(std::abs(volume - reference) <= 0.01 * reference);
 
-  // Conformity: interior faces shared by two hexahedra, boundary quads exactly the faces used once,
-  // and those form a closed 2-manifold (each edge used once in each direction).
-  static const int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  std::map<std::array<std::size_t, 4>, int> uses;
-  for(const auto& h : mesh.hexahedra())
-    for(const auto& f : hex_faces)
-    {
-      std::array<std::size_t, 4> key = {h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
-      std::sort(key.begin(), key.end());
-      ++uses[key];
-    }
-  std::size_t once = 0, more = 0;
-  for(const auto& u : uses) { once += u.second == 1; more += u.second > 2; }
-  SWEEP_CHECK(more == 0);
-  SWEEP_CHECK(once == mesh.boundary_quads().size());
-  std::map<std::pair<std::size_t, std::size_t>, int> directed;
+  sweep_test::check_conformity(mesh);
   std::size_t source_quads = 0, target_quads = 0;
   for(const auto& q : mesh.boundary_quads())
   {
-    for(int c = 0; c < 4; ++c) ++directed[{q.vertices[c], q.vertices[(c + 1) % 4]}];
     source_quads += q.tag == SW::Boundary_tag::SOURCE_CAP;
     target_quads += q.tag == SW::Boundary_tag::TARGET_CAP;
   }
-  std::size_t unmatched = 0;
-  for(const auto& e : directed)
-    unmatched += e.second != 1 || directed.count({e.first.second, e.first.first}) == 0;
-  SWEEP_CHECK(unmatched == 0);
   SWEEP_CHECK(source_quads == target_quads && source_quads == report.source_quads);
 }
 

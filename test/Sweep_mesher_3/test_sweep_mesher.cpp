@@ -1,6 +1,7 @@
 // The whole pipeline on analytic solids: exactness on affine families, the paper's examples 3, 4
 // and 6 in spirit, a holed cap with a twist, orientation, and every bad input of the foundation.
 #include "sweep_test_checks.h"
+#include "sweep_test_conformity.h"
 #include "sweep_test_lofts.h"
 
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
@@ -26,31 +27,6 @@ double bounding_diagonal(const Hex_mesh& mesh)
   Eigen::Vector3d lo = to_vector(mesh.points().front()), hi = lo;
   for(const Point_3& p : mesh.points()) { lo = lo.cwiseMin(to_vector(p)); hi = hi.cwiseMax(to_vector(p)); }
   return (hi - lo).norm();
-}
-
-// Each interior face is shared by two cells, boundary faces by one, and the tagged boundary
-// quads are exactly the faces used once.
-void check_conformity(const Hex_mesh& mesh)
-{
-  static const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  std::map<std::array<std::size_t, 4>, int> uses;
-  for(const auto& h : mesh.hexahedra())
-    for(const auto& f : faces)
-    {
-      std::array<std::size_t, 4> key = {h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
-      std::sort(key.begin(), key.end());
-      ++uses[key];
-    }
-  std::size_t once = 0, more = 0;
-  for(const auto& u : uses) { if(u.second == 1) ++once; else if(u.second > 2) ++more; }
-  SWEEP_CHECK(more == 0);
-  SWEEP_CHECK(once == mesh.boundary_quads().size());
-  for(const auto& q : mesh.boundary_quads())
-  {
-    std::array<std::size_t, 4> key = q.vertices;
-    std::sort(key.begin(), key.end());
-    SWEEP_CHECK(uses[key] == 1);
-  }
 }
 
 void check_valid(const Hex_mesh& mesh, double min_scaled_jacobian, const char* name)
