@@ -84,6 +84,7 @@ int main()
   check_solid("toothed_prism.off", 0.2);
   check_solid("l_shaped_prism.off", 0.2);
   check_solid("curved_cap_cylinder.off", 0.2);
+  check_solid("twisted_elliptic_loft.off", 0.2);
 
   // A solid that is not sweepable is refused with the reason.
   Mesh sphere;

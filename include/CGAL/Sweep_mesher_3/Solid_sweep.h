@@ -108,36 +108,79 @@ inline std::vector<double> cumulative_lengths(const std::vector<Eigen::Vector3d>
   return length;
 }
 
-// A band's seam is a path of mesh edges: its ends are where the mesh happens to have vertices,
-// so the seam may lean by up to an edge. The target nodes of an annular band are therefore
-// shifted along the closed target loop (by at most two of its edges, in arc-length fraction)
-// to the shift that makes corresponding source and target nodes closest (least squares): the
-// band's own twist stays, the seam's lean goes.
-inline double least_lean_shift(const std::vector<Eigen::Vector3d>& bottom_nodes, const std::vector<Eigen::Vector3d>& top_loop)
+// The shift (in arc-length fraction along the closed target loop) that makes corresponding
+// source and target nodes closest in the least-squares sense. For a tube, straight, tilted or
+// bent, that is the correspondence along the tube; a band's seam, a path of mesh edges that may
+// lean by many edges, does not give it.
+inline double closest_correspondence_shift(const std::vector<Eigen::Vector3d>& bottom_nodes,
+                                           const std::vector<Eigen::Vector3d>& top_loop)
 {
   const std::vector<double> length = cumulative_lengths(top_loop);
-  double longest_edge = 0;
-  for(std::size_t i = 1; i < top_loop.size(); ++i) longest_edge = (std::max)(longest_edge, length[i] - length[i - 1]);
-  const double range = 2 * longest_edge / length.back();
-  const std::size_t n = bottom_nodes.size(), samples = 80;
-  double best_shift = 0, best_cost = HUGE_VAL;
-  for(std::size_t i = 0; i <= samples; ++i)
-  {
-    const double shift = -range + 2 * range * double(i) / double(samples);
-    double cost = 0;
+  const std::size_t n = bottom_nodes.size(), samples = 8 * n;
+  const auto cost = [&](double shift) {
+    double sum = 0;
     for(std::size_t k = 0; k < n; ++k)
     {
       double f = double(k) / double(n) + shift;
       f -= std::floor(f);
-      cost += (point_on_polyline(top_loop, position_at_fraction(length, f)) - bottom_nodes[k]).squaredNorm();
+      sum += (point_on_polyline(top_loop, position_at_fraction(length, f)) - bottom_nodes[k]).squaredNorm();
     }
-    if(cost < best_cost - 1e-15 * best_cost || (std::abs(cost - best_cost) <= 1e-15 * best_cost && std::abs(shift) < std::abs(best_shift)))
-    {
-      best_cost = cost;
-      best_shift = shift;
-    }
+    return sum;
+  };
+  double best_shift = 0, best_cost = cost(0.);
+  for(std::size_t i = 1; i < samples; ++i)
+  {
+    const double shift = double(i) / double(samples), c = cost(shift);
+    if(c < best_cost) { best_cost = c; best_shift = shift; }
   }
-  return best_shift;
+  const double coarse = best_shift;
+  for(int i = -20; i <= 20; ++i)
+  {
+    const double shift = coarse + i / (20. * double(samples)), c = cost(shift);
+    if(c < best_cost) { best_cost = c; best_shift = shift; }
+  }
+  return best_shift - std::round(best_shift);
+}
+
+// Where the target nodes of an annular band start, as a shift of arc-length fraction along the
+// target loop. For loops that are not circles (a twisted loft) the shift is the one whose cap
+// parameters fit an affine map best (the misfit of eq. 9), searched round the whole loop. When
+// no shift stands out, circular loops for which every rotation is affine, `closest_shift` (the
+// closest correspondence in space) is kept.
+template <class TargetUvAt>
+double annular_correspondence_shift(const std::vector<Eigen::Vector2d>& source_uv, TargetUvAt target_uv_at,
+                                    double closest_shift)
+{
+  const std::size_t n = source_uv.size(), samples = 4 * n;
+  const auto misfit = [&](double shift) {
+    std::vector<Eigen::Vector2d> target_uv;
+    for(std::size_t k = 0; k < n; ++k) target_uv.push_back(target_uv_at(double(k) / double(n) + shift));
+    try { return fit_parametric_affine_map(source_uv, target_uv).rms_residual; }
+    catch(const Sweep_error&) { return HUGE_VAL; }
+  };
+  std::vector<double> values(samples);
+  for(std::size_t i = 0; i < samples; ++i) values[i] = misfit(double(i) / double(samples));
+  const std::size_t best = std::size_t(std::min_element(values.begin(), values.end()) - values.begin());
+  std::vector<double> sorted(values);
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[samples / 2];
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for(const auto& p : source_uv) centroid += p;
+  centroid /= double(n);
+  double spread = 0;
+  for(const auto& p : source_uv) spread += (p - centroid).squaredNorm();
+  spread = std::sqrt(spread / double(n));
+  if(!(median - values[best] > 0.02 * spread)) return closest_shift;
+  // Refine around the best sample.
+  double best_shift = double(best) / double(samples), best_value = values[best];
+  for(int i = -20; i <= 20; ++i)
+  {
+    const double shift = (double(best) + i / 20.) / double(samples);
+    const double value = misfit(shift);
+    if(value < best_value) { best_value = value; best_shift = shift; }
+  }
+  // The equivalent shift nearest the closest correspondence's, so that the sides stay short.
+  return best_shift - std::round(best_shift - closest_shift);
 }
 
 // The vertices of a chain of halfedges: source of the first, then every target.
@@ -383,14 +426,21 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
         const std::vector<Eigen::Vector3d> bottom_polyline = internal::polyline_of(solid, c.bottom);
         for(std::size_t k = 0; k < n; ++k) bottom_points.push_back(point_on_polyline(bottom_polyline, bottom.nodes[k]));
         const std::vector<Eigen::Vector3d> top_polyline = internal::polyline_of(solid, c.top);
-        const double lean = internal::least_lean_shift(bottom_points, top_polyline);
         const std::vector<double> top_length = internal::cumulative_lengths(top_polyline);
+        const auto target_uv_at = [&](double f) {
+          const Polyline_position at = internal::position_at_fraction(top_length, f - std::floor(f));
+          const Point_2 a = target_cap.uv_of(c.top[at.segment]), z = target_cap.uv_of(c.top[at.segment + 1]);
+          return Point_2((1 - at.t) * a.x() + at.t * z.x(), (1 - at.t) * a.y() + at.t * z.y());
+        };
+        std::vector<Eigen::Vector2d> source_nodes_uv;
+        for(std::size_t k = 0; k < n; ++k) source_nodes_uv.emplace_back(CGAL::to_double(source_uv[k].x()), CGAL::to_double(source_uv[k].y()));
+        const double lean = internal::annular_correspondence_shift(
+          source_nodes_uv, [&](double f) { const Point_2 p = target_uv_at(f); return Eigen::Vector2d(CGAL::to_double(p.x()), CGAL::to_double(p.y())); },
+          internal::closest_correspondence_shift(bottom_points, top_polyline));
         for(std::size_t k = 0; k <= n; ++k)
         {
           const double f = double(k) / double(n) + lean;
-          const Polyline_position at = internal::position_at_fraction(top_length, f - std::floor(f));
-          const Point_2 a = target_cap.uv_of(c.top[at.segment]), z = target_cap.uv_of(c.top[at.segment + 1]);
-          target_uv.emplace_back((1 - at.t) * a.x() + at.t * z.x(), (1 - at.t) * a.y() + at.t * z.y());
+          target_uv.push_back(target_uv_at(f));
           side.top.emplace_back(f, 1.);
           side.bottom.push_back(bottom_uv[k]);
         }
