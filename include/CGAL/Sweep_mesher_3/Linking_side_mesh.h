@@ -34,10 +34,15 @@ enum class Level_spacing
   /// where transfinite interpolation puts them in the parameter space (exact for analytic sides
   /// whose parameterization is uniform along the levels)
   TRANSFINITE,
-  /// then moved along each inner level so that their arc-length fractions blend those of the
-  /// bottom and top nodes: with a parameterization that distorts lengths (a harmonic map of a
-  /// bent band), the columns stay straight instead of shearing half way
-  ARC_LENGTH
+  /// then moved along the columns and along the levels so that their arc-length fractions blend
+  /// those of the four sides: with a parameterization that distorts lengths (a harmonic map of
+  /// a bent or obliquely cut band), levels stay where the sides put them instead of wandering
+  ARC_LENGTH,
+  /// `ARC_LENGTH` for a band that closes on itself (its right edge is its left edge, a cut made
+  /// only to parameterize it): the cut is not a curve of the solid, so each inner level also
+  /// turns round the band to start where the straight segment from the first source node to
+  /// the first target node crosses it
+  ARC_LENGTH_CLOSED_BAND
 };
 
 template <class ParametricSurface>
@@ -184,38 +189,104 @@ inline std::vector<double> normalized_arc_lengths(const std::vector<Eigen::Vecto
   return s;
 }
 
-// Moves the nodes of each inner level along the level (the polyline of its nodes, in parameter
-// space between them) to arc-length fractions blended from the bottom's and the top's.
+// Moves the inner nodes of one grid line (the nodes `first + j * stride`, j = 0..count-1) along
+// the line, measured as the polyline of its nodes and interpolated in parameter space between
+// them, to the normalized arc-length fractions `wanted` (end nodes stay).
 template <class ParametricSurface, class Traits>
-void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits)
+void respace_grid_line(Structured_side_grid& grid, std::size_t first, std::size_t stride, std::size_t count,
+                       const std::vector<double>& wanted, const ParametricSurface& surface, const Traits& traits)
+{
+  std::vector<Eigen::Vector3d> line;
+  std::vector<Eigen::Vector2d> line_uv;
+  for(std::size_t j = 0; j < count; ++j) { line.push_back(grid.points[first + j * stride]); line_uv.push_back(grid.uv[first + j * stride]); }
+  const std::vector<double> f = normalized_arc_lengths(line);
+  std::size_t segment = 0;
+  for(std::size_t j = 1; j + 1 < count; ++j)
+  {
+    while(segment + 2 < count && f[segment + 1] < wanted[j]) ++segment;
+    const double piece = f[segment + 1] - f[segment];
+    const double w = piece > 0 ? std::min(1., std::max(0., (wanted[j] - f[segment]) / piece)) : 0.;
+    const Eigen::Vector2d uv = (1 - w) * line_uv[segment] + w * line_uv[segment + 1];
+    grid.uv[first + j * stride] = uv;
+    grid.points[first + j * stride] = to_eigen(surface.point(to_point_2(uv, traits)), traits);
+  }
+}
+
+// Turns level k of a closed band round itself, keeping the spacing of its nodes, so that its first
+// node is the point of the level nearest to `anchor`. The level's parameters are continuous
+// across the cut (u and u + 1 are the same point of a periodic surface).
+template <class ParametricSurface, class Traits>
+void turn_closed_level(Structured_side_grid& grid, std::size_t k, const Eigen::Vector3d& anchor,
+                       const ParametricSurface& surface, const Traits& traits)
+{
+  const std::size_t columns = grid.columns;
+  std::vector<Eigen::Vector3d> line(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
+  std::vector<Eigen::Vector2d> line_uv(grid.uv.begin() + k * columns, grid.uv.begin() + (k + 1) * columns);
+  const std::vector<double> f = normalized_arc_lengths(line);
+  // The fraction of the point nearest to the anchor.
+  double best = 0, best_distance = HUGE_VAL;
+  for(std::size_t j = 0; j + 1 < columns; ++j)
+  {
+    const Eigen::Vector3d d = line[j + 1] - line[j];
+    const double w = d.squaredNorm() > 0 ? std::min(1., std::max(0., (anchor - line[j]).dot(d) / d.squaredNorm())) : 0.;
+    const double distance = (line[j] + w * d - anchor).norm();
+    if(distance < best_distance) { best_distance = distance; best = (1 - w) * f[j] + w * f[j + 1]; }
+  }
+  if(best > 0.5) best -= 1; // the equivalent turn nearest to none
+  const Eigen::Vector2d period = line_uv.back() - line_uv.front();
+  std::size_t segment = 0;
+  std::vector<std::pair<double, std::size_t>> order;
+  for(std::size_t i = 0; i < columns; ++i)
+  {
+    double wanted = f[i] + best;
+    const double wraps = std::floor(wanted);
+    wanted -= wraps;
+    segment = 0;
+    while(segment + 2 < columns && f[segment + 1] < wanted) ++segment;
+    const double piece = f[segment + 1] - f[segment];
+    const double w = piece > 0 ? std::min(1., std::max(0., (wanted - f[segment]) / piece)) : 0.;
+    const Eigen::Vector2d uv = (1 - w) * line_uv[segment] + w * line_uv[segment + 1] + wraps * period;
+    grid.uv[k * columns + i] = uv;
+    grid.points[k * columns + i] = to_eigen(surface.point(to_point_2(uv, traits)), traits);
+  }
+}
+
+// Moves the inner nodes along the columns and along the levels, so that their arc-length
+// fractions blend those of the four sides: the columns' level fractions blend the left and right
+// sides', the levels' column fractions blend the bottom's and the top's.
+template <class ParametricSurface, class Traits>
+void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits,
+                                        bool closed_band)
 {
   const std::size_t columns = grid.columns, levels = grid.levels;
-  const auto row_points = [&](std::size_t k) {
-    return std::vector<Eigen::Vector3d>(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
-  };
-  std::vector<Eigen::Vector3d> left, right;
+  if(columns < 3 && levels < 3) return;
+  std::vector<Eigen::Vector3d> bottom, top, left, right;
+  for(std::size_t i = 0; i < columns; ++i) { bottom.push_back(grid.point(i, 0)); top.push_back(grid.point(i, levels - 1)); }
   for(std::size_t k = 0; k < levels; ++k) { left.push_back(grid.point(0, k)); right.push_back(grid.point(columns - 1, k)); }
-  const std::vector<double> f_bottom = normalized_arc_lengths(row_points(0)), f_top = normalized_arc_lengths(row_points(levels - 1));
+  const std::vector<double> f_bottom = normalized_arc_lengths(bottom), f_top = normalized_arc_lengths(top);
   const std::vector<double> t_left = normalized_arc_lengths(left), t_right = normalized_arc_lengths(right);
-  for(std::size_t k = 1; k + 1 < levels; ++k)
-    for(int pass = 0; pass < 2; ++pass) // the second pass measures the level on the moved nodes
-    {
-      const std::vector<Eigen::Vector3d> row = row_points(k);
-      const std::vector<double> f_row = normalized_arc_lengths(row);
-      const std::vector<Eigen::Vector2d> row_uv(grid.uv.begin() + k * columns, grid.uv.begin() + (k + 1) * columns);
-      const double t = 0.5 * (t_left[k] + t_right[k]);
-      std::size_t segment = 0;
-      for(std::size_t i = 1; i + 1 < columns; ++i)
+  for(int pass = 0; pass < 2; ++pass) // the second pass measures the lines on the moved nodes
+  {
+    if(closed_band)
+      for(std::size_t k = 1; k + 1 < levels; ++k)
       {
-        const double wanted = (1 - t) * f_bottom[i] + t * f_top[i];
-        while(segment + 2 < columns && f_row[segment + 1] < wanted) ++segment;
-        const double piece = f_row[segment + 1] - f_row[segment];
-        const double w = piece > 0 ? std::min(1., std::max(0., (wanted - f_row[segment]) / piece)) : 0.;
-        const Eigen::Vector2d uv = (1 - w) * row_uv[segment] + w * row_uv[segment + 1];
-        grid.uv[k * columns + i] = uv;
-        grid.points[k * columns + i] = to_eigen(surface.point(to_point_2(uv, traits)), traits);
+        const double t = 0.5 * (t_left[k] + t_right[k]);
+        turn_closed_level(grid, k, (1 - t) * bottom.front() + t * top.front(), surface, traits);
       }
+    for(std::size_t i = 1; i + 1 < columns; ++i)
+    {
+      std::vector<double> wanted(levels);
+      for(std::size_t k = 0; k < levels; ++k) wanted[k] = (1 - f_bottom[i]) * t_left[k] + f_bottom[i] * t_right[k];
+      respace_grid_line(grid, i, columns, levels, wanted, surface, traits);
     }
+    for(std::size_t k = 1; k + 1 < levels; ++k)
+    {
+      const double t = 0.5 * (t_left[k] + t_right[k]);
+      std::vector<double> wanted(columns);
+      for(std::size_t i = 0; i < columns; ++i) wanted[i] = (1 - t) * f_bottom[i] + t * f_top[i];
+      respace_grid_line(grid, k * columns, 1, columns, wanted, surface, traits);
+    }
+  }
 }
 
 } // namespace internal
@@ -248,8 +319,9 @@ Structured_side_grid mesh_linking_side(const Linking_side<ParametricSurface>& si
       throw Sweep_error(Error_code::NON_FINITE_RESULT, msg.str());
     }
   }
-  if(side.level_spacing == Level_spacing::ARC_LENGTH)
-    internal::respace_inner_levels_by_arc_length(grid, side.surface, traits);
+  if(side.level_spacing != Level_spacing::TRANSFINITE)
+    internal::respace_inner_levels_by_arc_length(grid, side.surface, traits,
+                                                 side.level_spacing == Level_spacing::ARC_LENGTH_CLOSED_BAND);
   return grid;
 }
 

@@ -401,7 +401,8 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
       const Patch_surface& face = face_surfaces[b][q];
       const std::size_t n = counts[count_index++];
       // Harmonic parameterizations distort lengths: levels are respaced by arc length.
-      typename Mesher::Linking_side side{Side_surface(face, c.annular), {}, {}, {}, {}, Level_spacing::ARC_LENGTH};
+      typename Mesher::Linking_side side{Side_surface(face, c.annular), {}, {}, {}, {},
+                                         c.annular ? Level_spacing::ARC_LENGTH_CLOSED_BAND : Level_spacing::ARC_LENGTH};
       std::vector<Point_2> source_uv, target_uv;
       const auto bottom = internal::discretize(solid, c.bottom, n);
       source_uv = bottom.template parameters<Point_2>([&](Vertex_index v, std::size_t) { return source_cap.uv_of(v); });
