@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# sweep_mesh end to end: every refusal exits 1 with its message, writes no output and leaves the
+# input unchanged; bad usage exits 2; a good solid exits 0 and its mesh is read back by meshio.
+set -u
+sweep_mesh=$1; data=$2; scratch=$3; python=$4
+rm -rf "$scratch"; mkdir -p "$scratch"
+failures=0
+fail() { echo "FAILED: $*" >&2; failures=$((failures + 1)); }
+
+expect_refusal() { # file, expected exit status, phrase of the message
+  local input=$1 status=$2 phrase=$3
+  local before=""; [[ -f "$input" ]] && before=$(sha256sum < "$input")
+  "$sweep_mesh" "$input" -o "$scratch/out.vtu" --report "$scratch/out.json" --quiet 2> "$scratch/stderr"
+  local got=$?
+  [[ $got -eq $status ]] || fail "$(basename "$input"): exit status $got, expected $status"
+  grep -qF -- "$phrase" "$scratch/stderr" || fail "$(basename "$input"): message lacks '$phrase': $(cat "$scratch/stderr")"
+  [[ -e "$scratch/out.vtu" || -e "$scratch/out.json" ]] && fail "$(basename "$input"): an output file was written"
+  ls "$scratch" | grep -q "tmp" && fail "$(basename "$input"): a temporary file was left"
+  [[ -z "$before" || "$before" == "$(sha256sum < "$input")" ]] || fail "$(basename "$input"): the input was modified"
+  rm -f "$scratch"/out.*
+}
+
+expect_refusal "$data/does_not_exist.off" 1 "no such file"
+expect_refusal "$data/empty.off" 1 "the surface is empty"
+expect_refusal "$data/garbage.off" 1 "could not be read as OFF"
+expect_refusal "$data/nan_coordinate.off" 1 "non-finite number"
+expect_refusal "$data/open_box.off" 1 "4 border edges"
+expect_refusal "$data/nonmanifold_edge.off" 1 "1 non-manifold edge"
+expect_refusal "$data/self_intersecting.off" 1 "the surface intersects itself"
+expect_refusal "$data/degenerate_face.off" 1 "1 degenerate face"
+expect_refusal "$data/two_components.off" 1 "2 connected components"
+expect_refusal "$data/sphere.off" 1 "no pair of opposite faces is joined by mappable linking sides"
+cp "$data/extruded_disc.off" "$scratch/disc.xyz"
+expect_refusal "$scratch/disc.xyz" 1 "unknown format"
+rm -f "$scratch/disc.xyz"
+
+# Bad usage: exit 2.
+"$sweep_mesh" > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "no argument: exit status not 2"
+"$sweep_mesh" "$data/extruded_disc.off" --size -1 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--size -1: exit status not 2"
+"$sweep_mesh" "$data/extruded_disc.off" --source-near 1,2 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--source-near 1,2: exit status not 2"
+"$sweep_mesh" --help | grep -q -- "--sharp-angle" || fail "--help does not explain --sharp-angle"
+
+# Good solids: an inward box (reoriented) and a binary STL, meshed and read back by meshio.
+"$sweep_mesh" "$data/inward_box.off" -o "$scratch/box.msh" --report "$scratch/box.json" > "$scratch/stdout" 2>&1
+[[ $? -eq 0 ]] || fail "inward_box.off: exit status not 0: $(cat "$scratch/stdout")"
+grep -q "reoriented" "$scratch/stdout" || fail "inward_box.off: the output does not say the surface was reoriented"
+"$sweep_mesh" "$data/extruded_disc_binary.stl" -o "$scratch/disc.mesh" --report "$scratch/disc.json" --quiet
+[[ $? -eq 0 ]] || fail "extruded_disc_binary.stl: exit status not 0"
+"$python" - "$scratch" <<'PY' || fail "read back"
+import json, sys, meshio
+scratch = sys.argv[1]
+for name in ("box.msh", "disc.mesh"):
+    mesh = meshio.read(f"{scratch}/{name}")
+    report = json.load(open(f"{scratch}/{name.split('.')[0]}.json"))
+    hexes = sum(len(b.data) for b in mesh.cells if b.type == "hexahedron")
+    assert hexes == report["hexahedra"] > 0, (name, hexes, report["hexahedra"])
+    assert len(mesh.points) == report["vertices"], (name, len(mesh.points), report["vertices"])
+    assert report["inverted"] == 0, name
+    print(f"{name}: {hexes} hexahedra, {len(mesh.points)} points, as the report says")
+PY
+if [[ $failures -eq 0 ]]; then echo "sweep_mesh_cli: all checks passed"; else echo "sweep_mesh_cli: $failures check(s) failed"; exit 1; fi
