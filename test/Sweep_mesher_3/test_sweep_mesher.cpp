@@ -269,6 +269,16 @@ void test_user_supplied_source_mesh()
   }
 }
 
+// The band parameter of each node of the source mesh's (only) boundary loop, in loop order.
+std::vector<double> outer_loop_band_parameters(const Surface_mesh& source)
+{
+  const auto uv = source.property_map<Surface_mesh::Vertex_index, Point_2>("v:uv").first;
+  const SW::Cap_quad_mesh cap = SW::make_cap_quad_mesh(source, source.points(), uv, K());
+  std::vector<double> s;
+  for(std::size_t v : cap.boundary_loops[0]) s.push_back(band_parameter_of_uv(cap.uv[v]));
+  return s;
+}
+
 // Bad input: a specific message and error code, never a crash or NaN output.
 void test_bad_input()
 {
@@ -287,11 +297,8 @@ void test_bad_input()
     for(auto v : collinear.vertices()) uv[v] = Point_2(uv[v].x(), 2 * uv[v].x() + 1e-14 * uv[v].y());
     mesher.set_source_cap(collinear);
     // The sides must still match the loop in 3D, so build them from the true parameters.
-    Mesher reference;
-    sweep(loft, source, 4, reference);
     std::vector<Point_2> target_loop;
-    std::vector<double> s;
-    for(std::size_t v : reference.source_cap().boundary_loops[0]) s.push_back(band_parameter_of_uv(reference.source_cap().uv[v]));
+    const std::vector<double> s = outer_loop_band_parameters(source);
     for(double si : s) target_loop.push_back(unit_circle(si));
     mesher.set_target_cap(Surface(loft.target), {target_loop});
     mesher.add_linking_band(SW::make_periodic_band_sides(Surface(loft.loops[0].band), s, s, SW::uniform_levels(4), 4, K()));
@@ -300,10 +307,7 @@ void test_bad_input()
   { // source and target loops of different sizes
     Mesher mesher;
     mesher.set_source_cap(source);
-    Mesher reference;
-    sweep(loft, source, 4, reference);
-    std::vector<double> s;
-    for(std::size_t v : reference.source_cap().boundary_loops[0]) s.push_back(band_parameter_of_uv(reference.source_cap().uv[v]));
+    const std::vector<double> s = outer_loop_band_parameters(source);
     std::vector<Point_2> target_loop;
     for(double si : s) target_loop.push_back(unit_circle(si));
     target_loop.push_back(unit_circle(0.123));
@@ -319,10 +323,7 @@ void test_bad_input()
   { // opposite linking sides with unequal counts
     Mesher mesher;
     mesher.set_source_cap(source);
-    Mesher reference;
-    sweep(loft, source, 4, reference);
-    std::vector<double> s;
-    for(std::size_t v : reference.source_cap().boundary_loops[0]) s.push_back(band_parameter_of_uv(reference.source_cap().uv[v]));
+    const std::vector<double> s = outer_loop_band_parameters(source);
     auto sides = SW::make_periodic_band_sides(Surface(loft.loops[0].band), s, s, SW::uniform_levels(4), 4, K());
     sides[2].top.pop_back();
     mesher.add_linking_band(sides);
