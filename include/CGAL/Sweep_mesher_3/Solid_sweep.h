@@ -378,7 +378,19 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
       ++linking_edges;
     }
   }
-  const std::vector<std::size_t> counts = interval_counts(cap_side_lengths, h, true);
+  // Each loop gets an even number of boundary edges, not only the caps as a whole: an odd loop
+  // forces the quadrilateral mesher into distorted cells along it.
+  std::vector<std::size_t> counts;
+  {
+    std::size_t first = 0;
+    for(std::size_t b = 0; b < topology.bands.size(); ++b)
+    {
+      const std::vector<double> lengths(cap_side_lengths.begin() + first, cap_side_lengths.begin() + first + curves[b].size());
+      const std::vector<std::size_t> band_counts = interval_counts(lengths, h, true);
+      counts.insert(counts.end(), band_counts.begin(), band_counts.end());
+      first += curves[b].size();
+    }
+  }
   const std::size_t m = options.layers > 0
                           ? options.layers
                           : std::max<std::size_t>(1, std::size_t(std::llround(linking_length / double(linking_edges) / h)));
