@@ -30,6 +30,33 @@ struct Polyline_position
 };
 
 /// \ingroup PkgSweepMesher3Ref
+/// The arc length from the first vertex of `polyline` to each vertex.
+/// \param polyline the polyline's vertices
+inline std::vector<double> cumulative_arc_lengths(const std::vector<Eigen::Vector3d>& polyline)
+{
+  std::vector<double> length(polyline.size(), 0.);
+  for(std::size_t i = 1; i < polyline.size(); ++i) length[i] = length[i - 1] + (polyline[i] - polyline[i - 1]).norm();
+  return length;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// The position at arc-length fraction `fraction` (in [0, 1]) of a polyline whose cumulative
+/// arc lengths are `length` (see `cumulative_arc_lengths()`).
+/// \param length the cumulative arc lengths, at least two
+/// \param fraction the fraction of the total length
+inline Polyline_position position_at_arc_length_fraction(const std::vector<double>& length, double fraction)
+{
+  const double wanted = fraction * length.back();
+  std::size_t segment = 0;
+  while(segment + 2 < length.size() && length[segment + 1] < wanted) ++segment;
+  const double piece = length[segment + 1] - length[segment];
+  Polyline_position p;
+  p.segment = segment;
+  p.t = piece > 0 ? std::min(1., std::max(0., (wanted - length[segment]) / piece)) : 0.;
+  return p;
+}
+
+/// \ingroup PkgSweepMesher3Ref
 /// The `intervals + 1` positions that split the open polyline `polyline` into `intervals` pieces
 /// of equal arc length; the first and last are its end vertices exactly.
 ///
@@ -43,24 +70,14 @@ split_polyline_by_arc_length(const std::vector<Eigen::Vector3d>& polyline, std::
   if(polyline.size() < 2 || intervals < 1)
     throw Sweep_error(Error_code::TOO_FEW_BOUNDARY_NODES,
                       "a curve to discretize needs at least two vertices and one interval");
-  std::vector<double> length(polyline.size(), 0.);
-  for(std::size_t i = 1; i < polyline.size(); ++i) length[i] = length[i - 1] + (polyline[i] - polyline[i - 1]).norm();
+  const std::vector<double> length = cumulative_arc_lengths(polyline);
   if(!(length.back() > 0))
     throw Sweep_error(Error_code::DEGENERATE_LOOPS_3, "a curve to discretize has zero length");
 
   std::vector<Polyline_position> nodes;
   nodes.reserve(intervals + 1);
-  std::size_t segment = 0;
   for(std::size_t k = 0; k <= intervals; ++k)
-  {
-    const double wanted = length.back() * double(k) / double(intervals);
-    while(segment + 2 < polyline.size() && length[segment + 1] < wanted) ++segment;
-    const double piece = length[segment + 1] - length[segment];
-    Polyline_position p;
-    p.segment = segment;
-    p.t = piece > 0 ? std::min(1., std::max(0., (wanted - length[segment]) / piece)) : 0.;
-    nodes.push_back(p);
-  }
+    nodes.push_back(position_at_arc_length_fraction(length, double(k) / double(intervals)));
   nodes.front() = Polyline_position{0, 0.};
   nodes.back() = Polyline_position{polyline.size() - 2, 1.};
   return nodes;

@@ -88,26 +88,6 @@ private:
 
 namespace internal {
 
-// The position at arc-length fraction `f` in [0, 1] of a polyline with cumulative lengths `length`.
-inline Polyline_position position_at_fraction(const std::vector<double>& length, double f)
-{
-  const double wanted = f * length.back();
-  std::size_t segment = 0;
-  while(segment + 2 < length.size() && length[segment + 1] < wanted) ++segment;
-  const double piece = length[segment + 1] - length[segment];
-  Polyline_position p;
-  p.segment = segment;
-  p.t = piece > 0 ? (std::min)(1., (std::max)(0., (wanted - length[segment]) / piece)) : 0.;
-  return p;
-}
-
-inline std::vector<double> cumulative_lengths(const std::vector<Eigen::Vector3d>& p)
-{
-  std::vector<double> length(p.size(), 0.);
-  for(std::size_t i = 1; i < p.size(); ++i) length[i] = length[i - 1] + (p[i] - p[i - 1]).norm();
-  return length;
-}
-
 // The shift (in arc-length fraction along the closed target loop) that makes corresponding
 // source and target nodes closest in the least-squares sense. For a tube, straight, tilted or
 // bent, that is the correspondence along the tube; a band's seam, a path of mesh edges that may
@@ -115,7 +95,7 @@ inline std::vector<double> cumulative_lengths(const std::vector<Eigen::Vector3d>
 inline double closest_correspondence_shift(const std::vector<Eigen::Vector3d>& bottom_nodes,
                                            const std::vector<Eigen::Vector3d>& top_loop)
 {
-  const std::vector<double> length = cumulative_lengths(top_loop);
+  const std::vector<double> length = cumulative_arc_lengths(top_loop);
   const std::size_t n = bottom_nodes.size(), samples = 8 * n;
   const auto cost = [&](double shift) {
     double sum = 0;
@@ -123,7 +103,7 @@ inline double closest_correspondence_shift(const std::vector<Eigen::Vector3d>& b
     {
       double f = double(k) / double(n) + shift;
       f -= std::floor(f);
-      sum += (point_on_polyline(top_loop, position_at_fraction(length, f)) - bottom_nodes[k]).squaredNorm();
+      sum += (point_on_polyline(top_loop, position_at_arc_length_fraction(length, f)) - bottom_nodes[k]).squaredNorm();
     }
     return sum;
   };
@@ -206,12 +186,7 @@ std::vector<Eigen::Vector3d> polyline_of(const Mesh& mesh, const std::vector<typ
   return points;
 }
 
-inline double polyline_length(const std::vector<Eigen::Vector3d>& p)
-{
-  double length = 0;
-  for(std::size_t i = 1; i < p.size(); ++i) length += (p[i] - p[i - 1]).norm();
-  return length;
-}
+inline double polyline_length(const std::vector<Eigen::Vector3d>& p) { return cumulative_arc_lengths(p).back(); }
 
 // A curve of the solid's edges, split into nodes; the parameter of each node in any
 // piecewise-linear parameterization follows from its vertices' parameters.
@@ -439,9 +414,9 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
         const std::vector<Eigen::Vector3d> bottom_polyline = internal::polyline_of(solid, c.bottom);
         for(std::size_t k = 0; k < n; ++k) bottom_points.push_back(point_on_polyline(bottom_polyline, bottom.nodes[k]));
         const std::vector<Eigen::Vector3d> top_polyline = internal::polyline_of(solid, c.top);
-        const std::vector<double> top_length = internal::cumulative_lengths(top_polyline);
+        const std::vector<double> top_length = cumulative_arc_lengths(top_polyline);
         const auto target_uv_at = [&](double f) {
-          const Polyline_position at = internal::position_at_fraction(top_length, f - std::floor(f));
+          const Polyline_position at = position_at_arc_length_fraction(top_length, f - std::floor(f));
           const Point_2 a = target_cap.uv_of(c.top[at.segment]), z = target_cap.uv_of(c.top[at.segment + 1]);
           return Point_2((1 - at.t) * a.x() + at.t * z.x(), (1 - at.t) * a.y() + at.t * z.y());
         };
