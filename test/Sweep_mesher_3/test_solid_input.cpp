@@ -177,10 +177,9 @@ std::string number(double x)
   return buffer;
 }
 
-std::string off_text(const Soup& s)
+// The body shared by OFF and ASCII PLY: one line per point, then "count i j k ..." per face.
+void write_points_and_counted_faces(std::ostream& out, const Soup& s)
 {
-  std::ostringstream out;
-  out << "OFF\n" << s.points.size() << " " << s.faces.size() << " 0\n";
   for(const auto& p : s.points) out << number(p[0]) << " " << number(p[1]) << " " << number(p[2]) << "\n";
   for(const auto& f : s.faces)
   {
@@ -188,6 +187,13 @@ std::string off_text(const Soup& s)
     for(std::size_t v : f) out << " " << v;
     out << "\n";
   }
+}
+
+std::string off_text(const Soup& s)
+{
+  std::ostringstream out;
+  out << "OFF\n" << s.points.size() << " " << s.faces.size() << " 0\n";
+  write_points_and_counted_faces(out, s);
   return out.str();
 }
 
@@ -249,13 +255,7 @@ std::string ply_text(const Soup& s)
   out << "ply\nformat ascii 1.0\ncomment written by test_solid_input (information)\nelement vertex " << s.points.size()
       << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << s.faces.size()
       << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for(const auto& p : s.points) out << number(p[0]) << " " << number(p[1]) << " " << number(p[2]) << "\n";
-  for(const auto& f : s.faces)
-  {
-    out << f.size();
-    for(std::size_t v : f) out << " " << v;
-    out << "\n";
-  }
+  write_points_and_counted_faces(out, s);
   return out.str();
 }
 
