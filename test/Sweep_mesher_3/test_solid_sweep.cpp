@@ -80,14 +80,17 @@ void check_solid(const std::string& name, double min_scaled_jacobian)
 
 int main()
 {
-  check_solid("extruded_disc.off", 0.5);
-  check_solid("toothed_prism.off", 0.2);
-  check_solid("l_shaped_prism.off", 0.2);
-  check_solid("curved_cap_cylinder.off", 0.2);
-  // The solid issue asks for 0.5 here; the source cap's quads (about 0.55) sheared by the twist give 0.40.
-  check_solid("twisted_elliptic_loft.off", 0.35);
-  check_solid("tilted_tube.off", 0.2);
-  check_solid("bent_block_two_holes.off", 0.2);
+  // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
+  // below are the measured minima with the matched-pair cap mesher less about 0.02, so that a
+  // change that makes a solid worse fails here (measured: 0.803, 0.697, 0.707, 0.705, 0.538,
+  // 0.755, 0.437).
+  check_solid("extruded_disc.off", 0.78);
+  check_solid("toothed_prism.off", 0.67);
+  check_solid("l_shaped_prism.off", 0.68);
+  check_solid("curved_cap_cylinder.off", 0.68);
+  check_solid("twisted_elliptic_loft.off", 0.52);
+  check_solid("tilted_tube.off", 0.73);
+  check_solid("bent_block_two_holes.off", 0.42);
 
   // A solid that is not sweepable is refused with the reason.
   Mesh sphere;

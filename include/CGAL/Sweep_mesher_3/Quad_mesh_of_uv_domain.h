@@ -9,7 +9,9 @@
 // interior points, carry the parity of odd loops along dual paths whose edges get two nodes
 // instead of one, split every triangle into quadrilaterals by templates, smooth in uv.
 
+#include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Triangle_pairing.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
@@ -304,6 +306,19 @@ struct Quad_builder
     quad(B, mBC, G, mAB);
     quad(C, mCA, G, mBC);
   }
+  // A coarse quad with 2 segments per side: centre and four midpoints (four quads).
+  void split_2222(const std::vector<std::size_t>& ab, const std::vector<std::size_t>& bc,
+                  const std::vector<std::size_t>& cd, const std::vector<std::size_t>& da)
+  {
+    const std::size_t A = ab[0], mAB = ab[1], B = bc[0], mBC = bc[1], C = cd[0], mCD = cd[1], D = da[0], mDA = da[1];
+    const Uv corners = 0.25 * (at(A) + at(B) + at(C) + at(D));
+    const Uv middles = 0.25 * (at(mAB) + at(mBC) + at(mCD) + at(mDA));
+    const std::size_t G = add(0.5 * (corners + middles));
+    quad(A, mAB, G, mDA);
+    quad(B, mBC, G, mAB);
+    quad(C, mCD, G, mBC);
+    quad(D, mDA, G, mCD);
+  }
   // Sides with 3, 3, 2 segments (AB, BC, CA): three structured blocks meeting at G, near B.
   void split_332(const std::array<std::vector<std::size_t>, 3>& s)
   {
@@ -408,7 +423,6 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
     if(!(h_min > 0) || !std::isfinite(h_min))
       fail("quad mesh of a uv domain: the target edge length must be positive and finite");
     const double spacing = 2 * (std::max)(h_min, diagonal * 1e-3);
-    const double row = spacing * std::sqrt(3.) / 2;
     // Accepted points hashed in cells of `spacing`, to test the distance to earlier ones.
     std::unordered_map<long long, std::vector<std::size_t>> cells;
     const auto cell_of = [&](const Uv& p, long long di, long long dj) {
@@ -416,10 +430,54 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
       const long long j = (long long)std::floor((p.v - vmin) / spacing) + dj;
       return i * 1000003LL + j;
     };
-    for(long long j = 0; vmin + j * row <= vmax; ++j)
-      for(long long i = 0; umin + (i + 0.5 * (j % 2)) * spacing <= umax; ++i)
+    // First a layer of points one coarse edge inside each coarse boundary node, on the bisector
+    // (at the corner of the square a straight or right-angled boundary would have there): the
+    // boundary then gets quads standing on it rather than ear triangles with an angle near 180
+    // degrees at a boundary node. Points too close to another boundary part or to an earlier
+    // point are skipped (thin parts, sharp corners).
+    for(std::size_t k = 0; k < loop_count; ++k)
+    {
+      const std::vector<std::size_t>& loop = coarse_loops[k];
+      const std::size_t n = loop.size(), loop_start = lattice.size();
+      for(std::size_t i = 0; i < n; ++i)
       {
-        const Uv p = {umin + (i + 0.5 * double(j % 2)) * spacing, vmin + j * row};
+        const Uv previous = positions[loop[(i + n - 1) % n]], here = positions[loop[i]], next = positions[loop[(i + 1) % n]];
+        const Uv in = here - previous, out = next - here;
+        const double turn = std::atan2(cross(in, out), dot(in, out));
+        if(std::abs(turn) > 0.6 * std::acos(-1.)) continue; // sharp corners keep their own triangles
+        const Uv normal_in = {-in.v / length(in), in.u / length(in)}, normal_out = {-out.v / length(out), out.u / length(out)};
+        const Uv bisector = (1. / length(normal_in + normal_out)) * (normal_in + normal_out);
+        const double d = 0.5 * (length(in) + length(out));
+        const Uv p = here + (d / std::cos(0.5 * turn)) * bisector;
+        if(!inside_segments(p, coarse_segments)) continue;
+        bool keep = true;
+        for(std::size_t s = 0; s < coarse_segments.size() && keep; ++s)
+          if(distance_to_segment(p, coarse_segments[s].first, coarse_segments[s].second) < 0.6 * d) keep = false;
+        if(!keep) continue;
+        // Where the boundary curves inwards the bisectors converge: a point too close to the
+        // previous one of the loop replaces it by their midpoint (no ear triangle is left).
+        if(lattice.size() > loop_start && length(lattice.back() - p) < 0.6 * d)
+        {
+          lattice.back() = 0.5 * (lattice.back() + p);
+          continue;
+        }
+        for(std::size_t s = 0; s < lattice.size() && keep; ++s)
+          if(length(lattice[s] - p) < 0.6 * d) keep = false;
+        if(!keep) continue;
+        lattice.push_back(p);
+      }
+      if(lattice.size() > loop_start + 1 && length(lattice.back() - lattice[loop_start]) < 0.3 * length(lattice.back() - lattice[lattice.size() - 2]))
+      {
+        lattice[loop_start] = 0.5 * (lattice[loop_start] + lattice.back());
+        lattice.pop_back();
+      }
+    }
+    for(std::size_t s = 0; s < lattice.size(); ++s) cells[cell_of(lattice[s], 0, 0)].push_back(s);
+    // A square lattice: its Delaunay triangles are right isosceles, and pairs of them make squares.
+    for(long long j = 0; vmin + j * spacing <= vmax; ++j)
+      for(long long i = 0; umin + i * spacing <= umax; ++i)
+      {
+        const Uv p = {umin + (double(i) + 0.5) * spacing, vmin + (double(j) + 0.5) * spacing};
         if(!inside_segments(p, coarse_segments)) continue;
         const double H = 2 * size_at(p);
         bool keep = true;
@@ -445,40 +503,81 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
   }
 
   // ---- Coarse constrained Delaunay triangulation (never refined: boundary edges stay whole).
+  const std::size_t first_interior = positions.size();
   CDT cdt;
   std::map<std::size_t, Vertex_handle> coarse_vertex;
-  for(std::size_t k = 0; k < loop_count; ++k)
-    for(std::size_t id : coarse_loops[k])
+  const auto triangulate = [&]() {
+    cdt.clear();
+    coarse_vertex.clear();
+    for(std::size_t k = 0; k < loop_count; ++k)
+      for(std::size_t id : coarse_loops[k])
+      {
+        Vertex_handle v = cdt.insert(typename K::Point_2(positions[id].u, positions[id].v));
+        v->info() = id;
+        coarse_vertex[id] = v;
+      }
+    if(cdt.number_of_vertices() != coarse_vertex.size()) fail("quad mesh of a uv domain: two boundary nodes coincide");
+    try
     {
-      Vertex_handle v = cdt.insert(typename K::Point_2(positions[id].u, positions[id].v));
-      v->info() = id;
-      coarse_vertex[id] = v;
+      for(std::size_t k = 0; k < loop_count; ++k)
+        for(std::size_t i = 0; i < coarse_loops[k].size(); ++i)
+          cdt.insert_constraint(coarse_vertex[coarse_loops[k][i]],
+                                coarse_vertex[coarse_loops[k][(i + 1) % coarse_loops[k].size()]]);
     }
-  if(cdt.number_of_vertices() != coarse_vertex.size()) fail("quad mesh of a uv domain: two boundary nodes coincide");
-  try
-  {
+    catch(const std::exception&)
+    {
+      fail("quad mesh of a uv domain: the coarsened boundary loops cross (loops too close for their node spacing)");
+    }
+    for(std::size_t j = 0; j < lattice.size(); ++j)
+    {
+      Vertex_handle v = cdt.insert(typename K::Point_2(lattice[j].u, lattice[j].v));
+      v->info() = first_interior + j;
+    }
+    if(cdt.number_of_vertices() != coarse_vertex.size() + lattice.size())
+      fail("quad mesh of a uv domain: an interior point fell on a boundary node");
     for(std::size_t k = 0; k < loop_count; ++k)
       for(std::size_t i = 0; i < coarse_loops[k].size(); ++i)
-        cdt.insert_constraint(coarse_vertex[coarse_loops[k][i]],
-                              coarse_vertex[coarse_loops[k][(i + 1) % coarse_loops[k].size()]]);
-  }
-  catch(const std::exception&)
+        if(!cdt.is_edge(coarse_vertex[coarse_loops[k][i]], coarse_vertex[coarse_loops[k][(i + 1) % coarse_loops[k].size()]]))
+          fail("quad mesh of a uv domain: a coarse boundary edge was split in the triangulation");
+    mark_nesting_levels(cdt);
+  };
+  const auto point_of = [&](Vertex_handle v) {
+    return v->info() < first_interior ? positions[v->info()] : lattice[v->info() - first_interior];
+  };
+  // Ears (a triangle on two boundary edges) at a boundary angle above 100 degrees would give a
+  // quad with that angle: a point is put where the ear's missing square corner is, moving the
+  // nearest interior point there if it is close, and the domain is triangulated again.
+  triangulate();
+  if(!single_quad)
   {
-    fail("quad mesh of a uv domain: the coarsened boundary loops cross (loops too close for their node spacing)");
+    bool changed = false;
+    for(Face_handle f : cdt.finite_face_handles())
+    {
+      if(f->info().nesting_level % 2 != 1) continue;
+      for(int i = 0; i < 3; ++i)
+      {
+        if(!cdt.is_constrained(typename CDT::Edge(f, (i + 1) % 3)) || !cdt.is_constrained(typename CDT::Edge(f, (i + 2) % 3)))
+          continue;
+        const Uv A = point_of(f->vertex(i)), B = point_of(f->vertex((i + 1) % 3)), C = point_of(f->vertex((i + 2) % 3));
+        const double angle = std::acos((std::max)(-1., (std::min)(1., dot(B - A, C - A) / (length(B - A) * length(C - A)))));
+        if(angle < 100. * std::acos(-1.) / 180.) continue;
+        const Uv toward = 0.5 * (B + C) - A;
+        if(!(length(toward) > 0)) continue;
+        const double d = 0.5 * (length(B - A) + length(C - A));
+        const Uv p = A + (d / length(toward)) * toward;
+        if(!inside_segments(p, coarse_segments)) continue;
+        std::size_t nearest = lattice.size();
+        double nearest_distance = HUGE_VAL;
+        for(std::size_t j = 0; j < lattice.size(); ++j)
+          if(length(lattice[j] - p) < nearest_distance) { nearest_distance = length(lattice[j] - p); nearest = j; }
+        if(nearest < lattice.size() && nearest_distance < 0.6 * d) lattice[nearest] = p;
+        else lattice.push_back(p);
+        changed = true;
+      }
+    }
+    if(changed) triangulate();
   }
-  for(const Uv& p : lattice)
-  {
-    Vertex_handle v = cdt.insert(typename K::Point_2(p.u, p.v));
-    v->info() = positions.size();
-    positions.push_back(p);
-  }
-  if(cdt.number_of_vertices() != coarse_vertex.size() + lattice.size())
-    fail("quad mesh of a uv domain: an interior point fell on a boundary node");
-  for(std::size_t k = 0; k < loop_count; ++k)
-    for(std::size_t i = 0; i < coarse_loops[k].size(); ++i)
-      if(!cdt.is_edge(coarse_vertex[coarse_loops[k][i]], coarse_vertex[coarse_loops[k][(i + 1) % coarse_loops[k].size()]]))
-        fail("quad mesh of a uv domain: a coarse boundary edge was split in the triangulation");
-  mark_nesting_levels(cdt);
+  positions.insert(positions.end(), lattice.begin(), lattice.end());
   std::vector<Face_handle> inside;
   for(Face_handle f : cdt.finite_face_handles())
     if(f->info().nesting_level % 2 == 1)
@@ -542,6 +641,61 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
       if(!toggled.insert(crossed[fi]).second) toggled.erase(crossed[fi]);
   }
 
+  // ---- Pairing of triangles into coarse quads (Blossom-quad idea): acceptable pairs share an
+  // interior edge, have no flipped side and merge into a convex quad of quality >= 0.3.
+  const auto has_flipped_side = [&](Face_handle f) {
+    for(int i = 0; i < 3; ++i)
+    {
+      const Edge_key key = face_edge_key(f, i);
+      const auto it = edges.find(key);
+      if((it != edges.end() && it->second.flipped) || toggled.count(key)) return true;
+    }
+    return false;
+  };
+  // The quality of a merged quad is taken at its corners between the first fine nodes of its
+  // sides (on boundary edges the real nodes, which bulge out of the coarse chord on curved
+  // boundaries), so that a pair is refused when a corner of its four sub-quads would be flat.
+  const auto first_fine_node = [&](std::size_t from, std::size_t to) {
+    const auto it = edges.find(edge_key(from, to));
+    if(it == edges.end() || it->second.inner_nodes.empty()) return 0.5 * (positions[from] + positions[to]);
+    return positions[from < to ? it->second.inner_nodes.front() : it->second.inner_nodes.back()];
+  };
+  const auto merged_quad_quality = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
+    const std::array<std::size_t, 4> corner = {a, b, c, d};
+    double worst = scaled_jacobian(positions[a], positions[b], positions[c], positions[d]);
+    for(int i = 0; i < 4; ++i)
+    {
+      const Uv here = positions[corner[i]];
+      const Uv next = first_fine_node(corner[i], corner[(i + 1) % 4]) - here;
+      const Uv previous = first_fine_node(corner[i], corner[(i + 3) % 4]) - here;
+      worst = (std::min)(worst, cross(next, previous) / (length(next) * length(previous)));
+    }
+    return worst;
+  };
+  std::vector<Triangle_pair> candidate_pairs;
+  for(Face_handle f : inside)
+  {
+    if(has_flipped_side(f)) continue;
+    for(int i = 0; i < 3; ++i)
+    {
+      Face_handle g = f->neighbor(i);
+      if(cdt.is_constrained(typename CDT::Edge(f, i)) || g->info().index <= f->info().index || has_flipped_side(g))
+        continue;
+      const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
+      const std::size_t c = g->vertex(g->index(f))->info();
+      const double q = merged_quad_quality(a, b, c, d);
+      if(q >= 0.4) candidate_pairs.push_back({std::size_t(f->info().index), std::size_t(g->info().index), q});
+    }
+  }
+  const std::vector<std::size_t> mate = Triangle_pairing::match(inside.size(), candidate_pairs);
+  std::set<Edge_key> merged_diagonals;
+  for(Face_handle f : inside)
+    for(int i = 0; i < 3; ++i)
+    {
+      const int gi = f->neighbor(i)->info().index;
+      if(gi >= 0 && mate[f->info().index] == std::size_t(gi)) merged_diagonals.insert(face_edge_key(f, i));
+    }
+
   // ---- Fine nodes on interior coarse edges.
   Quad_builder builder;
   builder.nodes = positions;
@@ -549,7 +703,7 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
     for(int i = 0; i < 3; ++i)
     {
       const Edge_key key = face_edge_key(f, i);
-      if(edges.count(key)) continue;
+      if(edges.count(key) || merged_diagonals.count(key)) continue;
       Coarse_edge e;
       e.flipped = toggled.count(key) > 0;
       const std::size_t segments = e.flipped ? 3 : 2;
@@ -573,6 +727,18 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
   std::vector<std::array<std::vector<std::size_t>, 3>> triangles;
   for(Face_handle f : inside)
   {
+    const std::size_t fi = std::size_t(f->info().index);
+    if(mate[fi] != Triangle_pairing::unpaired)
+    {
+      if(mate[fi] < fi) continue; // the pair was split from its other triangle
+      int i = 0;
+      while(f->neighbor(i)->info().index != int(mate[fi])) ++i;
+      Face_handle g = f->neighbor(i);
+      const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
+      const std::size_t c = g->vertex(g->index(f))->info();
+      builder.split_2222(side(a, b), side(b, c), side(c, d), side(d, a));
+      continue;
+    }
     std::array<std::size_t, 3> corner = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
     std::array<std::vector<std::size_t>, 3> sides;
     for(int i = 0; i < 3; ++i) sides[i] = side(corner[i], corner[(i + 1) % 3]);
@@ -599,46 +765,23 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
     else fail("quad mesh of a uv domain: internal error, a triangle has an unexpected side division");
   }
 
-  // ---- Smoothing of interior vertices in uv.
+  // ---- Smoothing of interior vertices in uv (Quad_mesh_smoothing.h).
   std::vector<Uv>& uv = builder.nodes;
   const auto& quads = builder.quads;
-  const std::size_t node_count = uv.size();
-  std::vector<std::vector<std::size_t>> incident(node_count);
-  std::vector<std::set<std::size_t>> neighbours(node_count);
-  for(std::size_t q = 0; q < quads.size(); ++q)
-    for(int c = 0; c < 4; ++c)
-    {
-      incident[quads[q][c]].push_back(q);
-      neighbours[quads[q][c]].insert(quads[q][(c + 1) % 4]);
-      neighbours[quads[q][c]].insert(quads[q][(c + 3) % 4]);
-    }
+  {
+    std::vector<internal::quad_smoothing::Point> points(uv.size());
+    for(std::size_t v = 0; v < uv.size(); ++v) points[v] = {uv[v].u, uv[v].v};
+    std::vector<bool> fixed(uv.size(), false);
+    for(std::size_t v = 0; v < total; ++v) fixed[v] = true;
+    Quad_smoothing_options options;
+    options.smoothing_passes = smoothing_iterations;
+    options.optimization_passes = smoothing_iterations > 0 ? 8 : 0;
+    internal::quad_smoothing::smooth(points, quads, fixed, options);
+    for(std::size_t v = total; v < uv.size(); ++v) uv[v] = {points[v].u, points[v].v};
+  }
   const auto quality = [&](std::size_t q) {
     return scaled_jacobian(uv[quads[q][0]], uv[quads[q][1]], uv[quads[q][2]], uv[quads[q][3]]);
   };
-  const auto local_min = [&](std::size_t v) {
-    double m = 1.;
-    for(std::size_t q : incident[v]) m = (std::min)(m, quality(q));
-    return m;
-  };
-  const double quality_floor = 0.3;
-  for(std::size_t iteration = 0; iteration < smoothing_iterations; ++iteration)
-    for(std::size_t v = total; v < node_count; ++v)
-    {
-      if(neighbours[v].empty()) continue;
-      Uv target = {0, 0};
-      for(std::size_t w : neighbours[v]) target = target + uv[w];
-      target = (1. / double(neighbours[v].size())) * target;
-      const Uv old_position = uv[v];
-      const double old_min = local_min(v);
-      bool moved = false;
-      for(double step = 1.; step > 0.1 && !moved; step *= 0.5)
-      {
-        uv[v] = old_position + step * (target - old_position);
-        const double new_min = local_min(v);
-        moved = old_min > 0 ? (new_min > 0 && (new_min >= old_min || new_min >= quality_floor)) : new_min > old_min;
-      }
-      if(!moved) uv[v] = old_position;
-    }
 
   // ---- Validity.
   double sum = 0, worst = 1.;
