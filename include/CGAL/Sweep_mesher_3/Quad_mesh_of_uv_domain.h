@@ -5,9 +5,10 @@
 
 // Step 1 for general caps: an unstructured all-quadrilateral mesh of a planar (uv) domain with
 // holes whose boundary nodes are imposed. Method (details at make_quad_mesh_of_uv_domain()):
-// coarsen each loop to every second node, triangulate the coarse domain with a lattice of
-// interior points, carry the parity of odd loops along dual paths whose edges get two nodes
-// instead of one, split every triangle into quadrilaterals by templates, smooth in uv.
+// coarsen each loop to every second node, triangulate the coarse domain with an offset layer
+// and a square lattice of interior points, carry the parity of odd loops along dual paths whose
+// edges get two nodes instead of one, pair triangles into quads, split every coarse face into
+// quadrilaterals, smooth in uv (Quad_mesh_smoothing.h).
 
 #include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
@@ -837,20 +838,25 @@ double quad_scaled_jacobian_in_uv(const Point_2& p0, const Point_2& p1, const Po
 /// becoming the "midpoint" of its coarse edge; skipping costs more at sharp and re-entrant
 /// corners, so corners stay coarse. An odd loop needs an odd number of coarse edges spanning 3
 /// fine edges (2 inner nodes, preferred) or 1 (used when a loop has fewer than 7 nodes, to keep
-/// 3 coarse nodes). The coarse loops and interior points on a hexagonal lattice of spacing
-/// twice the target length (kept away from the boundary) are triangulated by a
-/// `Constrained_Delaunay_triangulation_2` (no refinement: boundary edges are never split).
-/// Every triangle must have an even number of nodes on its border for quads: the coarse edges
-/// with an even number of inner nodes ("flipped" edges) are joined in pairs by paths in the dual
-/// graph, and each interior edge crossed by a path gets 2 inner nodes instead of 1; then each
-/// triangle has 0 or 2 flipped sides. Templates split a triangle with 2, 2, 2 segments per side
-/// into 3 quads (centroid and midpoints), with 3, 3, 2 segments into 5 quads, with 1, 3, 2 into
-/// 4 quads, and with 1, 1, 2 into 1 quad. Interior vertices are then smoothed in uv (Laplacian
-/// moves accepted only when no adjacent quad gets worse than a floor, or, for an invalid quad,
-/// when it improves), and the result is checked: every quad must have four positive corners.
-/// When a coarsening gives an inverted quad, crossing coarse loops or a worst quad below 0.2,
-/// other coarsening costs are tried (keeping re-entrant nodes, then every node) and the best
-/// valid mesh is returned. A single loop of 4 nodes gives a single quad.
+/// 3 coarse nodes). Interior points are placed one coarse edge inside each coarse boundary node
+/// (on its bisector) and on a square lattice of spacing twice the target length kept away from
+/// the boundary; with the coarse loops they are triangulated by a
+/// `Constrained_Delaunay_triangulation_2` (no refinement: boundary edges are never split; an ear
+/// with a flat boundary angle gets a point at its missing square corner). Every coarse face must
+/// have an even number of nodes on its border for quads: the coarse edges with an even number of
+/// inner nodes ("flipped" edges) are joined in pairs by paths in the dual graph, and each
+/// interior edge crossed by a path gets 2 inner nodes instead of 1. Adjacent triangles without a
+/// flipped side are then paired into coarse quads (Blossom-quad's idea): a pair is acceptable
+/// when its merged quad, measured at its corners between the first fine nodes of its sides, has
+/// a minimum corner sine of at least 0.4; the pairing is greedy by that quality, then enlarged by
+/// augmenting paths (`internal::Triangle_pairing`). A coarse quad is split into 4 quads (centre
+/// and midpoints); templates split a triangle with 2, 2, 2 segments per side into 3 quads, with
+/// 3, 3, 2 into 5, with 1, 3, 2 into 4, and with 1, 1, 2 into 1. Interior vertices are smoothed
+/// in uv by the smoother of `smooth_quad_mesh_in_uv()` (moves never make the worst incident quad
+/// worse), and the result is checked: every quad must have four positive corners. When a
+/// coarsening gives an inverted quad, crossing coarse loops or a worst quad below 0.2, other
+/// coarsening costs are tried (keeping re-entrant nodes, then every node) and the best valid
+/// mesh is returned. A single loop of 4 nodes gives a single quad.
 ///
 /// \tparam Point_3 the point type of the mesh
 /// \tparam Point_2 a point type of a CGAL kernel (its kernel triangulates the coarse domain)
@@ -861,7 +867,7 @@ double quad_scaled_jacobian_in_uv(const Point_2& p0, const Point_2& p1, const Po
 ///        their total number must be even
 /// \param target_edge_length the wanted quad edge length in uv at a point of the domain
 /// \param cap the surface that lifts a uv point to the mesh point `cap.point(uv)`
-/// \param smoothing_iterations the number of passes of smoothing over the interior vertices
+/// \param smoothing_iterations the number of averaging passes of the smoother (0: no smoothing)
 /// \param uv_property the name of the vertex property that receives the uv coordinates
 /// \returns the counts and the quality (`quad_scaled_jacobian_in_uv()`) of the mesh
 /// \throws Sweep_error with `ODD_NUMBER_OF_BOUNDARY_NODES` when the nodes are odd in number,
