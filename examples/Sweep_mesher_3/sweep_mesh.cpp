@@ -26,8 +26,9 @@ namespace SW = CGAL::Sweep_3;
 namespace {
 
 const char* const usage_text =
-  "usage: sweep_mesh INPUT [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--layers M] [--sharp-angle DEG]\n"
-  "                  [--source-near x,y,z] [--target-near x,y,z] [--report REPORT.json] [--quiet]\n";
+  "usage: sweep_mesh INPUT [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--size-at x,y,z,h]... [--size-grading G]\n"
+  "                  [--layers M] [--sharp-angle DEG] [--source-near x,y,z] [--target-near x,y,z]\n"
+  "                  [--report REPORT.json] [--quiet]\n";
 
 const char* const help_text =
   "Meshes a one-to-one sweepable solid with hexahedra (Roca, Sarrate and Huerta, IMR 2004).\n"
@@ -36,6 +37,10 @@ const char* const help_text =
   "  -o OUTPUT             output mesh: .vtu (ParaView), .msh (Gmsh 4.1) or .mesh (MEDIT);\n"
   "                        default: INPUT with the extension .vtu\n"
   "  --size H              target element size (default: bounding-box diagonal / 30)\n"
+  "  --size-at x,y,z,h     element size h wanted near the point (x,y,z); repeatable. The size\n"
+  "                        grows from h by G per unit of distance up to H (cap loops and source\n"
+  "                        cap; the layers stay uniform)\n"
+  "  --size-grading G      growth of the size away from each --size-at point (default 0.25)\n"
   "  --layers M            number of hexahedra layers along the sweep (default: from H and the\n"
   "                        length of the linking edges)\n"
   "  --sharp-angle DEG     dihedral angle above which an edge splits two faces (default 40)\n"
@@ -98,6 +103,22 @@ Options parse_arguments(int argc, char** argv)
       options.sweep.element_size = parse_number(arg, value());
       if(!(options.sweep.element_size > 0)) throw Usage_error("--size must be positive");
     }
+    else if(arg == "--size-at")
+    {
+      const std::string text = value();
+      std::vector<double> xyzh;
+      std::stringstream in(text);
+      std::string item;
+      while(std::getline(in, item, ',')) xyzh.push_back(parse_number(arg, item));
+      if(xyzh.size() != 4) throw Usage_error("--size-at expects x,y,z,h, not '" + text + "'");
+      if(!(xyzh[3] > 0)) throw Usage_error("--size-at: the size h must be positive, not '" + text + "'");
+      options.sweep.local_sizes.push_back({Point_3(xyzh[0], xyzh[1], xyzh[2]), xyzh[3]});
+    }
+    else if(arg == "--size-grading")
+    {
+      options.sweep.size_grading = parse_number(arg, value());
+      if(!(options.sweep.size_grading > 0)) throw Usage_error("--size-grading must be positive");
+    }
     else if(arg == "--layers")
     {
       const double m = parse_number(arg, value());
@@ -155,6 +176,9 @@ void write_report(const std::string& filename, const Options& options, const SW:
        << "  \"reoriented_input\": " << (sweep.input_reoriented ? "true" : "false") << ",\n"
        << "  \"element_size\": " << sweep.element_size << ",\n"
        << "  \"layers\": " << sweep.layers << ",\n"
+       << "  \"source_cap_quadrilaterals\": " << sweep.source_quads << ",\n"
+       << "  \"source_cap_min_scaled_jacobian\": " << sweep.source_cap_min_scaled_jacobian << ",\n"
+       << "  \"source_cap_mean_scaled_jacobian\": " << sweep.source_cap_mean_scaled_jacobian << ",\n"
        << "  \"hexahedra\": " << quality.number_of_hexahedra << ",\n"
        << "  \"vertices\": " << vertices << ",\n"
        << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"

@@ -170,6 +170,45 @@ double hexahedron_scaled_jacobian(const std::array<Point_3, 8>& p, const Traits&
 }
 
 /// \ingroup PkgSweepMesher3Ref
+/// The scaled Jacobian of a quadrilateral `(p0, p1, p2, p3)` of space: the minimum over its
+/// corners of `((a x b) . n) / (|a| |b|)`, for the corner's edges `a` (to the next corner) and
+/// `b` (to the previous one) and the unit normal `n` of the diagonals' cross product
+/// `(p2 - p0) x (p3 - p1)`. For a planar quad this is the sine of the smallest corner angle,
+/// negative at a re-entrant corner, as in `quad_scaled_jacobian_in_uv()`; a quad with a
+/// zero-length edge or diagonal cross product gets -1.
+template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
+double quadrilateral_scaled_jacobian(const std::array<Point_3, 4>& p, const Traits& traits = Traits())
+{
+  double c[4][3];
+  for(int i = 0; i < 4; ++i) internal::hex_coordinates(p[i], traits, c[i]);
+  const auto sub = [](const double* a, const double* b, double* out) { for(int k = 0; k < 3; ++k) out[k] = a[k] - b[k]; };
+  const auto cross = [](const double* a, const double* b, double* out) {
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+  };
+  const auto norm = [](const double* a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
+  double d0[3], d1[3], n[3];
+  sub(c[2], c[0], d0);
+  sub(c[3], c[1], d1);
+  cross(d0, d1, n);
+  const double n_length = norm(n);
+  if(!(n_length > 0)) return -1.;
+  double worst = 1.;
+  for(int i = 0; i < 4; ++i)
+  {
+    double a[3], b[3], axb[3];
+    sub(c[(i + 1) % 4], c[i], a);
+    sub(c[(i + 3) % 4], c[i], b);
+    const double scale = norm(a) * norm(b) * n_length;
+    if(!(scale > 0)) return -1.;
+    cross(a, b, axb);
+    worst = (std::min)(worst, (axb[0] * n[0] + axb[1] * n[1] + axb[2] * n[2]) / scale);
+  }
+  return worst;
+}
+
+/// \ingroup PkgSweepMesher3Ref
 /// The condition number of a hexahedron, as Verdict (VTK 9.1 `vtkMeshQuality`,
 /// `HexCondition`, a.k.a. maximum aspect Frobenius) defines it: the maximum over the
 /// 8 corner matrices `A` of `hexahedron_scaled_jacobian()` (the centre matrix is *not* used)

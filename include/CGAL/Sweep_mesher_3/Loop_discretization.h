@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -80,6 +81,73 @@ split_polyline_by_arc_length(const std::vector<Eigen::Vector3d>& polyline, std::
     nodes.push_back(position_at_arc_length_fraction(length, double(k) / double(intervals)));
   nodes.front() = Polyline_position{0, 0.};
   nodes.back() = Polyline_position{polyline.size() - 2, 1.};
+  return nodes;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Samples of the number of elements of size `size` along a polyline, the integral of
+/// ds / size(s) from its first vertex: (position, count) pairs in order, each segment sampled
+/// finely enough (pieces of at most a quarter of the local size, at most 64 per segment) for a
+/// graded size to be followed inside a long segment.
+/// \tparam SizeField a callable `double(const Eigen::Vector3d&)` returning a positive size
+template <class SizeField>
+std::vector<std::pair<Polyline_position, double>>
+element_count_samples(const std::vector<Eigen::Vector3d>& polyline, const SizeField& size)
+{
+  std::vector<std::pair<Polyline_position, double>> samples(1, {Polyline_position{0, 0.}, 0.});
+  double count = 0;
+  for(std::size_t i = 0; i + 1 < polyline.size(); ++i)
+  {
+    const double length = (polyline[i + 1] - polyline[i]).norm();
+    const double h = (std::min)(size(polyline[i]), size(polyline[i + 1]));
+    const std::size_t pieces = (std::min)(std::size_t(64), std::max<std::size_t>(1, std::size_t(std::ceil(4 * length / h))));
+    for(std::size_t k = 1; k <= pieces; ++k)
+    {
+      const double t0 = double(k - 1) / double(pieces), t1 = double(k) / double(pieces);
+      const Eigen::Vector3d middle = polyline[i] + 0.5 * (t0 + t1) * (polyline[i + 1] - polyline[i]);
+      count += (t1 - t0) * length / size(middle); // midpoint rule on the piece
+      samples.push_back({Polyline_position{i, t1}, count});
+    }
+  }
+  return samples;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// The number of elements of size `size` that fit along `polyline`, not rounded: the integral
+/// of ds / size(s) (see `element_count_samples()`).
+template <class SizeField>
+double element_count_along(const std::vector<Eigen::Vector3d>& polyline, const SizeField& size)
+{
+  return element_count_samples(polyline, size).back().second;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// The `intervals + 1` positions that split the open polyline `polyline` into `intervals` pieces
+/// holding equal numbers of elements of size `size`: where the size is small the nodes are
+/// close. With a constant size this is `split_polyline_by_arc_length()`. The first and last
+/// positions are the end vertices exactly.
+/// \tparam SizeField a callable `double(const Eigen::Vector3d&)` returning a positive size
+/// \throws Sweep_error as `split_polyline_by_arc_length()` does.
+template <class SizeField>
+std::vector<Polyline_position> split_polyline_by_element_size(const std::vector<Eigen::Vector3d>& polyline,
+                                                              std::size_t intervals, const SizeField& size)
+{
+  std::vector<Polyline_position> nodes = split_polyline_by_arc_length(polyline, intervals); // checks the input
+  const std::vector<std::pair<Polyline_position, double>> samples = element_count_samples(polyline, size);
+  const double total = samples.back().second;
+  if(!(total > 0) || !std::isfinite(total)) return nodes;
+  std::size_t s = 0;
+  for(std::size_t k = 1; k < intervals; ++k)
+  {
+    const double wanted = total * double(k) / double(intervals);
+    while(s + 2 < samples.size() && samples[s + 1].second < wanted) ++s;
+    const auto& a = samples[s];
+    const auto& b = samples[s + 1];
+    const double w = b.second > a.second ? std::min(1., std::max(0., (wanted - a.second) / (b.second - a.second))) : 0.;
+    // a and b are on the same segment unless a ends the previous one (t = 1 there).
+    const double t_start = a.first.segment == b.first.segment ? a.first.t : 0.;
+    nodes[k] = Polyline_position{b.first.segment, t_start + w * (b.first.t - t_start)};
+  }
   return nodes;
 }
 

@@ -475,10 +475,34 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
     }
     for(std::size_t s = 0; s < lattice.size(); ++s) cells[cell_of(lattice[s], 0, 0)].push_back(s);
     // A square lattice: its Delaunay triangles are right isosceles, and pairs of them make squares.
-    for(long long j = 0; vmin + j * spacing <= vmax; ++j)
-      for(long long i = 0; umin + i * spacing <= umax; ++i)
+    // It is turned to the boundary's dominant direction (the mean of the coarse edge directions
+    // modulo 90 degrees, weighted by length) and passes through a coarse boundary node, so that a
+    // rectangle, turned or not, gets a structured grid.
+    double c4 = 0, s4 = 0;
+    for(const auto& segment : coarse_segments)
+    {
+      const Uv d = segment.second - segment.first;
+      const double phi = std::atan2(d.v, d.u);
+      c4 += length(d) * std::cos(4 * phi);
+      s4 += length(d) * std::sin(4 * phi);
+    }
+    const double theta = (c4 == 0 && s4 == 0) ? 0. : 0.25 * std::atan2(s4, c4);
+    const Uv axis_u = {std::cos(theta), std::sin(theta)}, axis_v = {-std::sin(theta), std::cos(theta)};
+    const Uv origin = positions[coarse_loops[0][0]];
+    double a_min = HUGE_VAL, a_max = -HUGE_VAL, b_min = HUGE_VAL, b_max = -HUGE_VAL;
+    for(const Uv& p : positions)
+    {
+      const double a = dot(p - origin, axis_u), b = dot(p - origin, axis_v);
+      a_min = (std::min)(a_min, a); a_max = (std::max)(a_max, a);
+      b_min = (std::min)(b_min, b); b_max = (std::max)(b_max, b);
+    }
+    const long long i_min = (long long)std::floor(a_min / spacing), i_max = (long long)std::ceil(a_max / spacing);
+    const long long j_min = (long long)std::floor(b_min / spacing), j_max = (long long)std::ceil(b_max / spacing);
+    for(long long j = j_min; j <= j_max; ++j)
+      for(long long i = i_min; i <= i_max; ++i)
       {
-        const Uv p = {umin + (double(i) + 0.5) * spacing, vmin + (double(j) + 0.5) * spacing};
+        const Uv p = origin + (double(i) * spacing) * axis_u + (double(j) * spacing) * axis_v;
+        if(p.u < umin || p.u > umax || p.v < vmin || p.v > vmax) continue;
         if(!inside_segments(p, coarse_segments)) continue;
         const double H = 2 * size_at(p);
         bool keep = true;
@@ -545,7 +569,7 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
   const auto point_of = [&](Vertex_handle v) {
     return v->info() < first_interior ? positions[v->info()] : lattice[v->info() - first_interior];
   };
-  // Ears (a triangle on two boundary edges) at a boundary angle above 100 degrees would give a
+  // Ears (a triangle on two boundary edges) at a boundary angle above 140 degrees would give a
   // quad with that angle: a point is put where the ear's missing square corner is, moving the
   // nearest interior point there if it is close, and the domain is triangulated again.
   triangulate();
@@ -561,7 +585,7 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
           continue;
         const Uv A = point_of(f->vertex(i)), B = point_of(f->vertex((i + 1) % 3)), C = point_of(f->vertex((i + 2) % 3));
         const double angle = std::acos((std::max)(-1., (std::min)(1., dot(B - A, C - A) / (length(B - A) * length(C - A)))));
-        if(angle < 100. * std::acos(-1.) / 180.) continue;
+        if(angle < 140. * std::acos(-1.) / 180.) continue;
         const Uv toward = 0.5 * (B + C) - A;
         if(!(length(toward) > 0)) continue;
         const double d = 0.5 * (length(B - A) + length(C - A));

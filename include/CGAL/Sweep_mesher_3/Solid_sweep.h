@@ -9,6 +9,8 @@
 // header; this one only connects them.
 
 #include <CGAL/Sweep_mesher_3.h>
+#include <CGAL/Sweep_mesher_3/Element_size_field.h>
+#include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
 #include <CGAL/Sweep_mesher_3/Loop_discretization.h>
 #include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
 #include <CGAL/Sweep_mesher_3/Sweep_topology.h>
@@ -20,11 +22,14 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <functional>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,6 +49,12 @@ struct Solid_sweep_options
   double sharp_edge_angle = default_sharp_edge_angle;
   /// When set, the source (target) cap is the face nearest to this point.
   std::optional<Point_3> source_near, target_near;
+  /// Smaller element sizes wanted at points (the size grows from each by `size_grading` per unit
+  /// length up to `element_size`; see `Element_size_field_3`). They grade the cap loops of
+  /// mappable linking faces and the source cap's quadrilaterals; the layers stay uniform.
+  std::vector<Local_element_size<Point_3>> local_sizes;
+  /// Growth of the element size per unit length away from each local size.
+  double size_grading = 0.25;
 };
 
 /// \ingroup PkgSweepMesher3Ref
@@ -55,6 +66,8 @@ struct Solid_sweep_report
   double element_size = 0;       ///< the size used
   std::size_t layers = 0;        ///< m, the layers used
   std::size_t source_quads = 0;  ///< quadrilaterals of the source (and target) cap
+  double source_cap_min_scaled_jacobian = 0;  ///< worst `quadrilateral_scaled_jacobian()` of the source cap
+  double source_cap_mean_scaled_jacobian = 0; ///< mean of the same
 };
 
 /// \ingroup PkgSweepMesher3Ref
@@ -220,6 +233,37 @@ Discretized_curve<Mesh> discretize(const Mesh& mesh, std::vector<typename Mesh::
   return curve;
 }
 
+// The same with nodes graded by an element size field.
+template <class Mesh, class SizeField>
+Discretized_curve<Mesh> discretize(const Mesh& mesh, std::vector<typename Mesh::Vertex_index> vertices,
+                                   std::size_t intervals, const SizeField& size)
+{
+  Discretized_curve<Mesh> curve;
+  curve.nodes = split_polyline_by_element_size(polyline_of(mesh, vertices), intervals, size);
+  curve.vertices = std::move(vertices);
+  return curve;
+}
+
+// Nodes of `vertices` at the arc-length fractions of the nodes of `model` (another curve).
+template <class Mesh>
+Discretized_curve<Mesh> discretize_like(const Mesh& mesh, std::vector<typename Mesh::Vertex_index> vertices,
+                                        const Discretized_curve<Mesh>& model)
+{
+  const std::vector<Eigen::Vector3d> model_polyline = polyline_of(mesh, model.vertices);
+  const std::vector<double> model_length = cumulative_arc_lengths(model_polyline);
+  const std::vector<double> length = cumulative_arc_lengths(polyline_of(mesh, vertices));
+  Discretized_curve<Mesh> curve;
+  for(const Polyline_position& p : model.nodes)
+  {
+    const double at = (1 - p.t) * model_length[p.segment] + p.t * model_length[p.segment + 1];
+    curve.nodes.push_back(position_at_arc_length_fraction(length, at / model_length.back()));
+  }
+  curve.nodes.front() = Polyline_position{0, 0.};
+  curve.nodes.back() = Polyline_position{vertices.size() - 2, 1.};
+  curve.vertices = std::move(vertices);
+  return curve;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSweepMesher3Ref
@@ -304,6 +348,8 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
                                     CGAL::square(box.zmax() - box.zmin()));
   const double h = options.element_size > 0 ? options.element_size : diagonal / 30;
   report.element_size = h;
+  const Element_size_field_3<Point_3> size_field(h, options.local_sizes, options.size_grading);
+  const auto size_at = [&size_field](const Eigen::Vector3d& x) { return size_field(Point_3(x[0], x[1], x[2])); };
 
   // The curves of every face: bottom, top (source to target direction of the loops) and the
   // linking edges, as vertex lists of the solid.
@@ -347,8 +393,10 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
       }
     for(const Face_curves& c : curves[b])
     {
-      cap_side_lengths.push_back(std::max(internal::polyline_length(internal::polyline_of(solid, c.bottom)),
-                                          internal::polyline_length(internal::polyline_of(solid, c.top))));
+      // In elements of the local size: the counts below are then for a unit size.
+      const double along_source = element_count_along(internal::polyline_of(solid, c.bottom), size_at);
+      const double along_target = element_count_along(internal::polyline_of(solid, c.top), size_at);
+      cap_side_lengths.push_back(size_field.is_uniform() ? std::max(along_source, along_target) : along_source);
       linking_length += internal::polyline_length(internal::polyline_of(solid, c.left));
       ++linking_edges;
     }
@@ -361,7 +409,7 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
     for(std::size_t b = 0; b < topology.bands.size(); ++b)
     {
       const std::vector<double> lengths(cap_side_lengths.begin() + first, cap_side_lengths.begin() + first + curves[b].size());
-      const std::vector<std::size_t> band_counts = interval_counts(lengths, h, true);
+      const std::vector<std::size_t> band_counts = interval_counts(lengths, 1., true);
       counts.insert(counts.end(), band_counts.begin(), band_counts.end());
       first += curves[b].size();
     }
@@ -391,11 +439,16 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
       typename Mesher::Linking_side side{Side_surface(face, c.annular), {}, {}, {}, {},
                                          c.annular ? Level_spacing::ARC_LENGTH_CLOSED_BAND : Level_spacing::ARC_LENGTH};
       std::vector<Point_2> source_uv, target_uv;
-      const auto bottom = internal::discretize(solid, c.bottom, n);
+      // Annular bands keep arc-length nodes: their correspondence is searched by fractions.
+      const auto bottom = c.annular || size_field.is_uniform() ? internal::discretize(solid, c.bottom, n)
+                                                               : internal::discretize(solid, c.bottom, n, size_at);
       source_uv = bottom.template parameters<Point_2>([&](Vertex_index v, std::size_t) { return source_cap.uv_of(v); });
       if(!c.annular)
       {
-        const auto top = internal::discretize(solid, c.top, n);
+        // With local sizes the target side copies the source side's grading: the sweep carries
+        // the source cap's mesh to every level, so straight columns need the same fractions.
+        const auto top = size_field.is_uniform() ? internal::discretize(solid, c.top, n)
+                                                 : internal::discretize_like(solid, c.top, bottom);
         const auto in_face = [&face](Vertex_index v, std::size_t) { return face.uv_of(v); };
         side.bottom = bottom.template parameters<Point_2>(in_face);
         side.top = top.template parameters<Point_2>(in_face);
@@ -459,10 +512,60 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
       uv_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(loop.uv[i], loop.uv[j])));
       length_3 += std::sqrt(CGAL::to_double(CGAL::squared_distance(solid.point(loop.vertices[i]), solid.point(loop.vertices[j]))));
     }
+  // Sizes are wanted in 3D. In uv they are scaled by the local length ratio of the cap's
+  // parameterization, 1 / sqrt(|phi_u x phi_v|) by finite differences (isotropic: the ratio of
+  // areas), kept within 1/4 and 4 times the ratio of the loops' lengths; where phi cannot be
+  // evaluated (outside the domain) that mean ratio is used.
+  const double mean_ratio = uv_length / length_3;
+  double uv_extent = 0;
+  for(const auto& loop : source_loops_uv)
+    for(const Point_2& p : loop)
+      uv_extent = std::max(uv_extent, std::max(std::abs(CGAL::to_double(p.x() - source_loops_uv[0][0].x())),
+                                               std::abs(CGAL::to_double(p.y() - source_loops_uv[0][0].y()))));
+  const double step = 1e-5 * uv_extent;
+  const auto size_in_uv = [&](const Point_2& p) {
+    try
+    {
+      const Point_3 x = source_cap.point(p);
+      double ratio = mean_ratio;
+      for(double sign : {1., -1.})
+        try
+        {
+          const auto du = source_cap.point(Point_2(p.x() + sign * step, p.y())) - x;
+          const auto dv = source_cap.point(Point_2(p.x(), p.y() + sign * step)) - x;
+          const double area = std::sqrt(CGAL::to_double(CGAL::cross_product(du, dv).squared_length())) / (step * step);
+          if(area > 0) ratio = std::min(4 * mean_ratio, std::max(0.25 * mean_ratio, 1 / std::sqrt(area)));
+          break;
+        }
+        catch(const std::out_of_range&) {}
+      return size_field(x) * ratio;
+    }
+    catch(const std::out_of_range&)
+    {
+      return h * mean_ratio;
+    }
+  };
   Mesh source_mesh;
-  make_quad_mesh_of_uv_domain(source_mesh, source_loops_uv, h * uv_length / length_3, source_cap);
+  make_quad_mesh_of_uv_domain(source_mesh, source_loops_uv, size_in_uv, source_cap);
   report.source_quads = source_mesh.number_of_faces();
-  progress("mesh source cap", std::to_string(report.source_quads) + " quadrilaterals");
+  {
+    double worst = 1, sum = 0;
+    for(auto f : source_mesh.faces())
+    {
+      std::array<Point_3, 4> corners;
+      std::size_t i = 0;
+      for(auto v : vertices_around_face(source_mesh.halfedge(f), source_mesh)) corners[i++ % 4] = source_mesh.point(v);
+      const double j = quadrilateral_scaled_jacobian(corners);
+      worst = std::min(worst, j);
+      sum += j;
+    }
+    report.source_cap_min_scaled_jacobian = worst;
+    report.source_cap_mean_scaled_jacobian = report.source_quads > 0 ? sum / double(report.source_quads) : 0.;
+  }
+  std::ostringstream cap_line;
+  cap_line << report.source_quads << " quadrilaterals, scaled Jacobian min " << std::fixed << std::setprecision(4)
+           << report.source_cap_min_scaled_jacobian << " mean " << report.source_cap_mean_scaled_jacobian;
+  progress("mesh source cap", cap_line.str());
 
   // Steps 2 and 4: the paper's projection and inner layers.
   mesher.set_source_cap(source_mesh);
