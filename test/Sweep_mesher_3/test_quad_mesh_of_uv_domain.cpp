@@ -238,6 +238,53 @@ int main()
              Loops{polygon({Point_2(0, 0), Point_2(2, 0), Point_2(2, 2), Point_2(0, 2)}, {20, 20, 20, 20})},
              [](const Point_2& p) { return 0.1 + 0.1 * p.x(); }, 0.2);
 
+  // The cap mesher issue's caps, with its bounds: minimum scaled Jacobian >= 0.3 and mean >= 0.85.
+  {
+    // A re-entrant 90-degree corner, legs of different widths, turned by 30 degrees.
+    std::vector<Point_2> l_turned;
+    const double c = std::cos(pi / 6), s = std::sin(pi / 6);
+    for(const Point_2& p : polygon({Point_2(0, 0), Point_2(2.3, 0), Point_2(2.3, 0.9), Point_2(0.9, 0.9), Point_2(0.9, 1.7),
+                                    Point_2(0, 1.7)},
+                                   {24, 10, 14, 8, 10, 18}))
+      l_turned.push_back(Point_2(c * p.x() - s * p.y(), s * p.x() + c * p.y()));
+    const Case_result l = check_case("re-entrant corner, turned 30 deg", Loops{l_turned}, 0.096, 0.3);
+    SWEEP_CHECK(l.mean_quality >= 0.85);
+    // Five holes in a square.
+    Loops five{polygon({Point_2(0, 0), Point_2(4, 0), Point_2(4, 4), Point_2(0, 4)}, {44, 44, 44, 44})};
+    for(const Point_2& centre : {Point_2(1, 1), Point_2(3, 1), Point_2(2, 2), Point_2(1, 3), Point_2(3, 3)})
+      five.push_back(circle(centre.x(), centre.y(), 0.35, 24, false));
+    const Case_result holes = check_case("square with five holes", five, 0.0916, 0.3);
+    SWEEP_CHECK(holes.mean_quality >= 0.85);
+    // A cube face graded towards its corner (0, 0) as in the paper's example 7: boundary nodes
+    // and sizing field both h = min(0.125, 0.02 + 0.3 |p|).
+    const auto size = [](const Point_2& p) { return std::min(0.125, 0.02 + 0.3 * std::sqrt(p.x() * p.x() + p.y() * p.y())); };
+    std::vector<Point_2> graded;
+    const Point_2 corners[4] = {Point_2(0, 0), Point_2(1, 0), Point_2(1, 1), Point_2(0, 1)};
+    for(int side = 0; side < 4; ++side)
+    {
+      const Point_2 a = corners[side], b = corners[(side + 1) % 4];
+      // Nodes where the integral of dt / size reaches equal parts (an even number of them).
+      std::vector<double> count(1, 0.);
+      const int samples = 4000;
+      for(int i = 1; i <= samples; ++i)
+      {
+        const double t = (i - 0.5) / samples;
+        count.push_back(count.back() + (1. / samples) / size(Point_2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()))));
+      }
+      const int n = 2 * std::max(1, int(std::lround(count.back() / 2)));
+      int i = 0;
+      for(int k = 0; k < n; ++k)
+      {
+        const double wanted = count.back() * k / n;
+        while(count[i + 1] < wanted) ++i;
+        const double t = (i + (wanted - count[i]) / (count[i + 1] - count[i])) / samples;
+        graded.push_back(Point_2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y())));
+      }
+    }
+    const Case_result cube_face = check_case("graded cube face", Loops{graded}, size, 0.3);
+    SWEEP_CHECK(cube_face.mean_quality >= 0.85);
+  }
+
   // Refusals.
   {
     Mesh mesh;
