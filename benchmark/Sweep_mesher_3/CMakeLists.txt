@@ -31,3 +31,9 @@ if(SWEEP_MESHER_3_BENCH_REFERENCE_INCLUDE)
   target_compile_options(bench_layers_reference PRIVATE -O3)
   target_compile_definitions(bench_layers_reference PRIVATE NDEBUG)
 endif()
+
+# The C++ side of the cap mesher comparison with Gmsh (compare_cap_mesher_with_gmsh.py).
+add_executable(cap_mesher_tool cap_mesher_tool.cpp)
+target_link_libraries(cap_mesher_tool PRIVATE CGAL::Sweep_mesher_3)
+target_compile_options(cap_mesher_tool PRIVATE -O3)
+target_compile_definitions(cap_mesher_tool PRIVATE NDEBUG)

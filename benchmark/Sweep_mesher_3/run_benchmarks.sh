@@ -293,6 +293,13 @@ w("- Multi-threaded runs, other machines or compilers, `-march=native`; cache-co
   "beyond the repetitions' medians (the machine is shared).")
 w("- Releasing the output arrays (paused in the timed loop); memory of the setup's own peak beyond `ru_maxrss`.")
 w("")
-open(env["RESULTS"], "w").write("\n".join(L))
+# Sections written by other scripts (from their marker on) are kept.
+kept = ""
+if os.path.exists(env["RESULTS"]):
+    previous = open(env["RESULTS"]).read()
+    marker = previous.find("<!-- section: ")
+    if marker >= 0:
+        kept = "\n" + previous[marker:]
+open(env["RESULTS"], "w").write("\n".join(L) + kept)
 print("wrote", env["RESULTS"])
 EOF

@@ -110,17 +110,15 @@ std::pair<double, double> source_edge_range_near(const SW::Hexahedral_mesh_3<Poi
 int main()
 {
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
-  // below are the measured minima with the matched-pair cap mesher less about 0.02, so that a
-  // change that makes a solid worse fails here (measured: 0.807, 0.712, 1, 0.701, 0.537, 0.755,
-  // 0.378; the bent block's minimum is set by its hole bands' level nodes along the bend, not by
-  // its cap, whose quads are >= 0.75).
+  // below are the measured minima less about 0.02, so that a change that makes a solid worse
+  // fails here (measured: 0.807, 0.706, 1, 0.721, 0.651, 0.750, 0.633).
   check_solid("extruded_disc.off", 0.78);
-  check_solid("toothed_prism.off", 0.69);
+  check_solid("toothed_prism.off", 0.68);
   check_solid("l_shaped_prism.off", 0.98);
-  check_solid("curved_cap_cylinder.off", 0.68);
-  check_solid("twisted_elliptic_loft.off", 0.52);
+  check_solid("curved_cap_cylinder.off", 0.70);
+  check_solid("twisted_elliptic_loft.off", 0.63);
   check_solid("tilted_tube.off", 0.73);
-  check_solid("bent_block_two_holes.off", 0.36);
+  check_solid("bent_block_two_holes.off", 0.61);
 
   // Size control: the unit cube (the inward box, reoriented) with small elements at one corner of
   // its source cap, as in the paper's example 7. Uniform size 0.125: a structured 8 x 8 x 8 grid.
@@ -134,7 +132,7 @@ int main()
     options.local_sizes.push_back({Point_3(0, 0, 0), 0.02});
     options.size_grading = 0.3;
     SW::Hexahedral_mesh_3<Point_3> graded_mesh;
-    const SW::Solid_sweep_report graded = check_solid("inward_box.off", 0.67, options, &graded_mesh); // measured 0.691
+    const SW::Solid_sweep_report graded = check_solid("inward_box.off", 0.68, options, &graded_mesh); // measured 0.703
     SWEEP_CHECK(graded.source_quads > uniform.source_quads);
     // Near the corner the edges follow the size field (0.02 + 0.3 d): short; far away, 0.125.
     const auto near_corner = source_edge_range_near(graded_mesh, Point_3(0, 0, 0), 0.05);

@@ -170,12 +170,12 @@ double hexahedron_scaled_jacobian(const std::array<Point_3, 8>& p, const Traits&
 }
 
 /// \ingroup PkgSweepMesher3Ref
-/// The scaled Jacobian of a quadrilateral `(p0, p1, p2, p3)` of space: the minimum over its
-/// corners of `((a x b) . n) / (|a| |b|)`, for the corner's edges `a` (to the next corner) and
-/// `b` (to the previous one) and the unit normal `n` of the diagonals' cross product
-/// `(p2 - p0) x (p3 - p1)`. For a planar quad this is the sine of the smallest corner angle,
-/// negative at a re-entrant corner, as in `quad_scaled_jacobian_in_uv()`; a quad with a
-/// zero-length edge or diagonal cross product gets -1.
+/// The scaled Jacobian of a quadrilateral (p0, p1, p2, p3) of space: the minimum over its
+/// corners of the triple product of the two edges leaving the corner (to the next corner, then
+/// to the previous one) with the unit normal n, divided by the two edge lengths, where n is the
+/// direction of the cross product of the diagonals (p2 - p0) and (p3 - p1). For a planar quad
+/// this is the sine of the smallest corner angle, negative at a re-entrant corner, as in
+/// `quad_scaled_jacobian_in_uv()`; a quad with a zero-length edge or parallel diagonals gets -1.
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 double quadrilateral_scaled_jacobian(const std::array<Point_3, 4>& p, const Traits& traits = Traits())
 {

@@ -212,30 +212,64 @@ void respace_grid_line(Structured_side_grid& grid, std::size_t first, std::size_
   }
 }
 
+// The turn (an arc-length fraction in [-0.5, 0.5)) that brings the nodes of level k of a closed
+// band, moved round the level keeping their spacing, closest in the least-squares sense to
+// `predicted` (one point per node, the last one being the first again).
+inline double best_turn_of_closed_level(const Structured_side_grid& grid, std::size_t k,
+                                        const std::vector<Eigen::Vector3d>& predicted)
+{
+  const std::size_t columns = grid.columns;
+  const std::vector<Eigen::Vector3d> line(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
+  const std::vector<double> f = normalized_arc_lengths(line);
+  const auto point_at = [&](double fraction) {
+    fraction -= std::floor(fraction);
+    std::size_t j = 0;
+    while(j + 2 < columns && f[j + 1] < fraction) ++j;
+    const double piece = f[j + 1] - f[j];
+    const double w = piece > 0 ? std::min(1., std::max(0., (fraction - f[j]) / piece)) : 0.;
+    return Eigen::Vector3d((1 - w) * line[j] + w * line[j + 1]);
+  };
+  const auto misfit = [&](double turn) {
+    double sum = 0;
+    for(std::size_t i = 0; i + 1 < columns; ++i) sum += (point_at(f[i] + turn) - predicted[i]).squaredNorm();
+    return sum;
+  };
+  // Coarse samples, then a golden-section search around the best one.
+  const std::size_t samples = 4 * columns;
+  double best = 0, best_value = misfit(0.);
+  for(std::size_t n = 1; n < samples; ++n)
+  {
+    const double turn = -0.5 + double(n) / double(samples);
+    const double value = misfit(turn);
+    if(value < best_value) { best_value = value; best = turn; }
+  }
+  double lo = best - 1. / double(samples), hi = best + 1. / double(samples);
+  const double golden = 0.5 * (std::sqrt(5.) - 1);
+  for(int iteration = 0; iteration < 30; ++iteration)
+  {
+    const double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    if(misfit(x1) < misfit(x2)) hi = x2;
+    else lo = x1;
+  }
+  const double refined = 0.5 * (lo + hi);
+  return misfit(refined) < best_value ? refined : best;
+}
+
 // Turns level k of a closed band round itself, keeping the spacing of its nodes, so that its first
-// node is the point of the level nearest to `anchor`. The level's parameters are continuous
-// across the cut (u and u + 1 are the same point of a periodic surface).
+// node is at arc-length fraction `start` of the level (taken modulo 1, the shorter way). The
+// level's parameters are continuous across the cut (u and u + 1 are the same point).
 template <class ParametricSurface, class Traits>
-void turn_closed_level(Structured_side_grid& grid, std::size_t k, const Eigen::Vector3d& anchor,
+void turn_closed_level(Structured_side_grid& grid, std::size_t k, double start,
                        const ParametricSurface& surface, const Traits& traits)
 {
   const std::size_t columns = grid.columns;
   std::vector<Eigen::Vector3d> line(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
   std::vector<Eigen::Vector2d> line_uv(grid.uv.begin() + k * columns, grid.uv.begin() + (k + 1) * columns);
   const std::vector<double> f = normalized_arc_lengths(line);
-  // The fraction of the point nearest to the anchor.
-  double best = 0, best_distance = HUGE_VAL;
-  for(std::size_t j = 0; j + 1 < columns; ++j)
-  {
-    const Eigen::Vector3d d = line[j + 1] - line[j];
-    const double w = d.squaredNorm() > 0 ? std::min(1., std::max(0., (anchor - line[j]).dot(d) / d.squaredNorm())) : 0.;
-    const double distance = (line[j] + w * d - anchor).norm();
-    if(distance < best_distance) { best_distance = distance; best = (1 - w) * f[j] + w * f[j + 1]; }
-  }
+  double best = start - std::floor(start);
   if(best > 0.5) best -= 1; // the equivalent turn nearest to none
   const Eigen::Vector2d period = line_uv.back() - line_uv.front();
   std::size_t segment = 0;
-  std::vector<std::pair<double, std::size_t>> order;
   for(std::size_t i = 0; i < columns; ++i)
   {
     double wanted = f[i] + best;
@@ -267,11 +301,17 @@ void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const Parame
   const std::vector<double> t_left = normalized_arc_lengths(left), t_right = normalized_arc_lengths(right);
   for(int pass = 0; pass < 2; ++pass) // the second pass measures the lines on the moved nodes
   {
+    // Each level of a closed band turns to the position closest to the blend of its bottom and
+    // top nodes, (1 - t) b_i + t t_i, over all its nodes: where the band twists, the levels
+    // follow the twist; where it bends, the blend's shift towards the bend's axis is the same
+    // for every node and does not turn the level.
     if(closed_band)
       for(std::size_t k = 1; k + 1 < levels; ++k)
       {
         const double t = 0.5 * (t_left[k] + t_right[k]);
-        turn_closed_level(grid, k, (1 - t) * bottom.front() + t * top.front(), surface, traits);
+        std::vector<Eigen::Vector3d> predicted(columns);
+        for(std::size_t i = 0; i < columns; ++i) predicted[i] = (1 - t) * bottom[i] + t * top[i];
+        turn_closed_level(grid, k, best_turn_of_closed_level(grid, k, predicted), surface, traits);
       }
     for(std::size_t i = 1; i + 1 < columns; ++i)
     {

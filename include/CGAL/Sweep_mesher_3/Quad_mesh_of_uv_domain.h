@@ -504,22 +504,25 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
         const Uv p = origin + (double(i) * spacing) * axis_u + (double(j) * spacing) * axis_v;
         if(p.u < umin || p.u > umax || p.v < vmin || p.v > vmax) continue;
         if(!inside_segments(p, coarse_segments)) continue;
+        // Kept at half a coarse length from the boundary and 0.7 of one from other points: with
+        // 0.6 and 0.8 the gaps left along the boundary became larger, irregular cells (measured
+        // on the caps of benchmark/Sweep_mesher_3/compare_cap_mesher_with_gmsh.py).
         const double H = 2 * size_at(p);
         bool keep = true;
         for(std::size_t s = 0; s < coarse_segments.size() && keep; ++s)
           if(distance_to_segment(p, coarse_segments[s].first, coarse_segments[s].second) <
-             0.6 * (std::max)(H, coarse_segment_length[s]))
+             0.5 * (std::max)(H, coarse_segment_length[s]))
             keep = false;
         for(std::size_t s = 0; s < positions.size() && keep; ++s)
           if(length(p - positions[s]) < 0.5 * H) keep = false;
-        const long long reach = (long long)std::ceil(0.8 * H / spacing);
+        const long long reach = (long long)std::ceil(0.7 * H / spacing);
         for(long long di = -reach; di <= reach && keep; ++di)
           for(long long dj = -reach; dj <= reach && keep; ++dj)
           {
             const auto it = cells.find(cell_of(p, di, dj));
             if(it == cells.end()) continue;
             for(std::size_t other : it->second)
-              if(length(lattice[other] - p) < 0.8 * H) { keep = false; break; }
+              if(length(lattice[other] - p) < 0.7 * H) { keep = false; break; }
           }
         if(!keep) continue;
         cells[cell_of(p, 0, 0)].push_back(lattice.size());

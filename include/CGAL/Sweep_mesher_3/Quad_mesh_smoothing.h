@@ -115,10 +115,16 @@ public:
     for(const auto& qc : incident_[v]) m = (std::min)(m, quality(qc.first));
     return m;
   }
+  // The averaging moves raise the incident quads' scaled Jacobians, the measure that is reported;
+  // the shape guards them (see try_move()).
   double local_sum(std::size_t v) const
   {
     double s = 0;
-    for(const auto& qc : incident_[v]) s += quality(qc.first);
+    for(const auto& qc : incident_[v])
+    {
+      const Quad& f = quads_[qc.first];
+      s += quad_scaled_jacobian(uv_[f[0]], uv_[f[1]], uv_[f[2]], uv_[f[3]]);
+    }
     return s;
   }
   void statistics(double& worst, double& mean) const
