@@ -38,7 +38,12 @@ rm -f "$scratch/disc.xyz"
 "$sweep_mesh" > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "no argument: exit status not 2"
 "$sweep_mesh" "$data/extruded_disc.off" --size -1 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--size -1: exit status not 2"
 "$sweep_mesh" "$data/extruded_disc.off" --source-near 1,2 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--source-near 1,2: exit status not 2"
+"$sweep_mesh" "$data/extruded_disc.off" --size-at 1,2,3 > "$scratch/stderr" 2>&1; [[ $? -eq 2 ]] || fail "--size-at 1,2,3: exit status not 2"
+grep -q "expects x,y,z,h" "$scratch/stderr" || fail "--size-at 1,2,3: no message naming x,y,z,h"
+"$sweep_mesh" "$data/extruded_disc.off" --size-at 0,0,0,0 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--size-at with h = 0: exit status not 2"
+"$sweep_mesh" "$data/extruded_disc.off" --size-grading -1 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--size-grading -1: exit status not 2"
 "$sweep_mesh" --help | grep -q -- "--sharp-angle" || fail "--help does not explain --sharp-angle"
+"$sweep_mesh" --help | grep -q -- "--size-at x,y,z,h" || fail "--help does not explain --size-at"
 
 # Good solids: an inward box (reoriented) and a binary STL, meshed and read back by meshio.
 "$sweep_mesh" "$data/inward_box.off" -o "$scratch/box.msh" --report "$scratch/box.json" > "$scratch/stdout" 2>&1
@@ -46,10 +51,17 @@ rm -f "$scratch/disc.xyz"
 grep -q "reoriented" "$scratch/stdout" || fail "inward_box.off: the output does not say the surface was reoriented"
 "$sweep_mesh" "$data/extruded_disc_binary.stl" -o "$scratch/disc.mesh" --report "$scratch/disc.json" --quiet
 [[ $? -eq 0 ]] || fail "extruded_disc_binary.stl: exit status not 0"
+# Graded: small elements at a corner of the box's source cap (the paper's example 7).
+"$sweep_mesh" "$data/inward_box.off" -o "$scratch/graded.vtu" --report "$scratch/graded.json" --size 0.125 \
+  --size-at 0,0,0,0.02 --size-grading 0.3 --source-near 0.5,0.5,0 --target-near 0.5,0.5,1 --quiet
+[[ $? -eq 0 ]] || fail "inward_box.off --size-at: exit status not 0"
 "$python" - "$scratch" <<'PY' || fail "read back"
 import json, sys, meshio
 scratch = sys.argv[1]
-for name in ("box.msh", "disc.mesh"):
+graded, box = json.load(open(f"{scratch}/graded.json")), json.load(open(f"{scratch}/box.json"))
+assert graded["source_cap_quadrilaterals"] > 64, graded["source_cap_quadrilaterals"]
+assert graded["source_cap_min_scaled_jacobian"] >= 0.3 and graded["source_cap_mean_scaled_jacobian"] >= 0.85, graded
+for name in ("box.msh", "disc.mesh", "graded.vtu"):
     mesh = meshio.read(f"{scratch}/{name}")
     report = json.load(open(f"{scratch}/{name.split('.')[0]}.json"))
     hexes = sum(len(b.data) for b in mesh.cells if b.type == "hexahedron")
