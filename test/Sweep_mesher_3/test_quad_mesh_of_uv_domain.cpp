@@ -1,7 +1,8 @@
 // Tests of Quad_mesh_of_uv_domain.h: all-quadrilateral meshes of planar uv domains with imposed
 // boundary nodes (concave, with holes, uneven spacing, thin, odd loops, very few nodes), and the
 // refusal of an odd total. Each case checks all-quad, the boundary nodes (coordinates, count,
-// cyclic order), no inverted quad, the Euler characteristic and the lifted points.
+// cyclic order), no inverted quad, the Euler characteristic and the lifted points. Also the
+// public smoother of Quad_mesh_smoothing.h on a distorted grid.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
 
@@ -30,6 +31,8 @@ const double pi = std::acos(-1.);
 // A curved cap, so that lifting is not the identity.
 struct Bumpy_cap
 {
+  typedef ::Point_2 Point_2;
+  typedef ::Point_3 Point_3;
   Point_3 point(const Point_2& p) const
   {
     return Point_3(p.x(), p.y(), 0.3 * p.x() * p.x() + 0.2 * std::sin(3 * p.y()));
@@ -183,10 +186,58 @@ Case_result check_case(const std::string& name, const Loops& loops, const Sizing
   return result;
 }
 
+// smooth_quad_mesh_in_uv() on a 6 x 6 grid of the unit square whose interior vertices are
+// displaced (valid but distorted): border fixed, nothing inverted, the worst quad better, the
+// points lifted; the same mesh given clockwise; a triangle refused.
+void check_smoother()
+{
+  for(bool clockwise : {false, true})
+  {
+    Mesh mesh;
+    auto uv = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
+    const int n = 6;
+    std::vector<Mesh::Vertex_index> v;
+    for(int j = 0; j <= n; ++j)
+      for(int i = 0; i <= n; ++i)
+      {
+        double x = double(i) / n, y = double(j) / n;
+        if(i > 0 && i < n && j > 0 && j < n) { x += 0.06 * std::sin(7. * i + 3. * j); y += 0.06 * std::cos(5. * i - 2. * j); }
+        v.push_back(mesh.add_vertex(Bumpy_cap().point(Point_2(x, y))));
+        uv[v.back()] = Point_2(x, y);
+      }
+    for(int j = 0; j < n; ++j)
+      for(int i = 0; i < n; ++i)
+      {
+        const int a = j * (n + 1) + i;
+        if(clockwise) mesh.add_face(v[a], v[a + n + 1], v[a + n + 2], v[a + 1]);
+        else mesh.add_face(v[a], v[a + 1], v[a + n + 2], v[a + n + 1]);
+      }
+    const SM::Quad_smoothing_report report = SM::smooth_quad_mesh_in_uv(mesh, Bumpy_cap());
+    std::cout << "smoother" << (clockwise ? " (clockwise)" : "") << ": min " << report.min_before << " -> " << report.min_after
+              << ", mean " << report.mean_before << " -> " << report.mean_after << std::endl;
+    SWEEP_CHECK(report.min_before > 0 && report.min_after > report.min_before);
+    SWEEP_CHECK(report.mean_after > report.mean_before && report.mean_after >= 0.99);
+    for(int j = 0; j <= n; ++j)
+      for(int i = 0; i <= n; ++i)
+      {
+        const Mesh::Vertex_index w = v[j * (n + 1) + i];
+        if(i == 0 || i == n || j == 0 || j == n) SWEEP_CHECK(uv[w] == Point_2(double(i) / n, double(j) / n));
+        SWEEP_CHECK(mesh.point(w) == Bumpy_cap().point(uv[w]));
+      }
+  }
+  Mesh triangle;
+  triangle.add_property_map<Mesh::Vertex_index, Point_2>("v:uv");
+  triangle.add_face(triangle.add_vertex(Point_3(0, 0, 0)), triangle.add_vertex(Point_3(1, 0, 0)), triangle.add_vertex(Point_3(0, 1, 0)));
+  SWEEP_CHECK_THROWS_WITH(SM::smooth_quad_mesh_in_uv(triangle, Bumpy_cap()), "has 3 vertices, not 4");
+  Mesh no_uv;
+  SWEEP_CHECK_THROWS_WITH(SM::smooth_quad_mesh_in_uv(no_uv, Bumpy_cap()), "no vertex property v:uv");
+}
+
 } // namespace
 
 int main()
 {
+  check_smoother();
   // L-shaped domain with a re-entrant corner, nodes every 0.1.
   const std::vector<Point_2> l_corners = {Point_2(0, 0), Point_2(2, 0), Point_2(2, 1),
                                           Point_2(1, 1), Point_2(1, 2), Point_2(0, 2)};

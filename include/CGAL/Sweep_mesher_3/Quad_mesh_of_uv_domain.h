@@ -56,31 +56,16 @@ struct Quad_mesh_of_uv_domain_report
 namespace internal {
 namespace uv_quad {
 
-struct Uv
-{
-  double u, v;
-};
-inline Uv operator+(const Uv& a, const Uv& b) { return {a.u + b.u, a.v + b.v}; }
-inline Uv operator-(const Uv& a, const Uv& b) { return {a.u - b.u, a.v - b.v}; }
-inline Uv operator*(double s, const Uv& a) { return {s * a.u, s * a.v}; }
-inline double cross(const Uv& a, const Uv& b) { return a.u * b.v - a.v * b.u; }
-inline double dot(const Uv& a, const Uv& b) { return a.u * b.u + a.v * b.v; }
-inline double length(const Uv& a) { return std::sqrt(dot(a, a)); }
+typedef quad_smoothing::Point Uv;
+using quad_smoothing::cross;
+using quad_smoothing::dot;
+inline double length(const Uv& a) { return quad_smoothing::norm(a); }
 
 // Min over the four corners of sin(corner angle), signed: > 0 iff the quad is strictly convex
 // and counterclockwise; a zero-length edge counts as -1 (degenerate).
 inline double scaled_jacobian(const Uv& p0, const Uv& p1, const Uv& p2, const Uv& p3)
 {
-  const std::array<Uv, 4> q = {p0, p1, p2, p3};
-  double worst = 1.;
-  for(int i = 0; i < 4; ++i)
-  {
-    const Uv to_next = q[(i + 1) % 4] - q[i], to_previous = q[(i + 3) % 4] - q[i];
-    const double scale = length(to_next) * length(to_previous);
-    if(!(scale > 0)) return -1.;
-    worst = (std::min)(worst, cross(to_next, to_previous) / scale);
-  }
-  return worst;
+  return quad_smoothing::quad_scaled_jacobian(p0, p1, p2, p3);
 }
 
 inline double signed_area(const std::vector<Uv>& loop)
@@ -797,15 +782,12 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
   std::vector<Uv>& uv = builder.nodes;
   const auto& quads = builder.quads;
   {
-    std::vector<internal::quad_smoothing::Point> points(uv.size());
-    for(std::size_t v = 0; v < uv.size(); ++v) points[v] = {uv[v].u, uv[v].v};
     std::vector<bool> fixed(uv.size(), false);
     for(std::size_t v = 0; v < total; ++v) fixed[v] = true;
     Quad_smoothing_options options;
     options.smoothing_passes = smoothing_iterations;
     options.optimization_passes = smoothing_iterations > 0 ? 8 : 0;
-    internal::quad_smoothing::smooth(points, quads, fixed, options);
-    for(std::size_t v = total; v < uv.size(); ++v) uv[v] = {points[v].u, points[v].v};
+    quad_smoothing::smooth(uv, quads, fixed, options);
   }
   const auto quality = [&](std::size_t q) {
     return scaled_jacobian(uv[quads[q][0]], uv[quads[q][1]], uv[quads[q][2]], uv[quads[q][3]]);

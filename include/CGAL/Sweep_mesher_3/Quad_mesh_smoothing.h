@@ -47,6 +47,7 @@ struct Quad_smoothing_report
 namespace internal {
 namespace quad_smoothing {
 
+// A point of the parameter plane (also the cap mesher's, Quad_mesh_of_uv_domain.h).
 struct Point
 {
   double u, v;
@@ -55,7 +56,8 @@ inline Point operator+(const Point& a, const Point& b) { return {a.u + b.u, a.v 
 inline Point operator-(const Point& a, const Point& b) { return {a.u - b.u, a.v - b.v}; }
 inline Point operator*(double s, const Point& a) { return {s * a.u, s * a.v}; }
 inline double cross(const Point& a, const Point& b) { return a.u * b.v - a.v * b.u; }
-inline double norm(const Point& a) { return std::sqrt(a.u * a.u + a.v * a.v); }
+inline double dot(const Point& a, const Point& b) { return a.u * b.u + a.v * b.v; }
+inline double norm(const Point& a) { return std::sqrt(dot(a, a)); }
 
 // Min over the corners of the sine of the corner angle, signed: > 0 iff the quad is strictly
 // convex and counterclockwise; a zero-length edge gives -1. (The scaled Jacobian in uv.)
