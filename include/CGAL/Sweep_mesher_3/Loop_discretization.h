@@ -204,6 +204,22 @@ inline std::vector<std::size_t> interval_counts(const std::vector<double>& lengt
   return counts;
 }
 
+/// \ingroup PkgSweepMesher3Ref
+/// Interval counts that are each even: the even number (at least 2) nearest to length / h.
+/// Even sides between the corners of a cap let its quadrilateral mesher keep every corner as a
+/// coarse node with every coarse edge spanning two fine edges; an odd side forces a coarse edge
+/// of one or three fine edges next to a corner and a parity path across the cap.
+/// \param lengths the length of each curve
+/// \param h the target element size, positive
+/// \throws Sweep_error with `TOO_FEW_BOUNDARY_NODES` for a non-positive or non-finite `h`.
+inline std::vector<std::size_t> even_interval_counts(const std::vector<double>& lengths, double h)
+{
+  std::vector<std::size_t> counts = interval_counts(lengths, h, false); // checks h
+  for(std::size_t i = 0; i < counts.size(); ++i)
+    counts[i] = 2 * std::max<std::size_t>(1, std::size_t(std::llround(lengths[i] / (2 * h))));
+  return counts;
+}
+
 } // namespace Sweep_3
 } // namespace CGAL
 

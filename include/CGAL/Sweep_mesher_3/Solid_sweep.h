@@ -401,15 +401,16 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
       ++linking_edges;
     }
   }
-  // Each loop gets an even number of boundary edges, not only the caps as a whole: an odd loop
-  // forces the quadrilateral mesher into distorted cells along it.
+  // Each side of a linking face gets an even number of boundary edges, so every loop is even
+  // too: an odd side forces the cap's quadrilateral mesher into a parity path across the cap
+  // (measured: the toothed prism at size 0.2 goes from min 0.54 / mean 0.77 to 0.82 / 0.91).
   std::vector<std::size_t> counts;
   {
     std::size_t first = 0;
     for(std::size_t b = 0; b < topology.bands.size(); ++b)
     {
       const std::vector<double> lengths(cap_side_lengths.begin() + first, cap_side_lengths.begin() + first + curves[b].size());
-      const std::vector<std::size_t> band_counts = interval_counts(lengths, 1., true);
+      const std::vector<std::size_t> band_counts = even_interval_counts(lengths, 1.);
       counts.insert(counts.end(), band_counts.begin(), band_counts.end());
       first += curves[b].size();
     }

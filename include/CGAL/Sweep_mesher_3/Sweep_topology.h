@@ -193,6 +193,44 @@ make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default
     Polygon_mesh_processing::sharp_edges_segmentation(mesh, sharp_edge_angle, is_sharp, patch_id,
                                                       parameters::first_index(0)); // PMP numbers from 1 by default
 
+  // Creases that end inside a face (sharp edges with the same face on both sides, in a chain with
+  // a free end) would be slits, extra boundary loops; on triangulated smooth surfaces they are
+  // mostly artefacts of poor triangles. They are pruned from their free ends, so that only
+  // creases that join other sharp edges remain (the tip of a teardrop, from cap to cap).
+  {
+    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+    auto sharp_degree = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
+    for(vertex_descriptor v : vertices(mesh)) put(sharp_degree, v, 0);
+    for(auto e : edges(mesh))
+      if(get(is_sharp, e))
+      {
+        put(sharp_degree, source(e, mesh), get(sharp_degree, source(e, mesh)) + 1);
+        put(sharp_degree, target(e, mesh), get(sharp_degree, target(e, mesh)) + 1);
+      }
+    const auto is_crease = [&](halfedge_descriptor h) {
+      return get(is_sharp, edge(h, mesh)) && get(patch_id, face(h, mesh)) == get(patch_id, face(opposite(h, mesh), mesh));
+    };
+    std::vector<vertex_descriptor> free_ends;
+    for(vertex_descriptor v : vertices(mesh))
+      if(get(sharp_degree, v) == 1) free_ends.push_back(v);
+    while(!free_ends.empty())
+    {
+      const vertex_descriptor v = free_ends.back();
+      free_ends.pop_back();
+      if(get(sharp_degree, v) != 1) continue;
+      for(halfedge_descriptor h : halfedges_around_target(v, mesh))
+        if(is_crease(h))
+        {
+          put(is_sharp, edge(h, mesh), false);
+          put(sharp_degree, v, 0);
+          const vertex_descriptor w = source(h, mesh);
+          put(sharp_degree, w, get(sharp_degree, w) - 1);
+          if(get(sharp_degree, w) == 1) free_ends.push_back(w);
+          break;
+        }
+    }
+  }
+
   // Triangles, areas and centroids.
   std::size_t index_bound = 0;
   for(face_descriptor f : faces(mesh))
