@@ -111,14 +111,14 @@ int main()
 {
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse
-  // fails here (measured: 0.807, 0.706, 1, 0.721, 0.651, 0.750, 0.633).
+  // fails here (measured: 0.807, 0.706, 1, 0.721, 0.730, 0.750, 0.625).
   check_solid("extruded_disc.off", 0.78);
   check_solid("toothed_prism.off", 0.68);
   check_solid("l_shaped_prism.off", 0.98);
   check_solid("curved_cap_cylinder.off", 0.70);
-  check_solid("twisted_elliptic_loft.off", 0.63);
+  check_solid("twisted_elliptic_loft.off", 0.71);
   check_solid("tilted_tube.off", 0.73);
-  check_solid("bent_block_two_holes.off", 0.61);
+  check_solid("bent_block_two_holes.off", 0.60);
 
   // Size control: the unit cube (the inward box, reoriented) with small elements at one corner of
   // its source cap, as in the paper's example 7. Uniform size 0.125: a structured 8 x 8 x 8 grid.
@@ -132,7 +132,7 @@ int main()
     options.local_sizes.push_back({Point_3(0, 0, 0), 0.02});
     options.size_grading = 0.3;
     SW::Hexahedral_mesh_3<Point_3> graded_mesh;
-    const SW::Solid_sweep_report graded = check_solid("inward_box.off", 0.68, options, &graded_mesh); // measured 0.703
+    const SW::Solid_sweep_report graded = check_solid("inward_box.off", 0.79, options, &graded_mesh); // measured 0.813
     SWEEP_CHECK(graded.source_quads > uniform.source_quads);
     // Near the corner the edges follow the size field (0.02 + 0.3 d): short; far away, 0.125.
     const auto near_corner = source_edge_range_near(graded_mesh, Point_3(0, 0, 0), 0.05);

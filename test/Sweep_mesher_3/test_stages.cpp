@@ -221,6 +221,42 @@ void test_layers_fallback()
   levels.intervals = 0;
   levels.nodes.resize(source.size());
   SWEEP_CHECK_THROWS_WITH(SW::compute_layers(levels, loop_to_cap, cap, target, points, K()), "m = 0");
+
+  // A full turn of a helix whose caps contain its axis (the plane y = 0): half way, the level
+  // is that plane again, with its centroid in both cap planes, so both affine fits are singular
+  // and the least-squares similarities take over. Levels that are rigid motions of the source
+  // loop are reproduced exactly, interior node included.
+  {
+    const std::size_t m = 4;
+    std::vector<Eigen::Vector3d> loop;
+    for(int i = 0; i < 8; ++i)
+    {
+      const double a = 2 * CGAL_PI * i / 8;
+      loop.emplace_back(1 + 0.25 * std::cos(a), 0., 0.25 * std::sin(a)); // a circle in the plane y = 0
+    }
+    const auto turned = [](const Eigen::Vector3d& x, std::size_t k, std::size_t m) {
+      return Eigen::Vector3d(Eigen::AngleAxisd(2 * CGAL_PI * double(k) / double(m), Eigen::Vector3d::UnitZ()) * x +
+                             Eigen::Vector3d(0, 0, 1.2 * double(k) / double(m)));
+    };
+    SW::Sweep_levels helix;
+    helix.loop_nodes = loop.size();
+    helix.intervals = m;
+    for(std::size_t k = 0; k <= m; ++k)
+      for(const auto& x : loop) helix.nodes.push_back(turned(x, k, m));
+    std::vector<std::size_t> to_cap(loop.size());
+    for(std::size_t j = 0; j < loop.size(); ++j) to_cap[j] = j;
+    std::vector<Eigen::Vector3d> helix_source = loop, helix_target;
+    helix_source.emplace_back(1.05, 0., 0.1);
+    for(const auto& x : helix_source) helix_target.push_back(turned(x, m, m));
+    std::vector<K::Point_3> layer_points;
+    const auto helix_reports = SW::compute_layers(helix, to_cap, helix_source, helix_target, layer_points, K());
+    SWEEP_CHECK(helix_reports[2].similarity_fallback && !helix_reports[1].similarity_fallback);
+    for(std::size_t k = 0; k <= m; ++k)
+    {
+      const K::Point_3& p = layer_points[k * helix_source.size() + loop.size()];
+      SWEEP_CHECK((Eigen::Vector3d(p.x(), p.y(), p.z()) - turned(helix_source.back(), k, m)).norm() <= 1e-12);
+    }
+  }
 }
 
 std::vector<Eigen::Vector2d> polyline(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::vector<double>& s)

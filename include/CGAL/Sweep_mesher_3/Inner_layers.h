@@ -11,6 +11,10 @@
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
 
 #include <sstream>
 #include <vector>
@@ -48,6 +52,9 @@ struct Level_fit_report
   /// Weight of the target-side map: k/m (eq. 27), or 0 or 1 when the other side's fit
   /// was degenerate and the level relies on one cap alone.
   double target_weight = 0;
+  /// Both affine fits were singular and the level used least-squares similarities from both
+  /// caps instead (`fit_level_similarity_map()`), blended by k/m.
+  bool similarity_fallback = false;
 };
 
 namespace internal {
@@ -59,6 +66,28 @@ struct Blended_level_map
   Eigen::Matrix3d source_part, target_part;
   Eigen::Vector3d translation;
 };
+
+// Whether all the level nodes lie in one plane (a flat sweep, with no volume), within 1e-9 of
+// their extent.
+inline bool all_levels_in_one_plane(const std::vector<Eigen::Vector3d>& nodes)
+{
+  if(nodes.size() < 4) return true;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for(const auto& x : nodes) centre += x;
+  centre /= double(nodes.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  double extent = 0;
+  for(const auto& x : nodes)
+  {
+    scatter += (x - centre) * (x - centre).transpose();
+    extent = std::max(extent, (x - centre).norm());
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  const Eigen::Vector3d normal = eigen.eigenvectors().col(0);
+  for(const auto& x : nodes)
+    if(std::abs(normal.dot(x - centre)) > 1e-9 * extent) return false;
+  return true;
+}
 
 inline Blended_level_map blend_level_maps(const Level_affine_map_3& from_source,
                                           const Level_affine_map_3& from_target, double target_weight)
@@ -124,24 +153,39 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
       const Level_affine_map_3 from_target = // eq. (26)
         internal::fit_level_affine_map_unchecked(target_loops, level_loops, min_reciprocal_condition);
       const bool source_ok = std::isfinite(from_source.rms_residual), target_ok = std::isfinite(from_target.rms_residual);
-      if(!source_ok && !target_ok)
-      {
-        std::ostringstream msg;
-        msg << "level " << k << " of " << m
-            << ": the 3D loops are degenerate: the 9x9 normal matrices of eq. 23 in Knupp's coordinates have "
-               "reciprocal condition numbers "
-            << from_source.reciprocal_condition << " and " << from_target.reciprocal_condition
-            << " from both caps (the loops are collinear, or planar with the level centroid in both cap planes)";
-        throw Sweep_error(Error_code::DEGENERATE_LOOPS_3, msg.str());
-      }
       Level_fit_report& report = reports[k];
       report.source_reciprocal_condition = from_source.reciprocal_condition;
       report.target_reciprocal_condition = from_target.reciprocal_condition;
       report.source_rms_residual = from_source.rms_residual;
       report.target_rms_residual = from_target.rms_residual;
-      report.target_weight = !source_ok ? 1. : !target_ok ? 0. : double(k) / double(m); // eq. (27)
-
-      const internal::Blended_level_map phi_k = internal::blend_level_maps(from_source, from_target, report.target_weight);
+      internal::Blended_level_map phi_k;
+      if(!source_ok && !target_ok)
+      {
+        const Level_linear_map_3 similar_source = fit_level_similarity_map(source_loops, level_loops);
+        const Level_linear_map_3 similar_target = fit_level_similarity_map(target_loops, level_loops);
+        if(!similar_source.valid || !similar_target.valid || internal::all_levels_in_one_plane(levels.nodes))
+        {
+          std::ostringstream msg;
+          msg << "level " << k << " of " << m
+              << ": the 3D loops are degenerate: the 9x9 normal matrices of eq. 23 in Knupp's coordinates have "
+                 "reciprocal condition numbers "
+              << from_source.reciprocal_condition << " and " << from_target.reciprocal_condition
+              << " from both caps (the loops are collinear, or planar with the level centroid in both cap planes; "
+                 "here no similarity fits them either, or every level lies in one plane: a flat sweep)";
+          throw Sweep_error(Error_code::DEGENERATE_LOOPS_3, msg.str());
+        }
+        report.similarity_fallback = true;
+        report.target_weight = double(k) / double(m); // eq. (27)
+        const double w = report.target_weight;
+        phi_k.source_part = (1 - w) * similar_source.linear_part;
+        phi_k.target_part = w * similar_target.linear_part;
+        phi_k.translation = (1 - w) * similar_source.translation + w * similar_target.translation;
+      }
+      else
+      {
+        report.target_weight = !source_ok ? 1. : !target_ok ? 0. : double(k) / double(m); // eq. (27)
+        phi_k = internal::blend_level_maps(from_source, from_target, report.target_weight);
+      }
       const Eigen::Vector3d* level_k = levels.nodes.data() + k * n;
       typename Traits::Point_3* layer_k = layer_points.data() + k * N;
       for(std::size_t i = 0; i < N; ++i) // eq. (27)-(28); loop nodes take the level's node exactly

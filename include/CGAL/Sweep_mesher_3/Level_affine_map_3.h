@@ -10,6 +10,7 @@
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>
@@ -42,6 +43,41 @@ struct Level_affine_map_3
     return linear_part * (level_centroid - 2 * cap_centroid) + cap_centroid;
   }
 };
+
+/// \ingroup PkgSweepMesher3Ref
+/// A map \f$ x \mapsto A x + b \f$ from the loops of a cap to those of a level.
+struct Level_linear_map_3
+{
+  Eigen::Matrix3d linear_part = Eigen::Matrix3d::Identity(); ///< \f$ A \f$
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();     ///< \f$ b \f$
+  bool valid = false; ///< false when the loops do not determine the map (collinear nodes)
+};
+
+/// \ingroup PkgSweepMesher3Ref
+/// The least-squares similarity (rotation, uniform scale and translation; Umeyama's method)
+/// that maps the cap loop nodes `cap_loops` onto the level loop nodes `level_loops`. It is the
+/// fallback of the inner layers when the affine maps of eq. (25)-(26) are singular from both
+/// caps (planar loops whose centroid lies in both cap planes, as half way along a full turn of a
+/// helix whose caps contain its axis): three or more non-collinear nodes always determine it.
+inline Level_linear_map_3 fit_level_similarity_map(const std::vector<Eigen::Vector3d>& cap_loops,
+                                                   const std::vector<Eigen::Vector3d>& level_loops)
+{
+  Level_linear_map_3 map;
+  const std::size_t n = cap_loops.size();
+  if(n < 3 || level_loops.size() != n) return map;
+  Eigen::Matrix3Xd from(3, n), to(3, n);
+  for(std::size_t i = 0; i < n; ++i) { from.col(i) = cap_loops[i]; to.col(i) = level_loops[i]; }
+  // Collinear (or coincident) nodes leave a rotation about their line free.
+  Eigen::Matrix3Xd centred = from.colwise() - from.rowwise().mean();
+  const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(centred);
+  const Eigen::Vector3d sigma = svd.singularValues();
+  if(!(sigma[1] > 1e-9 * sigma[0])) return map;
+  const Eigen::Matrix4d t = Eigen::umeyama(from, to, true);
+  map.linear_part = t.topLeftCorner<3, 3>();
+  map.translation = t.topRightCorner<3, 1>();
+  map.valid = map.linear_part.allFinite() && map.translation.allFinite();
+  return map;
+}
 
 namespace internal {
 

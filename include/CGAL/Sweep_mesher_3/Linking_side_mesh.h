@@ -301,18 +301,26 @@ void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const Parame
   const std::vector<double> t_left = normalized_arc_lengths(left), t_right = normalized_arc_lengths(right);
   for(int pass = 0; pass < 2; ++pass) // the second pass measures the lines on the moved nodes
   {
-    // Each level of a closed band turns to the position closest to the blend of its bottom and
-    // top nodes, (1 - t) b_i + t t_i, over all its nodes: where the band twists, the levels
-    // follow the twist; where it bends, the blend's shift towards the bend's axis is the same
-    // for every node and does not turn the level.
-    if(closed_band)
+    // The levels of a closed band are turned round it in two steps. First each level, from the
+    // bottom up, turns to the position closest in space (least squares over its nodes) to the
+    // level below it: the nodes follow the band wherever it goes, a bend or a helix. Then the
+    // turn that the top would need to match the last level is spread over the levels in
+    // proportion to t, so that they meet the top's nodes: where the band twists, the levels
+    // follow the twist evenly.
+    if(closed_band && levels > 2)
+    {
+      const auto row = [&](std::size_t k) {
+        return std::vector<Eigen::Vector3d>(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
+      };
+      for(std::size_t k = 1; k + 1 < levels; ++k)
+        turn_closed_level(grid, k, best_turn_of_closed_level(grid, k, row(k - 1)), surface, traits);
+      const double top_turn = best_turn_of_closed_level(grid, levels - 1, row(levels - 2));
       for(std::size_t k = 1; k + 1 < levels; ++k)
       {
         const double t = 0.5 * (t_left[k] + t_right[k]);
-        std::vector<Eigen::Vector3d> predicted(columns);
-        for(std::size_t i = 0; i < columns; ++i) predicted[i] = (1 - t) * bottom[i] + t * top[i];
-        turn_closed_level(grid, k, best_turn_of_closed_level(grid, k, predicted), surface, traits);
+        turn_closed_level(grid, k, -t * top_turn, surface, traits);
       }
+    }
     for(std::size_t i = 1; i + 1 < columns; ++i)
     {
       std::vector<double> wanted(levels);
