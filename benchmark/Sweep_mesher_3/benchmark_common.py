@@ -1,0 +1,66 @@
+"""Pieces shared by the benchmark scripts of Sweep_mesher_3 (run with /usr/bin/python3)."""
+
+import os
+import platform
+
+
+def cpu_model():
+    """The CPU model from /proc/cpuinfo, or the machine type."""
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.machine()
+
+
+def machine_line():
+    return "Machine: %s, %d cores, %s; one thread each." % (cpu_model(), os.cpu_count(), platform.platform())
+
+
+def verdict_quality(points, cells, cell_type):
+    """VTK vtkMeshQuality scaled Jacobian (Verdict) of the cells: a numpy array, one per cell.
+    `cell_type` is "quad" (points in the plane, z = 0) or "hexahedron"."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    grid = vtk.vtkUnstructuredGrid()
+    vp = vtk.vtkPoints()
+    for p in points:
+        vp.InsertNextPoint(p[0], p[1], p[2] if len(p) > 2 else 0.0)
+    grid.SetPoints(vp)
+    vtk_type = vtk.VTK_QUAD if cell_type == "quad" else vtk.VTK_HEXAHEDRON
+    for c in cells:
+        ids = vtk.vtkIdList()
+        for v in c:
+            ids.InsertNextId(int(v))
+        grid.InsertNextCell(vtk_type, ids)
+    mq = vtk.vtkMeshQuality()
+    mq.SetInputData(grid)
+    if cell_type == "quad":
+        mq.SetQuadQualityMeasureToScaledJacobian()
+    else:
+        mq.SetHexQualityMeasureToScaledJacobian()
+    mq.Update()
+    return vtk_to_numpy(mq.GetOutput().GetCellData().GetArray("Quality"))
+
+
+def replace_results_section(results, marker, lines):
+    """Writes `lines` (starting with `marker`) in place of that section of `results`: from the
+    marker to the next "<!-- section: " marker or the end; appended when it is not there."""
+    text = open(results).read() if os.path.exists(results) else ""
+    start = text.find(marker)
+    if start >= 0:
+        end = text.find("<!-- section: ", start + len(marker))
+        text = text[:start] + "\n".join(lines) + ("\n" + text[end:] if end >= 0 else "")
+    else:
+        text = text.rstrip("\n") + "\n\n" + "\n".join(lines)
+    open(results, "w").write(text)
+
+
+def build_release_target(root, build, target):
+    """Configures `root` in `build` (Release, benchmarks on) and builds `target`; returns nothing."""
+    import subprocess
+    subprocess.run(["cmake", "-S", root, "-B", build, "-DCMAKE_BUILD_TYPE=Release",
+                    "-DSWEEP_MESHER_3_BUILD_BENCHMARKS=ON"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", build, "--target", target], check=True, stdout=subprocess.DEVNULL)
