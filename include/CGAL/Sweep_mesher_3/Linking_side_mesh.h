@@ -6,6 +6,7 @@
 // Section 2.3: a linking side is mappable (four logical sides) and is meshed with a structured
 // grid by transfinite interpolation (TFI) in its parameter space, then lifted by its phi.
 
+#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
 
@@ -200,13 +201,10 @@ void respace_grid_line(Structured_side_grid& grid, std::size_t first, std::size_
   std::vector<Eigen::Vector2d> line_uv;
   for(std::size_t j = 0; j < count; ++j) { line.push_back(grid.points[first + j * stride]); line_uv.push_back(grid.uv[first + j * stride]); }
   const std::vector<double> f = normalized_arc_lengths(line);
-  std::size_t segment = 0;
   for(std::size_t j = 1; j + 1 < count; ++j)
   {
-    while(segment + 2 < count && f[segment + 1] < wanted[j]) ++segment;
-    const double piece = f[segment + 1] - f[segment];
-    const double w = piece > 0 ? std::min(1., std::max(0., (wanted[j] - f[segment]) / piece)) : 0.;
-    const Eigen::Vector2d uv = (1 - w) * line_uv[segment] + w * line_uv[segment + 1];
+    const Polyline_position at = position_at_arc_length_fraction(f, wanted[j]);
+    const Eigen::Vector2d uv = (1 - at.t) * line_uv[at.segment] + at.t * line_uv[at.segment + 1];
     grid.uv[first + j * stride] = uv;
     grid.points[first + j * stride] = to_eigen(surface.point(to_point_2(uv, traits)), traits);
   }
@@ -222,12 +220,7 @@ inline double best_turn_of_closed_level(const Structured_side_grid& grid, std::s
   const std::vector<Eigen::Vector3d> line(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
   const std::vector<double> f = normalized_arc_lengths(line);
   const auto point_at = [&](double fraction) {
-    fraction -= std::floor(fraction);
-    std::size_t j = 0;
-    while(j + 2 < columns && f[j + 1] < fraction) ++j;
-    const double piece = f[j + 1] - f[j];
-    const double w = piece > 0 ? std::min(1., std::max(0., (fraction - f[j]) / piece)) : 0.;
-    return Eigen::Vector3d((1 - w) * line[j] + w * line[j + 1]);
+    return point_on_polyline(line, position_at_arc_length_fraction(f, fraction - std::floor(fraction)));
   };
   const auto misfit = [&](double turn) {
     double sum = 0;
@@ -269,17 +262,12 @@ void turn_closed_level(Structured_side_grid& grid, std::size_t k, double start,
   double best = start - std::floor(start);
   if(best > 0.5) best -= 1; // the equivalent turn nearest to none
   const Eigen::Vector2d period = line_uv.back() - line_uv.front();
-  std::size_t segment = 0;
   for(std::size_t i = 0; i < columns; ++i)
   {
-    double wanted = f[i] + best;
+    const double wanted = f[i] + best;
     const double wraps = std::floor(wanted);
-    wanted -= wraps;
-    segment = 0;
-    while(segment + 2 < columns && f[segment + 1] < wanted) ++segment;
-    const double piece = f[segment + 1] - f[segment];
-    const double w = piece > 0 ? std::min(1., std::max(0., (wanted - f[segment]) / piece)) : 0.;
-    const Eigen::Vector2d uv = (1 - w) * line_uv[segment] + w * line_uv[segment + 1] + wraps * period;
+    const Polyline_position at = position_at_arc_length_fraction(f, wanted - wraps);
+    const Eigen::Vector2d uv = (1 - at.t) * line_uv[at.segment] + at.t * line_uv[at.segment + 1] + wraps * period;
     grid.uv[k * columns + i] = uv;
     grid.points[k * columns + i] = to_eigen(surface.point(to_point_2(uv, traits)), traits);
   }

@@ -48,8 +48,9 @@ inline std::vector<double> cumulative_arc_lengths(const std::vector<Eigen::Vecto
 inline Polyline_position position_at_arc_length_fraction(const std::vector<double>& length, double fraction)
 {
   const double wanted = fraction * length.back();
-  std::size_t segment = 0;
-  while(segment + 2 < length.size() && length[segment + 1] < wanted) ++segment;
+  // The first segment whose end reaches `wanted` (the last one if none does).
+  const std::size_t segment =
+    std::size_t(std::lower_bound(length.begin() + 1, length.end() - 1, wanted) - (length.begin() + 1));
   const double piece = length[segment + 1] - length[segment];
   Polyline_position p;
   p.segment = segment;
