@@ -37,3 +37,9 @@ add_executable(cap_mesher_tool cap_mesher_tool.cpp)
 target_link_libraries(cap_mesher_tool PRIVATE CGAL::Sweep_mesher_3)
 target_compile_options(cap_mesher_tool PRIVATE -O3)
 target_compile_definitions(cap_mesher_tool PRIVATE NDEBUG)
+
+# The C++ side of the target cap projection comparison (compare_projection_with_aabb.py).
+add_executable(projection_tool projection_tool.cpp)
+target_link_libraries(projection_tool PRIVATE CGAL::Sweep_mesher_3)
+target_compile_options(projection_tool PRIVATE -O3)
+target_compile_definitions(projection_tool PRIVATE NDEBUG)
