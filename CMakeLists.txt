@@ -10,6 +10,7 @@ endif()
 
 option(SWEEP_MESHER_3_BUILD_EXAMPLES "Build the examples and the sweep_mesh program" ${SWEEP_MESHER_3_TOP_LEVEL})
 option(SWEEP_MESHER_3_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(SWEEP_MESHER_3_WITH_VTK "sweep_mesh --picture: offscreen PNG pictures with VTK 9 (libvtk9-dev)" OFF)
 option(BUILD_TESTING "Build the test suite (CGAL test harness)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)

@@ -7,6 +7,7 @@ for option in "$@"; do
   case "$option" in
     --with-benchmarks) needed+=(libbenchmark-dev) ;;
     --with-doc) needed+=(doxygen) ;;
+    --with-pictures) needed+=(libvtk9-dev xvfb xauth) ;; # sweep_mesh --picture (-DSWEEP_MESHER_3_WITH_VTK=ON)
     *) echo "install_dependencies.sh: unknown option $option" >&2; exit 2 ;;
   esac
 done

@@ -36,3 +36,67 @@ if(BUILD_TESTING AND TEST execution___of__sweep_write_formats)
     FIXTURES_REQUIRED "sweep_example_files;${PROJECT_NAME}"
     LABELS "${PROJECT_NAME}")
 endif()
+
+# sweep_mesh --picture: an optional VTK renderer, in a static library of its own so that VTK's
+# headers and CGAL's never share a translation unit and the package keeps its three dependencies.
+if(SWEEP_MESHER_3_WITH_VTK AND TARGET sweep_mesh)
+  set(sweep_picture_vtk_components
+    CommonCore CommonDataModel FiltersGeometry IOImage
+    RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType)
+  find_package(VTK 9 QUIET COMPONENTS ${sweep_picture_vtk_components})
+  if(NOT VTK_FOUND)
+    message(FATAL_ERROR "SWEEP_MESHER_3_WITH_VTK=ON needs VTK 9 with ${sweep_picture_vtk_components} "
+      "(Debian: apt-get install libvtk9-dev, or bash scripts/install_dependencies.sh --with-pictures). "
+      "${VTK_NOT_FOUND_MESSAGE}")
+  endif()
+  # Debian's VTK renders through X11; the renderer checks the display before VTK would abort.
+  find_package(X11)
+  if(NOT X11_FOUND)
+    message(FATAL_ERROR "SWEEP_MESHER_3_WITH_VTK=ON needs Xlib (Debian: libx11-dev)")
+  endif()
+  add_library(sweep_mesh_picture STATIC picture/Hex_mesh_picture.cpp)
+  target_include_directories(sweep_mesh_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/picture)
+  target_compile_features(sweep_mesh_picture PUBLIC cxx_std_17)
+  target_link_libraries(sweep_mesh_picture PRIVATE ${VTK_LIBRARIES} X11::X11)
+  vtk_module_autoinit(TARGETS sweep_mesh_picture MODULES ${VTK_LIBRARIES})
+  target_link_libraries(sweep_mesh PRIVATE sweep_mesh_picture)
+  target_compile_definitions(sweep_mesh PRIVATE SWEEP_MESHER_3_WITH_VTK=1)
+endif()
+
+if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
+  find_program(SWEEP_MESHER_3_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT SWEEP_MESHER_3_PYTHON)
+    message(FATAL_ERROR "examples: /usr/bin/python3 with VTK (python3-vtk9) is required for the picture tests")
+  endif()
+  if(SWEEP_MESHER_3_WITH_VTK)
+    find_program(SWEEP_MESHER_3_XVFB_RUN xvfb-run)
+    if(NOT SWEEP_MESHER_3_XVFB_RUN)
+      message(FATAL_ERROR "the picture tests run sweep_mesh under xvfb-run (Debian: xvfb and xauth, "
+        "or bash scripts/install_dependencies.sh --with-pictures)")
+    endif()
+    # The L-shaped prism: small (a second or so), and its layers are easy to see.
+    add_test(NAME sweep_mesh_picture
+      COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a $<TARGET_FILE:sweep_mesh>
+              ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off --size 0.25
+              -o picture.vtu --picture picture.png --picture-cut --quiet
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    add_test(NAME sweep_mesh_picture_readback
+      COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py picture.png
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    add_test(NAME sweep_mesh_picture_without_display
+      COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-display
+              $<TARGET_FILE:sweep_mesh> ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    set_tests_properties(sweep_mesh_picture PROPERTIES FIXTURES_SETUP sweep_mesh_picture_file)
+    set_tests_properties(sweep_mesh_picture_readback PROPERTIES FIXTURES_REQUIRED "sweep_mesh_picture_file")
+    set(sweep_picture_tests sweep_mesh_picture sweep_mesh_picture_readback sweep_mesh_picture_without_display)
+  else()
+    add_test(NAME sweep_mesh_picture_needs_vtk
+      COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-vtk
+              $<TARGET_FILE:sweep_mesh> ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    set(sweep_picture_tests sweep_mesh_picture_needs_vtk)
+  endif()
+  set_property(TEST ${sweep_picture_tests} APPEND PROPERTY FIXTURES_REQUIRED "sweep_mesh;${PROJECT_NAME}")
+  set_property(TEST ${sweep_picture_tests} APPEND PROPERTY LABELS "${PROJECT_NAME}")
+endif()

@@ -9,6 +9,9 @@
 #include <CGAL/Sweep_mesher_3/IO/write_hexahedral_mesh.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
 #include <CGAL/Sweep_mesher_3/Solid_sweep.h>
+#if SWEEP_MESHER_3_WITH_VTK
+#include "Hex_mesh_picture.h" // VTK stays in its own library; this side passes plain arrays
+#endif
 
 #include <chrono>
 #include <cstdlib>
@@ -28,7 +31,7 @@ namespace {
 const char* const usage_text =
   "usage: sweep_mesh INPUT [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--size-at x,y,z,h]... [--size-grading G]\n"
   "                  [--layers M] [--sharp-angle DEG] [--source-near x,y,z] [--target-near x,y,z]\n"
-  "                  [--report REPORT.json] [--quiet]\n";
+  "                  [--report REPORT.json] [--picture PICTURE.png [--picture-cut]] [--quiet]\n";
 
 const char* const help_text =
   "Meshes a one-to-one sweepable solid with hexahedra (Roca, Sarrate and Huerta, IMR 2004).\n"
@@ -47,6 +50,9 @@ const char* const help_text =
   "  --source-near x,y,z   choose as source cap the face nearest to this point\n"
   "  --target-near x,y,z   choose as target cap the face nearest to this point\n"
   "  --report FILE.json    write the figures and the stage times as JSON\n"
+  "  --picture FILE.png    render the mesh's boundary with its element edges (1200x900, needs a\n"
+  "                        build with -DSWEEP_MESHER_3_WITH_VTK=ON and an X display: xvfb-run -a)\n"
+  "  --picture-cut         add a view of the middle layer colored by scaled Jacobian\n"
   "  --quiet               print nothing but errors\n"
   "  --help                this text\n"
   "\n"
@@ -81,8 +87,8 @@ Point_3 parse_point(const std::string& option, const std::string& text)
 
 struct Options
 {
-  std::string input, output, report;
-  bool quiet = false;
+  std::string input, output, report, picture;
+  bool quiet = false, picture_cut = false;
   SW::Solid_sweep_options<Point_3> sweep;
 };
 
@@ -134,12 +140,19 @@ Options parse_arguments(int argc, char** argv)
     else if(arg == "--source-near") options.sweep.source_near = parse_point(arg, value());
     else if(arg == "--target-near") options.sweep.target_near = parse_point(arg, value());
     else if(arg == "--report") options.report = value();
+    else if(arg == "--picture") options.picture = value();
+    else if(arg == "--picture-cut") options.picture_cut = true;
     else if(arg == "--quiet") options.quiet = true;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option " + arg);
     else if(options.input.empty()) options.input = arg;
     else throw Usage_error("more than one input: '" + options.input + "' and '" + arg + "'");
   }
   if(options.input.empty()) throw Usage_error("no input file");
+  if(options.picture_cut && options.picture.empty()) throw Usage_error("--picture-cut needs --picture FILE.png");
+#if !SWEEP_MESHER_3_WITH_VTK
+  if(!options.picture.empty())
+    throw Usage_error("--picture needs a build with -DSWEEP_MESHER_3_WITH_VTK=ON (Debian package libvtk9-dev)");
+#endif
   if(options.output.empty())
   {
     const std::size_t dot = options.input.find_last_of('.'), slash = options.input.find_last_of('/');
@@ -193,6 +206,29 @@ void write_report(const std::string& filename, const Options& options, const SW:
   file.commit();
 }
 
+#if SWEEP_MESHER_3_WITH_VTK
+void write_picture(const Options& options, const SW::Hexahedral_mesh_3<Point_3>& mesh, std::size_t layers,
+                   const std::vector<double>& scaled_jacobians, const SW::Quality_summary& quality)
+{
+  namespace P = Sweep_mesher_3_picture;
+  std::vector<std::array<double, 3>> points;
+  points.reserve(mesh.number_of_vertices());
+  for(const Point_3& p : mesh.points()) points.push_back({p.x(), p.y(), p.z()});
+  P::Hex_mesh_picture_options picture;
+  picture.cut = options.picture_cut;
+  const std::size_t slash = options.input.find_last_of('/');
+  std::ostringstream title;
+  title << options.input.substr(slash == std::string::npos ? 0 : slash + 1) << ": " << quality.number_of_hexahedra
+        << " hexahedra, scaled Jacobian min " << std::fixed << std::setprecision(2) << quality.min_scaled_jacobian
+        << " mean " << quality.mean_scaled_jacobian;
+  picture.title = title.str();
+  // Node i of layer k is k * N + i (Hexahedra_from_layers.h).
+  const std::size_t nodes_per_layer = mesh.number_of_vertices() / (layers + 1);
+  P::write_hex_mesh_picture(options.picture, points, mesh.hexahedra(), scaled_jacobians,
+                            P::layers_of_swept_cells(mesh.hexahedra(), nodes_per_layer), picture);
+}
+#endif
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -216,6 +252,16 @@ int main(int argc, char** argv)
                 << stage_seconds.back().second << " s  " << what << std::endl;
   };
 
+#if SWEEP_MESHER_3_WITH_VTK
+  // Before any work: without a display nothing could be drawn, so nothing is written.
+  try { if(!options.picture.empty()) Sweep_mesher_3_picture::check_picture_display(); }
+  catch(const Sweep_mesher_3_picture::Picture_error& e)
+  {
+    std::cerr << "sweep_mesh: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  }
+#endif
+
   try
   {
     CGAL::Surface_mesh<Point_3> solid;
@@ -229,14 +275,32 @@ int main(int argc, char** argv)
 
     const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
     stage_done("quality", "");
-    SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", SW::scaled_jacobians(mesh)}});
+    const std::vector<double> scaled_jacobians = SW::scaled_jacobians(mesh);
+    SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}});
     stage_done("write", options.output);
+    std::string picture_failure; // the mesh and the report stay even if the picture fails
+#if SWEEP_MESHER_3_WITH_VTK
+    if(!options.picture.empty())
+    {
+      try
+      {
+        write_picture(options, mesh, sweep.layers, scaled_jacobians, quality);
+        stage_done("picture", options.picture);
+      }
+      catch(const Sweep_mesher_3_picture::Picture_error& e) { picture_failure = e.what(); }
+    }
+#endif
     if(!options.report.empty()) write_report(options.report, options, sweep, quality, mesh.number_of_vertices(), stage_seconds);
     if(!options.quiet)
     {
       std::cout << "hexahedra " << quality.number_of_hexahedra << ", vertices " << mesh.number_of_vertices()
                 << std::setprecision(4) << ", scaled Jacobian min " << quality.min_scaled_jacobian << " mean "
                 << quality.mean_scaled_jacobian << ", inverted " << quality.number_of_inverted << std::endl;
+    }
+    if(!picture_failure.empty())
+    {
+      std::cerr << "sweep_mesh: " << options.picture << ": " << picture_failure << std::endl;
+      return EXIT_FAILURE;
     }
     if(quality.number_of_inverted > 0)
     {
