@@ -17,6 +17,7 @@
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/Sweep_levels_assembly.h>
 #include <CGAL/Sweep_mesher_3/Target_cap_projection.h>
+#include <CGAL/Sweep_mesher_3/Target_cap_smoothing.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>
@@ -96,6 +97,16 @@ public:
   /// meshes must meet each other and the caps. Default 1e-7.
   void set_matching_tolerance(double relative_tolerance) { relative_tolerance_ = relative_tolerance; }
 
+  /// When the projected target cap mesh is smoothed in the target's parameter space (the paper's
+  /// target smoothing, for caps that are not affine images of each other): by default when a
+  /// projected quad folds or a node falls outside the target, or when the worst quad's scaled
+  /// Jacobian in uv is below `smooth_below` (default 0: folds only).
+  void set_target_smoothing(Sweep_3::Target_smoothing policy, double smooth_below = 0.)
+  {
+    target_smoothing_ = policy;
+    smooth_target_below_ = smooth_below;
+  }
+
   /// Runs the stages and returns the hexahedral mesh.
   /// \throws Sweep_3::Sweep_error with a message naming the problem when the input is invalid.
   Hexahedral_mesh mesh()
@@ -147,7 +158,25 @@ public:
         target_boundary_uv.push_back(boundary_.target_uv[l][j]);
       }
     psi_ = Sweep_3::fit_parametric_affine_map(source_boundary_uv, target_boundary_uv); // eq. (4)-(14)
-    target_ = Sweep_3::project_onto_target_cap(*source_, boundary_.target_uv, psi_, *target_surface_, traits_); // eq. (15)
+    target_ = Sweep_3::Target_cap_nodes();
+    target_.uv = Sweep_3::target_cap_parameters(*source_, boundary_.target_uv, psi_); // eq. (14)
+    std::vector<bool> outside = Sweep_3::lift_target_cap_nodes(target_, *target_surface_, traits_); // eq. (15)
+    target_smoothing_report_ = Sweep_3::smooth_target_cap_parameters(*source_, target_.uv, outside, target_smoothing_,
+                                                                     smooth_target_below_);
+    if(target_smoothing_report_.smoothed) outside = Sweep_3::lift_target_cap_nodes(target_, *target_surface_, traits_);
+    for(std::size_t i = 0; i < outside.size(); ++i)
+      if(outside[i])
+        throw Sweep_3::projection_outside_target_error(
+          i, target_, *target_surface_, traits_,
+          target_smoothing_report_.smoothed ? "it stays outside after the target smoothing"
+                                            : "the caps differ too much for the affine projection of eq. 14; the target needs smoothing");
+    if(target_smoothing_report_.folded_after > 0)
+    {
+      std::ostringstream msg;
+      msg << target_smoothing_report_.folded_after << " target cap quadrilaterals stay folded after the target smoothing ("
+          << target_smoothing_report_.folded_before << " folded after the projection of eq. 14)";
+      throw Sweep_3::Sweep_error(Sweep_3::Error_code::FOLDED_TARGET_CAP, msg.str());
+    }
 
     // Step 4: inner layers and hexahedra (section 2.4).
     std::vector<std::size_t> loop_node_to_cap_node;
@@ -167,6 +196,8 @@ public:
   const Sweep_3::Cap_quad_mesh& source_cap() const { return *source_; }
   /// The target cap nodes, in the order of the source nodes (eq.\ 15).
   const Sweep_3::Target_cap_nodes& target_cap() const { return target_; }
+  /// Whether the target cap mesh was smoothed, and why (folds, nodes outside).
+  const Sweep_3::Target_smoothing_report& target_smoothing_report() const { return target_smoothing_report_; }
   /// The fitted map \f$ \psi_0 \f$ between the caps' parameter spaces (eq.\ 14).
   const Sweep_3::Parametric_affine_map_2& parametric_map() const { return psi_; }
   /// How each level was computed (conditioning, residuals, blend weight).
@@ -193,10 +224,13 @@ private:
   std::vector<std::vector<Eigen::Vector2d>> target_loops_uv_;
   std::vector<std::vector<Linking_side>> bands_;
   double relative_tolerance_ = 1e-7;
+  Sweep_3::Target_smoothing target_smoothing_ = Sweep_3::Target_smoothing::WHEN_NEEDED;
+  double smooth_target_below_ = 0.;
 
   Sweep_3::Sweep_boundary boundary_;
   Sweep_3::Parametric_affine_map_2 psi_;
   Sweep_3::Target_cap_nodes target_;
+  Sweep_3::Target_smoothing_report target_smoothing_report_;
   std::vector<Sweep_3::Level_fit_report> level_reports_;
   bool source_reversed_ = false;
 };

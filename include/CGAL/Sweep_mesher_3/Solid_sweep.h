@@ -55,6 +55,8 @@ struct Solid_sweep_options
   std::vector<Local_element_size<Point_3>> local_sizes;
   /// Growth of the element size per unit length away from each local size.
   double size_grading = 0.25;
+  /// When the projected target cap mesh is smoothed (see `Sweep_mesher_3::set_target_smoothing()`).
+  Target_smoothing target_smoothing = Target_smoothing::WHEN_NEEDED;
 };
 
 /// \ingroup PkgSweepMesher3Ref
@@ -68,6 +70,7 @@ struct Solid_sweep_report
   std::size_t source_quads = 0;  ///< quadrilaterals of the source (and target) cap
   double source_cap_min_scaled_jacobian = 0;  ///< worst `quadrilateral_scaled_jacobian()` of the source cap
   double source_cap_mean_scaled_jacobian = 0; ///< mean of the same
+  Target_smoothing_report target_smoothing;   ///< whether the target cap was smoothed, and why
 };
 
 /// \ingroup PkgSweepMesher3Ref
@@ -571,8 +574,15 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
   // Steps 2 and 4: the paper's projection and inner layers.
   mesher.set_source_cap(source_mesh);
   mesher.set_target_cap(target_cap, target_loops_uv);
+  mesher.set_target_smoothing(options.target_smoothing);
   Hexahedral_mesh_3<Point_3> hexahedra = mesher.mesh();
-  progress("project and sweep", std::to_string(hexahedra.number_of_hexahedra()) + " hexahedra");
+  report.target_smoothing = mesher.target_smoothing_report();
+  std::ostringstream sweep_line;
+  sweep_line << hexahedra.number_of_hexahedra() << " hexahedra";
+  if(report.target_smoothing.smoothed)
+    sweep_line << "; target cap smoothed (" << report.target_smoothing.folded_before << " folded quadrilaterals, "
+               << report.target_smoothing.outside_before << " nodes outside after the projection)";
+  progress("project and sweep", sweep_line.str());
   return hexahedra;
 }
 

@@ -38,7 +38,8 @@ enum class Error_code
   NOT_SWEEPABLE,            ///< no pair of faces of the solid (or not the named pair) bounds a one-to-one sweep
   PARAMETERIZATION_FAILED,  ///< a face of the solid is not a disc (with holes) or annulus as its role needs, or no parameterizer mapped it one to one
   ODD_NUMBER_OF_BOUNDARY_NODES, ///< the boundary loops of a domain to mesh with quads have an odd total number of nodes
-  PROJECTION_OUTSIDE_TARGET     ///< a projected source node falls outside a target cap defined on a bounded domain
+  PROJECTION_OUTSIDE_TARGET,    ///< a projected source node falls outside a target cap defined on a bounded domain
+  FOLDED_TARGET_CAP             ///< the projected target cap mesh folds and the target smoothing could not unfold it
 };
 
 /// \ingroup PkgSweepMesher3Ref

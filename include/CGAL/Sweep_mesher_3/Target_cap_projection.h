@@ -13,6 +13,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -28,42 +29,44 @@ struct Target_cap_nodes
 };
 
 /// \ingroup PkgSweepMesher3Ref
-/// Projects the source cap nodes onto the target cap (eq.\ 15): interior nodes by
-/// \f$ \phi_T(\psi_0(u_S)) \f$; boundary node `source_cap.boundary_loops[l][j]` takes the given
-/// target parameter `target_boundary_uv[l][j]`, so the target mesh conforms to the linking sides.
-///
-/// \tparam ParametricSurface a model of `ParametricSurface_3`
-/// \throws Sweep_error with `NON_FINITE_RESULT` when phi returns a non-finite point.
-template <class ParametricSurface, class Traits>
-Target_cap_nodes project_onto_target_cap(const Cap_quad_mesh& source_cap,
-                                         const std::vector<std::vector<Eigen::Vector2d>>& target_boundary_uv,
-                                         const Parametric_affine_map_2& psi,
-                                         const ParametricSurface& target_surface,
-                                         const Traits& traits)
+/// The target parameters of the source cap nodes (eq.\ 14): interior node `i` at
+/// \f$ \psi_0(u_S) \f$; boundary node `source_cap.boundary_loops[l][j]` at the given target
+/// parameter `target_boundary_uv[l][j]`, so the target mesh conforms to the linking sides.
+inline std::vector<Eigen::Vector2d> target_cap_parameters(const Cap_quad_mesh& source_cap,
+                                                          const std::vector<std::vector<Eigen::Vector2d>>& target_boundary_uv,
+                                                          const Parametric_affine_map_2& psi)
 {
   CGAL_precondition(target_boundary_uv.size() == source_cap.boundary_loops.size());
-  Target_cap_nodes target;
-  target.uv.resize(source_cap.number_of_nodes());
+  std::vector<Eigen::Vector2d> uv(source_cap.number_of_nodes());
   for(std::size_t i = 0; i < source_cap.number_of_nodes(); ++i)
-    target.uv[i] = psi(source_cap.uv[i]); // eq. (14)
+    uv[i] = psi(source_cap.uv[i]); // eq. (14)
   for(std::size_t l = 0; l < source_cap.boundary_loops.size(); ++l)
   {
     CGAL_precondition(target_boundary_uv[l].size() == source_cap.boundary_loops[l].size());
     for(std::size_t j = 0; j < source_cap.boundary_loops[l].size(); ++j)
-      target.uv[source_cap.boundary_loops[l][j]] = target_boundary_uv[l][j];
+      uv[source_cap.boundary_loops[l][j]] = target_boundary_uv[l][j];
   }
-  target.points.resize(target.uv.size());
+  return uv;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Lifts target parameters onto the target cap (eq.\ 15): `target.points[i]` is
+/// \f$ \phi_T(\) `target.uv[i]` \f$. A surface defined on a bounded domain throws
+/// `std::out_of_range` outside it: such nodes are flagged in the result (their point is left
+/// unchanged), so that the caller can smooth them back in; see `smooth_target_cap_parameters()`.
+///
+/// \tparam ParametricSurface a model of `ParametricSurface_3`
+/// \throws Sweep_error with `NON_FINITE_RESULT` when phi returns a non-finite point.
+template <class ParametricSurface, class Traits>
+std::vector<bool> lift_target_cap_nodes(Target_cap_nodes& target, const ParametricSurface& target_surface,
+                                        const Traits& traits)
+{
+  std::vector<bool> outside(target.uv.size(), false);
+  target.points.resize(target.uv.size(), Eigen::Vector3d::Zero());
   for(std::size_t i = 0; i < target.uv.size(); ++i) // eq. (15)
   {
     try { target.points[i] = internal::to_eigen(target_surface.point(internal::to_point_2(target.uv[i], traits)), traits); }
-    catch(const std::out_of_range& e) // a surface defined on a bounded domain
-    {
-      std::ostringstream msg;
-      msg << "source node " << i << " maps to the target parameter (" << target.uv[i][0] << ", " << target.uv[i][1]
-          << "), outside the target cap (" << e.what()
-          << "): the caps differ too much for the affine projection of eq. 14; the target needs smoothing";
-      throw Sweep_error(Error_code::PROJECTION_OUTSIDE_TARGET, msg.str());
-    }
+    catch(const std::out_of_range&) { outside[i] = true; continue; }
     if(!internal::is_finite(target.points[i]))
     {
       std::ostringstream msg;
@@ -72,6 +75,47 @@ Target_cap_nodes project_onto_target_cap(const Cap_quad_mesh& source_cap,
       throw Sweep_error(Error_code::NON_FINITE_RESULT, msg.str());
     }
   }
+  return outside;
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// The error for node `i` of `target`, flagged outside the target cap by
+/// `lift_target_cap_nodes()`: the surface's own reason and `advice`.
+template <class ParametricSurface, class Traits>
+Sweep_error projection_outside_target_error(std::size_t i, const Target_cap_nodes& target,
+                                            const ParametricSurface& target_surface, const Traits& traits,
+                                            const std::string& advice)
+{
+  std::ostringstream msg;
+  msg << "source node " << i << " maps to the target parameter (" << target.uv[i][0] << ", " << target.uv[i][1]
+      << "), outside the target cap";
+  try { target_surface.point(internal::to_point_2(target.uv[i], traits)); }
+  catch(const std::out_of_range& e) { msg << " (" << e.what() << ")"; }
+  msg << ": " << advice;
+  return Sweep_error(Error_code::PROJECTION_OUTSIDE_TARGET, msg.str());
+}
+
+/// \ingroup PkgSweepMesher3Ref
+/// Projects the source cap nodes onto the target cap, eq.\ (14) then (15), without smoothing:
+/// `target_cap_parameters()` then `lift_target_cap_nodes()`.
+///
+/// \tparam ParametricSurface a model of `ParametricSurface_3`
+/// \throws Sweep_error with `PROJECTION_OUTSIDE_TARGET` when a node falls outside the target's
+///   domain, with `NON_FINITE_RESULT` when phi returns a non-finite point.
+template <class ParametricSurface, class Traits>
+Target_cap_nodes project_onto_target_cap(const Cap_quad_mesh& source_cap,
+                                         const std::vector<std::vector<Eigen::Vector2d>>& target_boundary_uv,
+                                         const Parametric_affine_map_2& psi,
+                                         const ParametricSurface& target_surface,
+                                         const Traits& traits)
+{
+  Target_cap_nodes target;
+  target.uv = target_cap_parameters(source_cap, target_boundary_uv, psi);
+  const std::vector<bool> outside = lift_target_cap_nodes(target, target_surface, traits);
+  for(std::size_t i = 0; i < outside.size(); ++i)
+    if(outside[i])
+      throw projection_outside_target_error(
+        i, target, target_surface, traits, "the caps differ too much for the affine projection of eq. 14; the target needs smoothing");
   return target;
 }
 
