@@ -30,8 +30,10 @@ namespace {
 
 const char* const usage_text =
   "usage: sweep_mesh INPUT [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--size-at x,y,z,h]... [--size-grading G]\n"
-  "                  [--layers M] [--sharp-angle DEG] [--source-near x,y,z] [--target-near x,y,z]\n"
-  "                  [--report REPORT.json] [--picture PICTURE.png [--picture-cut]] [--quiet]\n";
+  "                  [--layers M] [--sharp-angle DEG] [--target-smoothing never|when-needed|always]\n"
+  "                  [--source-near x,y,z] [--target-near x,y,z]\n"
+  "                  [--report REPORT.json] [--picture PICTURE.png [--picture-cut] [--picture-size WxH]]\n"
+  "                  [--quiet]\n";
 
 const char* const help_text =
   "Meshes a one-to-one sweepable solid with hexahedra (Roca, Sarrate and Huerta, IMR 2004).\n"
@@ -47,12 +49,15 @@ const char* const help_text =
   "  --layers M            number of hexahedra layers along the sweep (default: from H and the\n"
   "                        length of the linking edges)\n"
   "  --sharp-angle DEG     dihedral angle above which an edge splits two faces (default 40)\n"
+  "  --target-smoothing P  when the projected target cap is smoothed: never, when-needed (a\n"
+  "                        projected quad folds or a node leaves the target; default) or always\n"
   "  --source-near x,y,z   choose as source cap the face nearest to this point\n"
   "  --target-near x,y,z   choose as target cap the face nearest to this point\n"
   "  --report FILE.json    write the figures and the stage times as JSON\n"
-  "  --picture FILE.png    render the mesh's boundary with its element edges (1200x900, needs a\n"
-  "                        build with -DSWEEP_MESHER_3_WITH_VTK=ON and an X display: xvfb-run -a)\n"
+  "  --picture FILE.png    render the mesh's boundary with its element edges (needs a build with\n"
+  "                        -DSWEEP_MESHER_3_WITH_VTK=ON and an X display: xvfb-run -a)\n"
   "  --picture-cut         add a view of the middle layer colored by scaled Jacobian\n"
+  "  --picture-size WxH    the picture's size in pixels (default 1200x900)\n"
   "  --quiet               print nothing but errors\n"
   "  --help                this text\n"
   "\n"
@@ -89,6 +94,7 @@ struct Options
 {
   std::string input, output, report, picture;
   bool quiet = false, picture_cut = false;
+  int picture_width = 1200, picture_height = 900;
   SW::Solid_sweep_options<Point_3> sweep;
 };
 
@@ -137,18 +143,38 @@ Options parse_arguments(int argc, char** argv)
       if(!(options.sweep.sharp_edge_angle > 0 && options.sweep.sharp_edge_angle < 180))
         throw Usage_error("--sharp-angle must be between 0 and 180 degrees");
     }
+    else if(arg == "--target-smoothing")
+    {
+      const std::string policy = value();
+      if(policy == "never") options.sweep.target_smoothing = SW::Target_smoothing::NEVER;
+      else if(policy == "when-needed") options.sweep.target_smoothing = SW::Target_smoothing::WHEN_NEEDED;
+      else if(policy == "always") options.sweep.target_smoothing = SW::Target_smoothing::ALWAYS;
+      else throw Usage_error("--target-smoothing expects never, when-needed or always, not '" + policy + "'");
+    }
     else if(arg == "--source-near") options.sweep.source_near = parse_point(arg, value());
     else if(arg == "--target-near") options.sweep.target_near = parse_point(arg, value());
     else if(arg == "--report") options.report = value();
     else if(arg == "--picture") options.picture = value();
     else if(arg == "--picture-cut") options.picture_cut = true;
+    else if(arg == "--picture-size")
+    {
+      const std::string text = value();
+      const std::size_t x = text.find('x');
+      const double w = parse_number(arg, text.substr(0, x));
+      const double h = x == std::string::npos ? 0 : parse_number(arg, text.substr(x + 1));
+      if(!(w >= 16 && h >= 16 && w <= 16384 && h <= 16384) || w != std::floor(w) || h != std::floor(h))
+        throw Usage_error("--picture-size expects WxH, two integers from 16 to 16384, not '" + text + "'");
+      options.picture_width = int(w);
+      options.picture_height = int(h);
+    }
     else if(arg == "--quiet") options.quiet = true;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option " + arg);
     else if(options.input.empty()) options.input = arg;
     else throw Usage_error("more than one input: '" + options.input + "' and '" + arg + "'");
   }
   if(options.input.empty()) throw Usage_error("no input file");
-  if(options.picture_cut && options.picture.empty()) throw Usage_error("--picture-cut needs --picture FILE.png");
+  if(options.picture.empty() && (options.picture_cut || options.picture_width != 1200 || options.picture_height != 900))
+    throw Usage_error("--picture-cut and --picture-size need --picture FILE.png");
 #if !SWEEP_MESHER_3_WITH_VTK
   if(!options.picture.empty())
     throw Usage_error("--picture needs a build with -DSWEEP_MESHER_3_WITH_VTK=ON (Debian package libvtk9-dev)");
@@ -192,6 +218,9 @@ void write_report(const std::string& filename, const Options& options, const SW:
        << "  \"source_cap_quadrilaterals\": " << sweep.source_quads << ",\n"
        << "  \"source_cap_min_scaled_jacobian\": " << sweep.source_cap_min_scaled_jacobian << ",\n"
        << "  \"source_cap_mean_scaled_jacobian\": " << sweep.source_cap_mean_scaled_jacobian << ",\n"
+       << "  \"target_smoothed\": " << (sweep.target_smoothing.smoothed ? "true" : "false") << ",\n"
+       << "  \"target_folded_before\": " << sweep.target_smoothing.folded_before << ",\n"
+       << "  \"target_outside_before\": " << sweep.target_smoothing.outside_before << ",\n"
        << "  \"hexahedra\": " << quality.number_of_hexahedra << ",\n"
        << "  \"vertices\": " << vertices << ",\n"
        << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"
@@ -216,6 +245,8 @@ void write_picture(const Options& options, const SW::Hexahedral_mesh_3<Point_3>&
   for(const Point_3& p : mesh.points()) points.push_back({p.x(), p.y(), p.z()});
   P::Hex_mesh_picture_options picture;
   picture.cut = options.picture_cut;
+  picture.width = options.picture_width;
+  picture.height = options.picture_height;
   const std::size_t slash = options.input.find_last_of('/');
   std::ostringstream title;
   title << options.input.substr(slash == std::string::npos ? 0 : slash + 1) << ": " << quality.number_of_hexahedra

@@ -42,8 +42,18 @@ rm -f "$scratch/disc.xyz"
 grep -q "expects x,y,z,h" "$scratch/stderr" || fail "--size-at 1,2,3: no message naming x,y,z,h"
 "$sweep_mesh" "$data/extruded_disc.off" --size-at 0,0,0,0 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--size-at with h = 0: exit status not 2"
 "$sweep_mesh" "$data/extruded_disc.off" --size-grading -1 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--size-grading -1: exit status not 2"
+"$sweep_mesh" "$data/extruded_disc.off" --target-smoothing sometimes > "$scratch/stderr" 2>&1; [[ $? -eq 2 ]] || fail "--target-smoothing sometimes: exit status not 2"
+grep -q "expects never, when-needed or always" "$scratch/stderr" || fail "--target-smoothing sometimes: no message naming the choices"
 "$sweep_mesh" --help | grep -q -- "--sharp-angle" || fail "--help does not explain --sharp-angle"
 "$sweep_mesh" --help | grep -q -- "--size-at x,y,z,h" || fail "--help does not explain --size-at"
+
+# The paper's example 5 (convex source, target with concavities) without the target smoothing:
+# refused, naming the node that leaves the target and the remedy; nothing written.
+paper=$(dirname "$0")/../../../examples/Sweep_mesher_3/data/paper
+"$sweep_mesh" "$paper/convex_to_concave.off" --size 0.105 --target-smoothing never -o "$scratch/c5.vtu" --quiet 2> "$scratch/stderr"
+[[ $? -eq 1 ]] || fail "convex_to_concave --target-smoothing never: exit status not 1"
+grep -q "outside the target cap.*the target needs smoothing" "$scratch/stderr" || fail "convex_to_concave --target-smoothing never: message: $(cat "$scratch/stderr")"
+[[ -e "$scratch/c5.vtu" ]] && fail "convex_to_concave --target-smoothing never: an output file was written"
 
 # Good solids: an inward box (reoriented) and a binary STL, meshed and read back by meshio.
 "$sweep_mesh" "$data/inward_box.off" -o "$scratch/box.msh" --report "$scratch/box.json" > "$scratch/stdout" 2>&1
