@@ -39,10 +39,12 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -193,6 +195,94 @@ Quality quad_quality(const std::vector<Eigen::Vector3d>& points, const std::vect
   return q;
 }
 
+// Not the package's code: a sketch of a faster phi_T for the same patch, to measure what a
+// header change could give. Triangle_patch_surface_3::point() finds the uv triangle by a
+// closest-point query in an AABB tree of the uv triangles, the same kind of query as the
+// classical method's; a uniform grid over the uv domain instead tests the few triangles of the
+// query's cell. Parameters in no triangle of their cell (outside the domain, within its
+// tolerance) fall back to point().
+class Uv_grid_locator
+{
+public:
+  explicit Uv_grid_locator(const Patch_surface& surface) : surface_(surface)
+  {
+    const Mesh& mesh = surface.patch_mesh();
+    lo_ = Eigen::Vector2d(HUGE_VAL, HUGE_VAL);
+    Eigen::Vector2d hi = -lo_;
+    for(Face_index f : faces(mesh))
+    {
+      const auto h = mesh.halfedge(f);
+      const std::array<Mesh::Vertex_index, 3> v = {mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
+      Triangle t;
+      for(int i = 0; i < 3; ++i)
+      {
+        const Point_2 c = surface.uv_of_copy(v[i]);
+        t.uv[i] = Eigen::Vector2d(c.x(), c.y());
+        t.p[i] = to_eigen(mesh.point(v[i]));
+        lo_ = lo_.cwiseMin(t.uv[i]);
+        hi = hi.cwiseMax(t.uv[i]);
+      }
+      Eigen::Matrix2d e;
+      e.col(0) = t.uv[1] - t.uv[0];
+      e.col(1) = t.uv[2] - t.uv[0];
+      t.inverse = e.inverse();
+      triangles_.push_back(t);
+    }
+    cells_ = std::max<std::size_t>(1, std::size_t(std::ceil(std::sqrt(double(triangles_.size())))));
+    scale_ = double(cells_) / std::max((hi - lo_).maxCoeff(), 1e-300);
+    // Compressed rows: the triangles of cell c are index_[start_[c] .. start_[c + 1]).
+    std::vector<std::vector<std::uint32_t>> lists(cells_ * cells_);
+    for(std::size_t k = 0; k < triangles_.size(); ++k)
+    {
+      const Triangle& t = triangles_[k];
+      const Eigen::Vector2d a = t.uv[0].cwiseMin(t.uv[1]).cwiseMin(t.uv[2]), b = t.uv[0].cwiseMax(t.uv[1]).cwiseMax(t.uv[2]);
+      const std::size_t i0 = cell(a[0] - lo_[0]), i1 = cell(b[0] - lo_[0]), j0 = cell(a[1] - lo_[1]), j1 = cell(b[1] - lo_[1]);
+      for(std::size_t j = j0; j <= j1; ++j)
+        for(std::size_t i = i0; i <= i1; ++i) lists[j * cells_ + i].push_back(std::uint32_t(k));
+    }
+    start_.push_back(0);
+    for(const auto& l : lists)
+    {
+      index_.insert(index_.end(), l.begin(), l.end());
+      start_.push_back(std::uint32_t(index_.size()));
+    }
+  }
+
+  Eigen::Vector3d point(const Eigen::Vector2d& uv) const
+  {
+    const std::size_t c = cell(uv[1] - lo_[1]) * cells_ + cell(uv[0] - lo_[0]);
+    for(std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+    {
+      const Triangle& t = triangles_[index_[k]];
+      const Eigen::Vector2d l = t.inverse * (uv - t.uv[0]);
+      const double tolerance = -1e-12;
+      if(l[0] >= tolerance && l[1] >= tolerance && 1 - l[0] - l[1] >= tolerance)
+        return (1 - l[0] - l[1]) * t.p[0] + l[0] * t.p[1] + l[1] * t.p[2];
+    }
+    return to_eigen(surface_.point(Point_2(uv[0], uv[1])));
+  }
+
+private:
+  struct Triangle
+  {
+    std::array<Eigen::Vector2d, 3> uv;
+    std::array<Eigen::Vector3d, 3> p;
+    Eigen::Matrix2d inverse;
+  };
+  std::size_t cell(double offset) const
+  {
+    const double x = offset * scale_;
+    return x <= 0 ? 0 : std::min(cells_ - 1, std::size_t(x));
+  }
+
+  Patch_surface surface_;
+  std::vector<Triangle> triangles_;
+  Eigen::Vector2d lo_;
+  double scale_ = 1;
+  std::size_t cells_ = 1;
+  std::vector<std::uint32_t> start_, index_;
+};
+
 std::string json_string(const std::string& s)
 {
   std::ostringstream out;
@@ -327,13 +417,36 @@ int run(const Options& o)
 
   // (a) The paper: psi_0 fitted on the boundary parameters (eq. 4-14), then phi_T(psi_0(u)) for
   // every interior node (eq. 15).
+  // A node whose parameter falls outside the target's domain (beyond its tolerance) is counted
+  // and keeps the sweep's point: the package then smooths the target parameters, not timed here.
   std::vector<Eigen::Vector3d> paper_interior(interior.size());
+  std::size_t outside_nodes = 0;
   const auto paper = [&]() {
     const SW::Parametric_affine_map_2 psi = SW::fit_parametric_affine_map(source_boundary_uv, target_boundary_uv);
+    outside_nodes = 0;
     for(std::size_t k = 0; k < interior_uv.size(); ++k)
     {
       const Eigen::Vector2d uv = psi(interior_uv[k]);
-      paper_interior[k] = to_eigen(target_cap->point(Point_2(uv[0], uv[1])));
+      try { paper_interior[k] = to_eigen(target_cap->point(Point_2(uv[0], uv[1]))); }
+      catch(const std::out_of_range&) { paper_interior[k] = sweep_target_points[interior[k]]; ++outside_nodes; }
+    }
+  };
+  // The same with the uv grid (its build is that variant's extra one-off cost).
+  double grid_setup = HUGE_VAL;
+  std::optional<Uv_grid_locator> grid;
+  for(int s = 0; s < 3; ++s)
+  {
+    const auto start = Clock::now();
+    grid.emplace(*target_cap);
+    grid_setup = std::min(grid_setup, seconds_since(start));
+  }
+  std::vector<Eigen::Vector3d> grid_interior(interior.size());
+  const auto paper_grid = [&]() {
+    const SW::Parametric_affine_map_2 psi = SW::fit_parametric_affine_map(source_boundary_uv, target_boundary_uv);
+    for(std::size_t k = 0; k < interior_uv.size(); ++k)
+    {
+      try { grid_interior[k] = grid->point(psi(interior_uv[k])); }
+      catch(const std::out_of_range&) { grid_interior[k] = sweep_target_points[interior[k]]; }
     }
   };
   // The same as the package ships it: project_onto_target_cap() also lifts the boundary
@@ -343,19 +456,34 @@ int run(const Options& o)
     const SW::Parametric_affine_map_2 psi = SW::fit_parametric_affine_map(source_boundary_uv, target_boundary_uv);
     shipped = SW::project_onto_target_cap(cap, target_loops_uv, psi, *target_cap, K());
   };
-  // (b) Classical: the 3D least-squares affine map of the loops (eq. 24-26, as for the inner
-  // layers), then the closest point of the target cap.
+  // (b) Classical: the 3D least-squares affine map of the loops (eq. 24-26), then the closest
+  // point of the target cap. As in the inner layers, a singular fit (caps in one plane, as the
+  // spring's) falls back to the least-squares similarity of the loops.
   std::vector<Eigen::Vector3d> classical_interior(interior.size());
+  bool similarity_placement = false;
   const auto classical = [&]() {
-    const SW::Level_affine_map_3 A = SW::fit_level_affine_map(source_boundary_points, target_boundary_points);
-    const Eigen::Matrix3d L = A.linear_part;
-    const Eigen::Vector3d b = A.translation();
+    Eigen::Matrix3d L;
+    Eigen::Vector3d b;
+    const SW::Level_affine_map_3 A = SW::internal::fit_level_affine_map_unchecked(
+      source_boundary_points, target_boundary_points, SW::default_min_reciprocal_condition);
+    similarity_placement = !(A.reciprocal_condition >= SW::default_min_reciprocal_condition) || !std::isfinite(A.rms_residual);
+    if(!similarity_placement) { L = A.linear_part; b = A.translation(); }
+    else
+    {
+      const SW::Level_linear_map_3 S = SW::fit_level_similarity_map(source_boundary_points, target_boundary_points);
+      if(!S.valid) throw std::runtime_error("classical method: neither the affine map nor a similarity fits the cap loops");
+      L = S.linear_part;
+      b = S.translation;
+    }
     for(std::size_t k = 0; k < interior_points.size(); ++k)
       classical_interior[k] = to_eigen(target_tree->closest_point(to_point(L * interior_points[k] + b)));
   };
 
   const double paper_time = best_seconds_per_call(paper, o.min_time, o.samples);
-  const double shipped_time = best_seconds_per_call(paper_shipped, o.min_time, o.samples);
+  const double grid_time = best_seconds_per_call(paper_grid, o.min_time, o.samples);
+  double shipped_time = HUGE_VAL;
+  if(outside_nodes == 0) shipped_time = best_seconds_per_call(paper_shipped, o.min_time, o.samples);
+  else shipped.points = sweep_target_points;
   const double classical_time = best_seconds_per_call(classical, o.min_time, o.samples);
 
   // Results: boundary nodes are the sweep's target boundary in both methods.
@@ -369,17 +497,22 @@ int run(const Options& o)
   for(const auto& p : sweep_target_points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
   const double cap_size = (hi - lo).norm();
   double reproduction = 0, shipped_reproduction = 0, between = 0, paper_distance = 0, classical_distance = 0;
+  double grid_difference = 0;
+  std::vector<std::size_t> interior_index(N, 0);
+  for(std::size_t k = 0; k < interior.size(); ++k) interior_index[interior[k]] = k;
   for(std::size_t i = 0; i < N; ++i)
   {
     reproduction = std::max(reproduction, (paper_points[i] - sweep_target_points[i]).norm());
     shipped_reproduction = std::max(shipped_reproduction, (shipped.points[i] - sweep_target_points[i]).norm());
     between = std::max(between, (paper_points[i] - classical_points[i]).norm());
+    if(!on_boundary[i]) grid_difference = std::max(grid_difference, (paper_points[i] - grid_interior[interior_index[i]]).norm());
     paper_distance = std::max(paper_distance, std::sqrt(target_tree->squared_distance(to_point(paper_points[i]))));
     classical_distance = std::max(classical_distance, std::sqrt(target_tree->squared_distance(to_point(classical_points[i]))));
   }
   const Quality source_quality = quad_quality(source_points, source_quads);
   const Quality paper_quality = quad_quality(paper_points, target_quads);
   const Quality classical_quality = quad_quality(classical_points, target_quads);
+  const Quality sweep_quality = quad_quality(sweep_target_points, target_quads); // the package's own target cap
 
   const double ni = double(std::max<std::size_t>(1, interior.size()));
   const auto ns = [ni](double seconds) { return 1e9 * seconds / ni; };
@@ -391,14 +524,19 @@ int run(const Options& o)
       << ", \"target_parameterizer\": " << int(target_cap->parameterizer_used()) << ", \"cap_size\": " << cap_size
       << ", \"paper\": {\"setup_s\": " << paper_setup << ", \"run_s\": " << paper_time << ", \"ns_per_node\": " << ns(paper_time)
       << ", \"ns_per_node_with_setup\": " << ns(paper_time + paper_setup) << ", \"shipped_run_s\": " << shipped_time
-      << ", \"shipped_ns_per_node\": " << ns(shipped_time) << ", \"min_sj\": " << paper_quality.min
+      << ", \"shipped_ns_per_node\": " << (outside_nodes == 0 ? ns(shipped_time) : -1.)
+      << ", \"outside_nodes\": " << outside_nodes << ", \"grid_setup_s\": " << grid_setup
+      << ", \"grid_ns_per_node\": " << ns(grid_time) << ", \"grid_ns_per_node_with_setup\": " << ns(grid_time + paper_setup + grid_setup)
+      << ", \"grid_difference_rel\": " << grid_difference / cap_size << ", \"min_sj\": " << paper_quality.min
       << ", \"mean_sj\": " << paper_quality.mean << ", \"folded\": " << paper_quality.folded
       << ", \"max_distance_rel\": " << paper_distance / cap_size << "}"
       << ", \"classical\": {\"setup_s\": " << classical_setup << ", \"run_s\": " << classical_time
       << ", \"ns_per_node\": " << ns(classical_time) << ", \"ns_per_node_with_setup\": " << ns(classical_time + classical_setup)
       << ", \"min_sj\": " << classical_quality.min << ", \"mean_sj\": " << classical_quality.mean
-      << ", \"folded\": " << classical_quality.folded << ", \"max_distance_rel\": " << classical_distance / cap_size << "}"
-      << ", \"source_min_sj\": " << source_quality.min << ", \"source_mean_sj\": " << source_quality.mean
+      << ", \"folded\": " << classical_quality.folded << ", \"max_distance_rel\": " << classical_distance / cap_size
+      << ", \"placement\": \"" << (similarity_placement ? "similarity" : "affine") << "\"}"
+      << ", \"sweep_min_sj\": " << sweep_quality.min << ", \"sweep_mean_sj\": " << sweep_quality.mean
+      << ", \"sweep_folded\": " << sweep_quality.folded << ", \"source_min_sj\": " << source_quality.min << ", \"source_mean_sj\": " << source_quality.mean
       << ", \"max_between_rel\": " << between / cap_size << ", \"reproduction_rel\": " << reproduction / cap_size
       << ", \"shipped_reproduction_rel\": " << shipped_reproduction / cap_size << "}";
   std::cout << out.str() << std::endl;
