@@ -41,10 +41,11 @@ endif()
 # headers and CGAL's never share a translation unit and the package keeps its three dependencies.
 if(SWEEP_MESHER_3_WITH_VTK AND TARGET sweep_mesh)
   set(sweep_picture_vtk_components
-    CommonCore CommonDataModel FiltersGeometry IOImage
+    CommonCore CommonDataModel FiltersCore FiltersGeometry IOImage
     RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType)
   find_package(VTK 9 QUIET COMPONENTS ${sweep_picture_vtk_components})
   if(NOT VTK_FOUND)
+    string(REPLACE ";" " " sweep_picture_vtk_components "${sweep_picture_vtk_components}")
     message(FATAL_ERROR "SWEEP_MESHER_3_WITH_VTK=ON needs VTK 9 with ${sweep_picture_vtk_components} "
       "(Debian: apt-get install libvtk9-dev, or bash scripts/install_dependencies.sh --with-pictures). "
       "${VTK_NOT_FOUND_MESSAGE}")
@@ -83,13 +84,27 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
     add_test(NAME sweep_mesh_picture_readback
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py picture.png
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    # The surface alone, at another size: no scaled Jacobian colors then.
+    add_test(NAME sweep_mesh_picture_surface
+      COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a $<TARGET_FILE:sweep_mesh>
+              ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off --size 0.25
+              -o picture_surface.vtu --picture picture_surface.png --picture-size 640x480 --quiet
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    add_test(NAME sweep_mesh_picture_surface_readback
+      COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py picture_surface.png
+              --width 640 --height 480 --no-cut
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     add_test(NAME sweep_mesh_picture_without_display
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-display
               $<TARGET_FILE:sweep_mesh> ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     set_tests_properties(sweep_mesh_picture PROPERTIES FIXTURES_SETUP sweep_mesh_picture_file)
     set_tests_properties(sweep_mesh_picture_readback PROPERTIES FIXTURES_REQUIRED "sweep_mesh_picture_file")
-    set(sweep_picture_tests sweep_mesh_picture sweep_mesh_picture_readback sweep_mesh_picture_without_display)
+    set_tests_properties(sweep_mesh_picture_surface PROPERTIES FIXTURES_SETUP sweep_mesh_picture_surface_file)
+    set_tests_properties(sweep_mesh_picture_surface_readback PROPERTIES
+      FIXTURES_REQUIRED "sweep_mesh_picture_surface_file")
+    set(sweep_picture_tests sweep_mesh_picture sweep_mesh_picture_readback sweep_mesh_picture_surface
+      sweep_mesh_picture_surface_readback sweep_mesh_picture_without_display)
   else()
     add_test(NAME sweep_mesh_picture_needs_vtk
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-vtk

@@ -18,6 +18,7 @@
 #include <vtkPNGWriter.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -60,12 +61,20 @@ vtkSmartPointer<vtkUnstructuredGrid> make_grid(vtkPoints* points,
   return grid;
 }
 
+// The outer faces with one normal per face: without normals the mapper shades from screen-space
+// derivatives, noisy from pixel to pixel (a third larger PNG, and grainy).
 vtkSmartPointer<vtkPolyData> outer_faces(vtkUnstructuredGrid* grid)
 {
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputData(grid);
-  surface->Update();
-  return surface->GetOutput();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(surface->GetOutputPort());
+  normals->ComputeCellNormalsOn();
+  normals->ComputePointNormalsOff();
+  normals->SplittingOff();
+  normals->ConsistencyOff(); // the boundary faces are already oriented outwards
+  normals->Update();
+  return normals->GetOutput();
 }
 
 // Light grey faces with dark element edges: the mesh reads on white paper too.
