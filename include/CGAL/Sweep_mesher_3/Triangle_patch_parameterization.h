@@ -15,6 +15,7 @@
 // fails the next one of a list is tried, and the one used is reported.
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Uv_triangle_grid.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -236,6 +237,16 @@ public:
   Point_3 point(const Point_2& uv) const
   {
     const Data& d = *data_;
+    // Inside the triangles: the bucket grid finds the triangle in constant time.
+    if(const auto hit = d.grid.locate(CGAL::to_double(uv.x()), CGAL::to_double(uv.y())))
+    {
+      const auto& t = d.grid_triangles[hit->triangle];
+      const Point_3 &a = d.mesh.point(t[0]), &b = d.mesh.point(t[1]), &c = d.mesh.point(t[2]);
+      const auto& w = hit->weights;
+      return Point_3(w[0] * a.x() + w[1] * b.x() + w[2] * c.x(), w[0] * a.y() + w[1] * b.y() + w[2] * c.y(),
+                     w[0] * a.z() + w[1] * b.z() + w[2] * c.z());
+    }
+    // Outside (within the tolerance, or not): the closest point of the AABB tree.
     const Point_3 query(uv.x(), uv.y(), 0);
     const auto location = Polygon_mesh_processing::locate_with_AABB_tree(
       query, d.tree, d.mesh, parameters::vertex_point_map(d.uv_as_point_3));
@@ -327,6 +338,8 @@ private:
     typename Mesh::template Property_map<vertex_descriptor, Point_2> uv;
     Uv_map_3 uv_as_point_3;
     Tree tree;
+    internal::Uv_triangle_grid grid;                               // point location inside the triangles
+    std::vector<std::array<vertex_descriptor, 3>> grid_triangles;  // the grid's triangles
     std::vector<vertex_descriptor> original;                       // copy vertex -> original
     std::unordered_map<std::size_t, std::array<vertex_descriptor, 2>> copies; // original -> {s=0, s=1} copies
     std::vector<Uv_loop> loops;
@@ -718,6 +731,19 @@ struct Triangle_patch_builder
     d->tree.rebuild(faces(d->mesh).first, faces(d->mesh).second, d->mesh, d->uv_as_point_3);
     d->tree.build();
     d->tree.accelerate_distance_queries();
+    std::vector<std::array<double, 2>> corners;
+    for(auto f : faces(d->mesh))
+    {
+      std::array<vertex_descriptor, 3> t;
+      std::size_t i = 0;
+      for(vertex_descriptor v : vertices_around_face(d->mesh.halfedge(f), d->mesh))
+      {
+        t[i++] = v;
+        corners.push_back({CGAL::to_double(d->uv[v].x()), CGAL::to_double(d->uv[v].y())});
+      }
+      d->grid_triangles.push_back(t);
+    }
+    d->grid.build(corners);
     return Surface(std::shared_ptr<const Data>(std::move(d)));
   }
 
