@@ -115,9 +115,25 @@ struct View_region
   double left, right, bottom, top;
 };
 
-// Isometric-ish parallel view from (1, -1, 0.8), z up, fitted exactly to the projected points
-// (the bounding sphere that ResetCamera() uses leaves wide margins).
-void fit_camera(vtkCamera* camera, vtkPoints* points, double aspect, const View_region& region)
+typedef std::array<double, 3> Vector;
+
+Vector operator+(const Vector& a, const Vector& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vector operator-(const Vector& a, const Vector& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vector operator*(double s, const Vector& a) { return {s * a[0], s * a[1], s * a[2]}; }
+double dot(const Vector& a, const Vector& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vector normalized(const Vector& a)
+{
+  const double n = std::sqrt(dot(a, a));
+  return n > 0 ? (1 / n) * a : Vector{0, 0, 0};
+}
+
+// The isometric-ish direction of both views, from the mesh towards the camera, z up.
+const Vector iso_direction = {1, -1, 0.8};
+
+// Parallel view from `from` (towards the camera), fitted exactly to the projected points of the
+// region (the bounding sphere that ResetCamera() uses leaves wide margins).
+void fit_camera(vtkCamera* camera, vtkPoints* points, const Vector& from, const Vector& view_up, double aspect,
+                const View_region& region)
 {
   double bounds[6];
   points->GetBounds(bounds);
@@ -129,8 +145,9 @@ void fit_camera(vtkCamera* camera, vtkPoints* points, double aspect, const View_
   const double d = diagonal > 0 ? diagonal : 1.0;
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(center);
-  camera->SetPosition(center[0] + d, center[1] - d, center[2] + 0.8 * d);
-  camera->SetViewUp(0, 0, 1);
+  const Vector eye = Vector{center[0], center[1], center[2]} + d * normalized(from);
+  camera->SetPosition(eye.data());
+  camera->SetViewUp(view_up[0], view_up[1], view_up[2]);
   camera->OrthogonalizeViewUp();
 
   double direction[3], up[3], right[3];
@@ -290,7 +307,7 @@ void write_hex_mesh_picture(const std::string& png_filename,
   window->AddRenderer(surface_view);
   const double view_aspect = (options.cut ? 0.5 : 1.0) * options.width / double(options.height);
   const View_region region = options.cut ? View_region{0.04, 0.96, 0.17, 0.86} : View_region{0.05, 0.95, 0.05, 0.90};
-  fit_camera(surface_view->GetActiveCamera(), boundary->GetPoints(), view_aspect, region);
+  fit_camera(surface_view->GetActiveCamera(), boundary->GetPoints(), iso_direction, {0, 0, 1}, view_aspect, region);
 
   if(options.cut)
   {
@@ -331,6 +348,8 @@ void write_hex_mesh_picture(const std::string& png_filename,
     ghost->SetMapper(ghost_mapper);
     ghost->GetProperty()->SetColor(0.6, 0.6, 0.65);
     ghost->GetProperty()->SetOpacity(0.2);
+    ghost->GetProperty()->SetAmbient(1.0); // unlit: a flat silhouette, which also keeps the PNG small
+    ghost->GetProperty()->SetDiffuse(0.0);
     ghost->GetProperty()->FrontfaceCullingOn();
 
     vtkNew<vtkScalarBarActor> bar;
@@ -341,7 +360,7 @@ void write_hex_mesh_picture(const std::string& png_filename,
     bar->DrawBelowRangeSwatchOn();
     bar->SetBelowRangeAnnotation("inverted");
     bar->SetOrientationToHorizontal();
-    bar->SetPosition(0.12, 0.035);
+    bar->SetPosition(0.12, 0.05);
     bar->SetWidth(0.76);
     bar->SetHeight(0.09);
     bar->UnconstrainedFontSizeOn();
@@ -366,7 +385,30 @@ void write_hex_mesh_picture(const std::string& png_filename,
     cut_view->AddViewProp(text_actor("middle layer " + std::to_string(middle + 1) + " of " + std::to_string(m) +
                                        ", " + std::to_string(layer_cells.size()) + " hexahedra",
                                      font * 4 / 5, 0.03, 0.90, true));
-    cut_view->SetActiveCamera(surface_view->GetActiveCamera()); // the same view on both sides
+    // A camera of its own, fitted to the layer and 35 degrees off the sweep direction there: a
+    // layer deep in a long or curved sweep (a spring) is then large and face-on enough to read.
+    Vector axis{0, 0, 0};
+    vtkNew<vtkPoints> layer_points;
+    for(std::size_t c : layer_cells)
+      for(int j = 0; j < 4; ++j)
+      {
+        axis = axis + (points[hexahedra[c][j + 4]] - points[hexahedra[c][j]]);
+        layer_points->InsertNextPoint(points[hexahedra[c][j]].data());
+        layer_points->InsertNextPoint(points[hexahedra[c][j + 4]].data());
+      }
+    axis = normalized(axis);
+    if(dot(axis, iso_direction) < 0) axis = -1.0 * axis; // the side the surface view looks from
+    Vector side = normalized(iso_direction - dot(iso_direction, axis) * axis);
+    if(dot(side, side) == 0) // swept along the view itself: any perpendicular will do
+    {
+      const Vector e = std::abs(axis[0]) < 0.5 ? Vector{1, 0, 0} : Vector{0, 1, 0};
+      side = normalized(e - dot(e, axis) * axis);
+    }
+    const double angle = 35 * 3.14159265358979 / 180;
+    const Vector from = std::cos(angle) * axis + std::sin(angle) * side;
+    const Vector up = std::abs(normalized(from)[2]) > 0.99 ? Vector{0, 1, 0} : Vector{0, 0, 1};
+    fit_camera(cut_view->GetActiveCamera(), layer_points, from, up, view_aspect, region);
+    cut_view->ResetCameraClippingRange(); // after the ghost, which reaches beyond the layer
     window->AddRenderer(cut_view);
     surface_view->AddViewProp(text_actor("boundary surface", font * 4 / 5, 0.03, 0.90, true));
   }
