@@ -38,7 +38,7 @@ double enclosed_volume(const SW::Hexahedral_mesh_3<Point_3>& mesh)
   return six_volume / 6;
 }
 
-// Sweeps data/solids/<name> and checks the solid issue's properties; returns the report and,
+// Sweeps data/solids/<name> (or the path <name>, relative to this folder) and checks the solid issue's properties; returns the report and,
 // with `hexahedra`, the mesh.
 SW::Solid_sweep_report check_solid(const std::string& name, double min_scaled_jacobian,
                                    const SW::Solid_sweep_options<Point_3>& options = SW::Solid_sweep_options<Point_3>(),
@@ -46,7 +46,8 @@ SW::Solid_sweep_report check_solid(const std::string& name, double min_scaled_ja
 {
   SW::Solid_sweep_report report;
   Mesh solid;
-  const SW::Solid_input_report input = SW::read_solid("data/solids/" + name, solid);
+  const SW::Solid_input_report input =
+    SW::read_solid(name.find('/') == std::string::npos ? "data/solids/" + name : name, solid);
   const SW::Hexahedral_mesh_3<Point_3> mesh = SW::sweep_solid(solid, options, report);
   const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
   std::cout << name << ": " << mesh.number_of_hexahedra() << " hexahedra, " << report.layers << " layers, min scaled Jacobian "
@@ -141,6 +142,28 @@ int main()
               << far_corner.first << " to " << far_corner.second << " near (1,1,0)" << std::endl;
     SWEEP_CHECK(near_corner.second <= 0.05);
     SWEEP_CHECK(far_corner.first >= 0.08 && far_corner.second <= 0.17);
+  }
+
+  // The paper's examples 1 and 5 at the paper's sizes. Example 1, the spring (a disc screwed
+  // round 2 turns): measured 23836 hexahedra, min 0.707. Example 5, a convex source and a
+  // four-lobed target: the projection of eq. 14 folds target quads and leaves the target, the
+  // target smoothing unfolds them (measured: 26 folded, 18 outside; 8381 hexahedra, min 0.705);
+  // without it the solid is refused.
+  {
+    const std::string paper = "../../examples/Sweep_mesher_3/data/paper/";
+    SW::Solid_sweep_options<Point_3> options;
+    options.element_size = 0.048;
+    check_solid(paper + "spring.off", 0.68, options);
+    options.element_size = 0.105;
+    const SW::Solid_sweep_report smoothed = check_solid(paper + "convex_to_concave.off", 0.68, options);
+    SWEEP_CHECK(smoothed.target_smoothing.smoothed);
+    SWEEP_CHECK(smoothed.target_smoothing.folded_before > 0 && smoothed.target_smoothing.outside_before > 0);
+    SWEEP_CHECK(smoothed.target_smoothing.folded_after == 0 && smoothed.target_smoothing.min_after > 0);
+    options.target_smoothing = SW::Target_smoothing::NEVER;
+    Mesh lobed;
+    SW::read_solid(paper + "convex_to_concave.off", lobed);
+    SW::Solid_sweep_report refused;
+    SWEEP_CHECK_THROWS_WITH(SW::sweep_solid(lobed, options, refused), "outside the target cap");
   }
 
   // A solid that is not sweepable is refused with the reason.
