@@ -13,7 +13,9 @@
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkIdList.h>
 #include <vtkLookupTable.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPoints.h>
@@ -75,6 +77,35 @@ vtkSmartPointer<vtkPolyData> outer_faces(vtkUnstructuredGrid* grid)
   normals->ConsistencyOff(); // the boundary faces are already oriented outwards
   normals->Update();
   return normals->GetOutput();
+}
+
+// Mean length of the faces' edges, to hide edges that would be too dense to read.
+double mean_edge_length(vtkPolyData* faces)
+{
+  double sum = 0;
+  std::size_t count = 0;
+  vtkNew<vtkIdList> ids;
+  for(vtkIdType c = 0; c < faces->GetNumberOfCells(); ++c)
+  {
+    faces->GetCellPoints(c, ids);
+    for(vtkIdType j = 0; j < ids->GetNumberOfIds(); ++j)
+    {
+      double a[3], b[3];
+      faces->GetPoint(ids->GetId(j), a);
+      faces->GetPoint(ids->GetId((j + 1) % ids->GetNumberOfIds()), b);
+      sum += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      ++count;
+    }
+  }
+  return count ? sum / double(count) : 0;
+}
+
+// Edges shorter than this on screen would turn the faces into a dark blur (and a large PNG).
+const double min_edge_pixels = 4;
+
+bool edges_readable(vtkPolyData* faces, vtkCamera* camera, int view_height_pixels)
+{
+  return mean_edge_length(faces) * view_height_pixels / (2 * camera->GetParallelScale()) >= min_edge_pixels;
 }
 
 // Light grey faces with dark element edges: the mesh reads on white paper too.
@@ -303,11 +334,15 @@ void write_hex_mesh_picture(const std::string& png_filename,
 
   vtkNew<vtkRenderer> surface_view;
   surface_view->SetBackground(1, 1, 1);
-  surface_view->AddActor(surface_actor(boundary, edge_width));
+  const vtkSmartPointer<vtkActor> boundary_actor = surface_actor(boundary, edge_width);
+  surface_view->AddActor(boundary_actor);
   window->AddRenderer(surface_view);
   const double view_aspect = (options.cut ? 0.5 : 1.0) * options.width / double(options.height);
   const View_region region = options.cut ? View_region{0.04, 0.96, 0.17, 0.86} : View_region{0.05, 0.95, 0.05, 0.90};
   fit_camera(surface_view->GetActiveCamera(), boundary->GetPoints(), iso_direction, {0, 0, 1}, view_aspect, region);
+  const bool boundary_edges = edges_readable(boundary, surface_view->GetActiveCamera(), options.height);
+  boundary_actor->GetProperty()->SetEdgeVisibility(boundary_edges);
+  const std::string hidden_edges = " (edges hidden, under " + std::to_string(int(min_edge_pixels)) + " px)";
 
   if(options.cut)
   {
@@ -327,7 +362,8 @@ void write_hex_mesh_picture(const std::string& png_filename,
 
     const vtkSmartPointer<vtkLookupTable> colors = scaled_jacobian_colors();
     vtkNew<vtkPolyDataMapper> layer_mapper;
-    layer_mapper->SetInputData(outer_faces(layer));
+    const vtkSmartPointer<vtkPolyData> layer_faces = outer_faces(layer);
+    layer_mapper->SetInputData(layer_faces);
     layer_mapper->SetScalarModeToUseCellData();
     layer_mapper->SetLookupTable(colors);
     layer_mapper->UseLookupTableScalarRangeOn();
@@ -382,9 +418,6 @@ void write_hex_mesh_picture(const std::string& png_filename,
     cut_view->AddActor(layer_actor);
     cut_view->AddActor(ghost);
     cut_view->AddViewProp(bar);
-    cut_view->AddViewProp(text_actor("middle layer " + std::to_string(middle + 1) + " of " + std::to_string(m) +
-                                       ", " + std::to_string(layer_cells.size()) + " hexahedra",
-                                     font * 4 / 5, 0.03, 0.90, true));
     // A camera of its own, fitted to the layer and 35 degrees off the sweep direction there: a
     // layer deep in a long or curved sweep (a spring) is then large and face-on enough to read.
     Vector axis{0, 0, 0};
@@ -408,10 +441,18 @@ void write_hex_mesh_picture(const std::string& png_filename,
     const Vector from = std::cos(angle) * axis + std::sin(angle) * side;
     const Vector up = std::abs(normalized(from)[2]) > 0.99 ? Vector{0, 1, 0} : Vector{0, 0, 1};
     fit_camera(cut_view->GetActiveCamera(), layer_points, from, up, view_aspect, region);
+    const bool layer_edges = edges_readable(layer_faces, cut_view->GetActiveCamera(), options.height);
+    layer_actor->GetProperty()->SetEdgeVisibility(layer_edges);
+    cut_view->AddViewProp(text_actor("middle layer " + std::to_string(middle + 1) + " of " + std::to_string(m) +
+                                       ", " + std::to_string(layer_cells.size()) + " hexahedra" +
+                                       (layer_edges ? "" : hidden_edges),
+                                     font * 4 / 5, 0.03, 0.90, true));
     cut_view->ResetCameraClippingRange(); // after the ghost, which reaches beyond the layer
     window->AddRenderer(cut_view);
-    surface_view->AddViewProp(text_actor("boundary surface", font * 4 / 5, 0.03, 0.90, true));
   }
+  if(options.cut || !boundary_edges)
+    surface_view->AddViewProp(text_actor(std::string("boundary surface") + (boundary_edges ? "" : hidden_edges),
+                                         font * 4 / 5, 0.03, 0.90, true));
 
   vtkNew<vtkRenderer> overlay; // the title, across both views
   overlay->SetLayer(1);
