@@ -5,6 +5,7 @@
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Number_text.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
 #include <CGAL/number_utils.h>
@@ -43,8 +44,10 @@ void write_MEDIT(const std::string& filename, const Hexahedral_mesh_3<Point_3>& 
 
   os << "Vertices\n" << mesh.number_of_vertices() << '\n';
   for(const Point_3& p : mesh.points())
-    os << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z())
-       << " 0\n";
+  {
+    internal::write_point(os, p);
+    os << " 0\n";
+  }
 
   if(!mesh.boundary_quads().empty())
   {

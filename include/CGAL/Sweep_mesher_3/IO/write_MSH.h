@@ -5,6 +5,7 @@
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Number_text.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
 #include <CGAL/number_utils.h>
@@ -141,7 +142,14 @@ void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& me
     for(std::size_t v = 0; v < number_of_vertices; ++v)
       os << v + 1 << '\n';
     for(const auto& c : coordinates)
-      os << c[0] << ' ' << c[1] << ' ' << c[2] << '\n';
+    {
+      internal::write_number(os, double(c[0]));
+      os.put(' ');
+      internal::write_number(os, double(c[1]));
+      os.put(' ');
+      internal::write_number(os, double(c[2]));
+      os.put('\n');
+    }
   }
   os << "$EndNodes\n";
 
@@ -157,10 +165,13 @@ void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& me
     os << "3 1 " << msh_hexahedron << ' ' << number_of_hexahedra << '\n';
     for(std::size_t h = 0; h < number_of_hexahedra; ++h)
     {
-      os << h + 1;
+      internal::write_number(os, h + 1);
       for(std::size_t v : mesh.hexahedra()[h])
-        os << ' ' << v + 1;
-      os << '\n';
+      {
+        os.put(' ');
+        internal::write_number(os, v + 1);
+      }
+      os.put('\n');
     }
   }
   std::size_t element_tag = number_of_hexahedra + 1;

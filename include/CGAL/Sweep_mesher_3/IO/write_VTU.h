@@ -5,6 +5,7 @@
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Number_text.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
 #include <CGAL/number_utils.h>
@@ -103,8 +104,11 @@ void write_VTU(const std::string& filename,
   os << "      <Points>\n"
      << "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for(const Point_3& p : mesh.points())
-    os << "          " << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' '
-       << CGAL::to_double(p.z()) << '\n';
+  {
+    os << "          ";
+    internal::write_point(os, p);
+    os.put('\n');
+  }
   os << "        </DataArray>\n"
      << "      </Points>\n";
 
@@ -114,18 +118,24 @@ void write_VTU(const std::string& filename,
   {
     os << "         ";
     for(std::size_t v : hexahedron)
-      os << ' ' << v;
-    os << '\n';
+    {
+      os.put(' ');
+      internal::write_number(os, v);
+    }
+    os.put('\n');
   }
   os << "        </DataArray>\n"
      << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
   for(std::size_t h = 0; h < mesh.number_of_hexahedra(); ++h)
-    os << "          " << 8 * (h + 1) << '\n';
+  {
+    os << "          ";
+    internal::write_number(os, 8 * (h + 1));
+    os.put('\n');
+  }
   os << "        </DataArray>\n"
      << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  const int vtk_hexahedron = 12;
   for(std::size_t h = 0; h < mesh.number_of_hexahedra(); ++h)
-    os << "          " << vtk_hexahedron << '\n';
+    os << "          12\n"; // VTK_HEXAHEDRON
   os << "        </DataArray>\n"
      << "      </Cells>\n";
 
@@ -137,7 +147,11 @@ void write_VTU(const std::string& filename,
       os << "        <DataArray type=\"Float64\" Name=\"" << internal::xml_escaped(field.name)
          << "\" format=\"ascii\">\n";
       for(double value : field.values)
-        os << "          " << value << '\n';
+      {
+        os << "          ";
+        internal::write_number(os, value);
+        os.put('\n');
+      }
       os << "        </DataArray>\n";
     }
     os << "      </CellData>\n";
