@@ -16,8 +16,10 @@
 // parameters of the source nodes and of the target boundary nodes are recovered by inverting
 // the piecewise-linear parameterizations (closest point in 3D, barycentric interpolation of the
 // uv corners); the paper's result recomputed from them is checked against the sweep's own
-// target layer. Each method is timed as the best of `samples` runs of at least `min-time`
-// seconds each. Prints one JSON line.
+// target layer. A third variant, the paper's method with the uv triangle found by an AABB
+// closest-point query (as point() did before its bucket grid), shows where the speed comes from.
+// Each method is timed as the best of `samples` batches of at least `min-time` seconds each.
+// Prints one JSON line.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
@@ -40,6 +42,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -127,28 +130,26 @@ Options parse_arguments(int argc, char** argv)
 typedef std::chrono::steady_clock Clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// Best time of one call of `f`: calls are batched until a batch lasts `min_time`, then the best
-// of `samples` batches is kept (the machine is shared: the minimum is the least disturbed).
-template <class F>
-double best_seconds_per_call(F&& f, double min_time, int samples)
+// Best time of one call of each of `methods`: each is calibrated to batches of at least
+// `min_time` seconds, then the batches of all methods run in turn, `samples` rounds in all
+// (interleaved, so that a change of load on the shared machine hits every method alike), and
+// the best batch of each is kept.
+std::vector<double> best_seconds_per_call(const std::vector<std::function<void()>>& methods, double min_time, int samples)
 {
-  std::size_t calls = 1;
-  double batch = 0;
-  for(;;)
-  {
+  std::vector<std::size_t> calls(methods.size(), 1);
+  std::vector<double> best(methods.size(), HUGE_VAL);
+  const auto batch = [&](std::size_t m) {
     const auto start = Clock::now();
-    for(std::size_t i = 0; i < calls; ++i) f();
-    batch = seconds_since(start);
-    if(batch >= min_time) break;
-    calls = batch > 0 ? std::max(2 * calls, std::size_t(std::ceil(1.2 * min_time / batch * double(calls)))) : 2 * calls;
-  }
-  double best = batch / double(calls);
+    for(std::size_t i = 0; i < calls[m]; ++i) methods[m]();
+    const double t = seconds_since(start);
+    best[m] = std::min(best[m], t / double(calls[m]));
+    return t;
+  };
+  for(std::size_t m = 0; m < methods.size(); ++m)
+    for(double t = batch(m); t < min_time; t = batch(m))
+      calls[m] = t > 0 ? std::max(2 * calls[m], std::size_t(std::ceil(1.2 * min_time / t * double(calls[m])))) : 2 * calls[m];
   for(int s = 1; s < samples; ++s)
-  {
-    const auto start = Clock::now();
-    for(std::size_t i = 0; i < calls; ++i) f();
-    best = std::min(best, seconds_since(start) / double(calls));
-  }
+    for(std::size_t m = 0; m < methods.size(); ++m) batch(m);
   return best;
 }
 
@@ -195,92 +196,36 @@ Quality quad_quality(const std::vector<Eigen::Vector3d>& points, const std::vect
   return q;
 }
 
-// Not the package's code: a sketch of a faster phi_T for the same patch, to measure what a
-// header change could give. Triangle_patch_surface_3::point() finds the uv triangle by a
-// closest-point query in an AABB tree of the uv triangles, the same kind of query as the
-// classical method's; a uniform grid over the uv domain instead tests the few triangles of the
-// query's cell. Parameters in no triangle of their cell (outside the domain, within its
-// tolerance) fall back to point().
-class Uv_grid_locator
+// phi_T as Triangle_patch_surface_3::point() computed it before its bucket grid (commit
+// 75d3846): the uv triangle found by a closest-point query in an AABB tree of the uv triangles,
+// the same kind of query as the classical method's, to show where the paper's speed comes from.
+class Uv_aabb_locator
 {
 public:
-  explicit Uv_grid_locator(const Patch_surface& surface) : surface_(surface)
+  explicit Uv_aabb_locator(const Patch_surface& surface) : surface_(surface), uv_mesh_(surface.patch_mesh())
   {
-    const Mesh& mesh = surface.patch_mesh();
-    lo_ = Eigen::Vector2d(HUGE_VAL, HUGE_VAL);
-    Eigen::Vector2d hi = -lo_;
-    for(Face_index f : faces(mesh))
+    for(Mesh::Vertex_index v : vertices(uv_mesh_))
     {
-      const auto h = mesh.halfedge(f);
-      const std::array<Mesh::Vertex_index, 3> v = {mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
-      Triangle t;
-      for(int i = 0; i < 3; ++i)
-      {
-        const Point_2 c = surface.uv_of_copy(v[i]);
-        t.uv[i] = Eigen::Vector2d(c.x(), c.y());
-        t.p[i] = to_eigen(mesh.point(v[i]));
-        lo_ = lo_.cwiseMin(t.uv[i]);
-        hi = hi.cwiseMax(t.uv[i]);
-      }
-      Eigen::Matrix2d e;
-      e.col(0) = t.uv[1] - t.uv[0];
-      e.col(1) = t.uv[2] - t.uv[0];
-      t.inverse = e.inverse();
-      triangles_.push_back(t);
+      const Point_2 c = surface.uv_of_copy(v);
+      uv_mesh_.point(v) = Point_3(c.x(), c.y(), 0);
     }
-    cells_ = std::max<std::size_t>(1, std::size_t(std::ceil(std::sqrt(double(triangles_.size())))));
-    scale_ = double(cells_) / std::max((hi - lo_).maxCoeff(), 1e-300);
-    // Compressed rows: the triangles of cell c are index_[start_[c] .. start_[c + 1]).
-    std::vector<std::vector<std::uint32_t>> lists(cells_ * cells_);
-    for(std::size_t k = 0; k < triangles_.size(); ++k)
-    {
-      const Triangle& t = triangles_[k];
-      const Eigen::Vector2d a = t.uv[0].cwiseMin(t.uv[1]).cwiseMin(t.uv[2]), b = t.uv[0].cwiseMax(t.uv[1]).cwiseMax(t.uv[2]);
-      const std::size_t i0 = cell(a[0] - lo_[0]), i1 = cell(b[0] - lo_[0]), j0 = cell(a[1] - lo_[1]), j1 = cell(b[1] - lo_[1]);
-      for(std::size_t j = j0; j <= j1; ++j)
-        for(std::size_t i = i0; i <= i1; ++i) lists[j * cells_ + i].push_back(std::uint32_t(k));
-    }
-    start_.push_back(0);
-    for(const auto& l : lists)
-    {
-      index_.insert(index_.end(), l.begin(), l.end());
-      start_.push_back(std::uint32_t(index_.size()));
-    }
+    tree_.rebuild(faces(uv_mesh_).first, faces(uv_mesh_).second, uv_mesh_);
+    tree_.accelerate_distance_queries();
   }
 
   Eigen::Vector3d point(const Eigen::Vector2d& uv) const
   {
-    const std::size_t c = cell(uv[1] - lo_[1]) * cells_ + cell(uv[0] - lo_[0]);
-    for(std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
-    {
-      const Triangle& t = triangles_[index_[k]];
-      const Eigen::Vector2d l = t.inverse * (uv - t.uv[0]);
-      const double tolerance = -1e-12;
-      if(l[0] >= tolerance && l[1] >= tolerance && 1 - l[0] - l[1] >= tolerance)
-        return (1 - l[0] - l[1]) * t.p[0] + l[0] * t.p[1] + l[1] * t.p[2];
-    }
-    return to_eigen(surface_.point(Point_2(uv[0], uv[1])));
+    const Point_3 query(uv[0], uv[1], 0);
+    const auto location = PMP::locate_with_AABB_tree(query, tree_, uv_mesh_);
+    if(!(std::sqrt(CGAL::squared_distance(PMP::construct_point(location, uv_mesh_), query)) <= 0.02))
+      throw std::out_of_range("outside the uv domain"); // sweep_solid's tolerance for the target cap
+    return to_eigen(PMP::construct_point(location, surface_.patch_mesh())); // same face indices
   }
 
 private:
-  struct Triangle
-  {
-    std::array<Eigen::Vector2d, 3> uv;
-    std::array<Eigen::Vector3d, 3> p;
-    Eigen::Matrix2d inverse;
-  };
-  std::size_t cell(double offset) const
-  {
-    const double x = offset * scale_;
-    return x <= 0 ? 0 : std::min(cells_ - 1, std::size_t(x));
-  }
-
   Patch_surface surface_;
-  std::vector<Triangle> triangles_;
-  Eigen::Vector2d lo_;
-  double scale_ = 1;
-  std::size_t cells_ = 1;
-  std::vector<std::uint32_t> start_, index_;
+  Mesh uv_mesh_;
+  Tree tree_;
 };
 
 std::string json_string(const std::string& s)
@@ -431,22 +376,22 @@ int run(const Options& o)
       catch(const std::out_of_range&) { paper_interior[k] = sweep_target_points[interior[k]]; ++outside_nodes; }
     }
   };
-  // The same with the uv grid (its build is that variant's extra one-off cost).
-  double grid_setup = HUGE_VAL;
-  std::optional<Uv_grid_locator> grid;
+  // The same with the former uv locator (its AABB tree is that variant's extra one-off cost).
+  double uv_tree_setup = HUGE_VAL;
+  std::optional<Uv_aabb_locator> uv_tree;
   for(int s = 0; s < 3; ++s)
   {
     const auto start = Clock::now();
-    grid.emplace(*target_cap);
-    grid_setup = std::min(grid_setup, seconds_since(start));
+    uv_tree.emplace(*target_cap);
+    uv_tree_setup = std::min(uv_tree_setup, seconds_since(start));
   }
-  std::vector<Eigen::Vector3d> grid_interior(interior.size());
-  const auto paper_grid = [&]() {
+  std::vector<Eigen::Vector3d> uv_tree_interior(interior.size());
+  const auto paper_uv_tree = [&]() {
     const SW::Parametric_affine_map_2 psi = SW::fit_parametric_affine_map(source_boundary_uv, target_boundary_uv);
     for(std::size_t k = 0; k < interior_uv.size(); ++k)
     {
-      try { grid_interior[k] = grid->point(psi(interior_uv[k])); }
-      catch(const std::out_of_range&) { grid_interior[k] = sweep_target_points[interior[k]]; }
+      try { uv_tree_interior[k] = uv_tree->point(psi(interior_uv[k])); }
+      catch(const std::out_of_range&) { uv_tree_interior[k] = sweep_target_points[interior[k]]; }
     }
   };
   // The same as the package ships it: project_onto_target_cap() also lifts the boundary
@@ -479,12 +424,13 @@ int run(const Options& o)
       classical_interior[k] = to_eigen(target_tree->closest_point(to_point(L * interior_points[k] + b)));
   };
 
-  const double paper_time = best_seconds_per_call(paper, o.min_time, o.samples);
-  const double grid_time = best_seconds_per_call(paper_grid, o.min_time, o.samples);
-  double shipped_time = HUGE_VAL;
-  if(outside_nodes == 0) shipped_time = best_seconds_per_call(paper_shipped, o.min_time, o.samples);
+  paper(); // counts the nodes outside: project_onto_target_cap() refuses them
+  std::vector<std::function<void()>> methods = {paper, paper_uv_tree, classical};
+  if(outside_nodes == 0) methods.push_back(paper_shipped);
   else shipped.points = sweep_target_points;
-  const double classical_time = best_seconds_per_call(classical, o.min_time, o.samples);
+  const std::vector<double> times = best_seconds_per_call(methods, o.min_time, o.samples);
+  const double paper_time = times[0], uv_tree_time = times[1], classical_time = times[2];
+  const double shipped_time = outside_nodes == 0 ? times[3] : HUGE_VAL;
 
   // Results: boundary nodes are the sweep's target boundary in both methods.
   std::vector<Eigen::Vector3d> paper_points = sweep_target_points, classical_points = sweep_target_points;
@@ -497,7 +443,7 @@ int run(const Options& o)
   for(const auto& p : sweep_target_points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
   const double cap_size = (hi - lo).norm();
   double reproduction = 0, shipped_reproduction = 0, between = 0, paper_distance = 0, classical_distance = 0;
-  double grid_difference = 0;
+  double uv_tree_difference = 0;
   std::vector<std::size_t> interior_index(N, 0);
   for(std::size_t k = 0; k < interior.size(); ++k) interior_index[interior[k]] = k;
   for(std::size_t i = 0; i < N; ++i)
@@ -505,7 +451,7 @@ int run(const Options& o)
     reproduction = std::max(reproduction, (paper_points[i] - sweep_target_points[i]).norm());
     shipped_reproduction = std::max(shipped_reproduction, (shipped.points[i] - sweep_target_points[i]).norm());
     between = std::max(between, (paper_points[i] - classical_points[i]).norm());
-    if(!on_boundary[i]) grid_difference = std::max(grid_difference, (paper_points[i] - grid_interior[interior_index[i]]).norm());
+    if(!on_boundary[i]) uv_tree_difference = std::max(uv_tree_difference, (paper_points[i] - uv_tree_interior[interior_index[i]]).norm());
     paper_distance = std::max(paper_distance, std::sqrt(target_tree->squared_distance(to_point(paper_points[i]))));
     classical_distance = std::max(classical_distance, std::sqrt(target_tree->squared_distance(to_point(classical_points[i]))));
   }
@@ -523,11 +469,11 @@ int run(const Options& o)
       << ", \"quads\": " << target_quads.size() << ", \"target_triangles\": " << target_mesh.number_of_faces()
       << ", \"target_parameterizer\": " << int(target_cap->parameterizer_used()) << ", \"cap_size\": " << cap_size
       << ", \"paper\": {\"setup_s\": " << paper_setup << ", \"run_s\": " << paper_time << ", \"ns_per_node\": " << ns(paper_time)
-      << ", \"ns_per_node_with_setup\": " << ns(paper_time + paper_setup) << ", \"shipped_run_s\": " << shipped_time
+      << ", \"ns_per_node_with_setup\": " << ns(paper_time + paper_setup) << ", \"shipped_run_s\": " << (outside_nodes == 0 ? shipped_time : -1.)
       << ", \"shipped_ns_per_node\": " << (outside_nodes == 0 ? ns(shipped_time) : -1.)
-      << ", \"outside_nodes\": " << outside_nodes << ", \"grid_setup_s\": " << grid_setup
-      << ", \"grid_ns_per_node\": " << ns(grid_time) << ", \"grid_ns_per_node_with_setup\": " << ns(grid_time + paper_setup + grid_setup)
-      << ", \"grid_difference_rel\": " << grid_difference / cap_size << ", \"min_sj\": " << paper_quality.min
+      << ", \"outside_nodes\": " << outside_nodes << ", \"uv_tree_setup_s\": " << uv_tree_setup
+      << ", \"uv_tree_ns_per_node\": " << ns(uv_tree_time) << ", \"uv_tree_ns_per_node_with_setup\": " << ns(uv_tree_time + paper_setup + uv_tree_setup)
+      << ", \"uv_tree_difference_rel\": " << uv_tree_difference / cap_size << ", \"min_sj\": " << paper_quality.min
       << ", \"mean_sj\": " << paper_quality.mean << ", \"folded\": " << paper_quality.folded
       << ", \"max_distance_rel\": " << paper_distance / cap_size << "}"
       << ", \"classical\": {\"setup_s\": " << classical_setup << ", \"run_s\": " << classical_time
