@@ -353,6 +353,7 @@ void write_hex_mesh_picture(const std::string& png_filename,
     std::vector<std::size_t> layer_cells;
     for(std::size_t c = 0; c < hexahedra.size(); ++c)
       if(cell_layers[c] == middle) layer_cells.push_back(c);
+    if(layer_cells.empty()) throw Picture_error("no hexahedra in the middle layer " + std::to_string(middle));
     const vtkSmartPointer<vtkUnstructuredGrid> layer = make_grid(vtk_points, hexahedra, layer_cells);
     vtkNew<vtkDoubleArray> sj;
     sj->SetName("scaled_jacobian");
