@@ -77,7 +77,7 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
     endif()
     # The L-shaped prism: small (a second or so), and its layers are easy to see.
     add_test(NAME sweep_mesh_picture
-      COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a $<TARGET_FILE:sweep_mesh>
+      COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a -e /dev/stderr $<TARGET_FILE:sweep_mesh>
               ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off --size 0.25
               -o picture.vtu --picture picture.png --picture-cut --quiet
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
@@ -86,7 +86,7 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     # The surface alone, at another size: no scaled Jacobian colors then.
     add_test(NAME sweep_mesh_picture_surface
-      COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a $<TARGET_FILE:sweep_mesh>
+      COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a -e /dev/stderr $<TARGET_FILE:sweep_mesh>
               ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off --size 0.25
               -o picture_surface.vtu --picture picture_surface.png --picture-size 640x480 --quiet
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
@@ -98,6 +98,8 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-display
               $<TARGET_FILE:sweep_mesh> ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    # xvfb-run -a picks a free display by its lock file: two at once can pick the same one.
+    set_tests_properties(sweep_mesh_picture sweep_mesh_picture_surface PROPERTIES RESOURCE_LOCK xvfb_run)
     set_tests_properties(sweep_mesh_picture PROPERTIES FIXTURES_SETUP sweep_mesh_picture_file)
     set_tests_properties(sweep_mesh_picture_readback PROPERTIES FIXTURES_REQUIRED "sweep_mesh_picture_file")
     set_tests_properties(sweep_mesh_picture_surface PROPERTIES FIXTURES_SETUP sweep_mesh_picture_surface_file)
