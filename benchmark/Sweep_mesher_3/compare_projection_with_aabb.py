@@ -133,9 +133,9 @@ def main():
          "`AABB_tree::closest_point()` on the target cap's triangles (`AABB_face_graph_triangle_primitive`).", "",
          "Times: best of %s batches of at least %s s each (the methods' batches interleaved), divided by the "
          "interior nodes (ns/node); \"+ setup\" "
-         "adds the one-off costs once: for the paper the target cap's parameterization (with its first `point()`, "
-         "which builds the uv tree's search structure; the sweep needs that parameterization anyway, for the "
-         "target boundary parameters; it includes the bucket grid), for the uv AABB variant that and its tree, "
+         "adds the one-off costs once: for the paper the target cap's parameterization with its bucket grid and "
+         "one `point()` query (the sweep needs that parameterization anyway, for the target boundary "
+         "parameters), for the uv AABB variant that and its tree, "
          "for the classical method the AABB tree "
          "with `accelerate_distance_queries()`. Speed-up: classical time / paper time. Check: max distance "
          "between the paper's nodes recomputed here and the sweep's own target layer (a non-zero check means the "
