@@ -36,6 +36,11 @@ foreach(t ${sweep_tests})
     target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   endif()
 endforeach()
+# The paper's solids live with the examples (the harness runs the tests in a copy of this folder).
+if(TARGET test_solid_sweep)
+  get_filename_component(sweep_paper_data ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/Sweep_mesher_3/data/paper ABSOLUTE)
+  target_compile_definitions(test_solid_sweep PRIVATE SWEEP_MESHER_3_PAPER_DATA="${sweep_paper_data}/")
+endif()
 
 # Cross-checks with independent readers (meshio, gmsh, VTK's Verdict): tests/*.cmake add them.
 file(GLOB sweep_python_checks ${CMAKE_CURRENT_SOURCE_DIR}/checks/*.cmake)

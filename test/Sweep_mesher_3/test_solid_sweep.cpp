@@ -38,7 +38,7 @@ double enclosed_volume(const SW::Hexahedral_mesh_3<Point_3>& mesh)
   return six_volume / 6;
 }
 
-// Sweeps data/solids/<name> (or the path <name>, relative to this folder) and checks the solid issue's properties; returns the report and,
+// Sweeps data/solids/<name> (or the file <name>, when it is a path) and checks the solid issue's properties; returns the report and,
 // with `hexahedra`, the mesh.
 SW::Solid_sweep_report check_solid(const std::string& name, double min_scaled_jacobian,
                                    const SW::Solid_sweep_options<Point_3>& options = SW::Solid_sweep_options<Point_3>(),
@@ -150,7 +150,7 @@ int main()
   // target smoothing unfolds them (measured: 26 folded, 18 outside; 8381 hexahedra, min 0.705);
   // without it the solid is refused.
   {
-    const std::string paper = "../../examples/Sweep_mesher_3/data/paper/";
+    const std::string paper = SWEEP_MESHER_3_PAPER_DATA;
     SW::Solid_sweep_options<Point_3> options;
     options.element_size = 0.048;
     check_solid(paper + "spring.off", 0.68, options);
