@@ -219,16 +219,27 @@ inline double best_turn_of_closed_level(const Structured_side_grid& grid, std::s
   const std::size_t columns = grid.columns;
   const std::vector<Eigen::Vector3d> line(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
   const std::vector<double> f = normalized_arc_lengths(line);
-  const auto point_at = [&](double fraction) {
-    return point_on_polyline(line, position_at_arc_length_fraction(f, fraction - std::floor(fraction)));
-  };
+  // The fractions f[i] + turn (modulo 1) increase with i but for one wrap: one walk along the
+  // level finds all their segments, O(columns) per turn instead of a search per node.
   const auto misfit = [&](double turn) {
     double sum = 0;
-    for(std::size_t i = 0; i + 1 < columns; ++i) sum += (point_at(f[i] + turn) - predicted[i]).squaredNorm();
+    std::size_t segment = 0;
+    double previous = -1;
+    for(std::size_t i = 0; i + 1 < columns; ++i)
+    {
+      const double g = f[i] + turn - std::floor(f[i] + turn);
+      if(g < previous) segment = 0; // wrapped past the end of the level
+      previous = g;
+      while(segment + 2 < columns && f[segment + 1] < g) ++segment;
+      const double piece = f[segment + 1] - f[segment];
+      const double t = piece > 0 ? std::min(1., std::max(0., (g - f[segment]) / piece)) : 0.;
+      sum += ((1 - t) * line[segment] + t * line[segment + 1] - predicted[i]).squaredNorm();
+    }
     return sum;
   };
-  // Coarse samples, then a golden-section search around the best one.
-  const std::size_t samples = 4 * columns;
+  // Coarse samples, then a golden-section search around the best one. The misfit varies with the
+  // level's shape, not with its node count: 4 samples per node up to 256 resolve a 12-tooth gear.
+  const std::size_t samples = std::min<std::size_t>(4 * columns, 256);
   double best = 0, best_value = misfit(0.);
   for(std::size_t n = 1; n < samples; ++n)
   {
