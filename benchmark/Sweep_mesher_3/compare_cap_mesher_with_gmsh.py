@@ -51,7 +51,7 @@ def circle(cx, cy, r, n, ccw=True):
 
 
 def special_caps():
-    """The cap mesher issue's three extra caps: (name, size line, loops, size function)."""
+    """Extra caps: (name, size line, loops, size function)."""
     c, s = math.cos(math.pi / 6), math.sin(math.pi / 6)
     l_shape = [(c * x - s * y, s * x + c * y) for x, y in
                polygon([(0, 0), (2.3, 0), (2.3, 0.9), (0.9, 0.9), (0.9, 1.7), (0, 1.7)], [24, 10, 14, 8, 10, 18])]
@@ -77,7 +77,13 @@ def special_caps():
                 i += 1
             t = (i + (wanted - count[i]) / (count[i + 1] - count[i])) / samples
             graded.append((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
-    return [("re-entrant 90-deg corner", "uniform 0.096", [l_shape], lambda x, y: 0.096),
+    # The sections of two of compare_sweep_with_gmsh_extrusion.py's volumes at its sizes: the
+    # spring's small disc (32 boundary nodes) and the revolved block's section with two holes.
+    holed = [polygon([(1.0, 0), (2.5, 0), (2.5, 1.2), (1.0, 1.2)], [22, 18, 22, 18])]
+    holed += [circle(x, 0.6, 0.25, 24, False) for x in (1.45, 2.05)]
+    return [("small disc (spring section)", "uniform 0.0498", [circle(0, 0, 0.25, 32)], lambda x, y: 0.0498),
+            ("block section with two holes", "uniform 0.068", holed, lambda x, y: 0.068),
+            ("re-entrant 90-deg corner", "uniform 0.096", [l_shape], lambda x, y: 0.096),
             ("square with five holes", "uniform 0.0916", five, lambda x, y: 0.0916),
             ("graded cube face (ex. 7)", "graded 0.125 0.02 0.3 0 0", [graded], graded_size)]
 

@@ -145,17 +145,17 @@ int main()
   }
 
   // The paper's examples 1 and 5 at the paper's sizes. Example 1, the spring (a disc screwed
-  // round 2 turns): measured 23836 hexahedra, min 0.707. Example 5, a convex source and a
+  // round 2 turns): measured 23868 hexahedra, min 0.793. Example 5, a convex source and a
   // four-lobed target: the projection of eq. 14 folds target quads and leaves the target, the
-  // target smoothing unfolds them (measured: 26 folded, 18 outside; 8381 hexahedra, min 0.705);
+  // target smoothing unfolds them (measured: 25 folded, 16 outside; 8265 hexahedra, min 0.716);
   // without it the solid is refused.
   {
     const std::string paper = SWEEP_MESHER_3_PAPER_DATA;
     SW::Solid_sweep_options<Point_3> options;
-    options.element_size = 0.048;
-    check_solid(paper + "spring.off", 0.68, options);
+    options.element_size = 0.044;
+    check_solid(paper + "spring.off", 0.77, options);
     options.element_size = 0.105;
-    const SW::Solid_sweep_report smoothed = check_solid(paper + "convex_to_concave.off", 0.68, options);
+    const SW::Solid_sweep_report smoothed = check_solid(paper + "convex_to_concave.off", 0.69, options);
     SWEEP_CHECK(smoothed.target_smoothing.smoothed);
     SWEEP_CHECK(smoothed.target_smoothing.folded_before > 0 && smoothed.target_smoothing.outside_before > 0);
     SWEEP_CHECK(smoothed.target_smoothing.folded_after == 0 && smoothed.target_smoothing.min_after > 0);

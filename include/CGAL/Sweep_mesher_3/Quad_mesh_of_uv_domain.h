@@ -441,8 +441,12 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
           if(distance_to_segment(p, coarse_segments[s].first, coarse_segments[s].second) < 0.6 * d) keep = false;
         if(!keep) continue;
         // Where the boundary curves inwards the bisectors converge: a point too close to the
-        // previous one of the loop replaces it by their midpoint (no ear triangle is left).
-        if(lattice.size() > loop_start && length(lattice.back() - p) < 0.6 * d)
+        // previous one of the loop replaces it by their midpoint (no ear triangle is left). Closer
+        // than 0.68 of a coarse edge: a ring any denser leaves a small inner region one lattice
+        // point joined to the whole ring (the spring's disc of 32 nodes got an interior vertex of
+        // valence 10, min 0.58; with 0.68 it gets 0.83, and the other caps of
+        // compare_cap_mesher_with_gmsh.py stay within 0.01 of their minimum and mean).
+        if(lattice.size() > loop_start && length(lattice.back() - p) < 0.68 * d)
         {
           lattice.back() = 0.5 * (lattice.back() + p);
           continue;
