@@ -19,12 +19,16 @@ foreach(e ${sweep_examples})
   endif()
 endforeach()
 
-# The examples' files, read back by VTK (with its Verdict quality) and meshio.
-if(BUILD_TESTING AND TEST execution___of__sweep_write_formats)
+# The tests read the examples' files back with Python (meshio, VTK with its Verdict quality).
+if(BUILD_TESTING)
   find_program(SWEEP_MESHER_3_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(NOT SWEEP_MESHER_3_PYTHON)
-    message(FATAL_ERROR "examples: /usr/bin/python3 with meshio and VTK (python3-meshio, python3-vtk9) is required for the tests")
+    message(FATAL_ERROR "examples: the tests need /usr/bin/python3 with meshio and VTK (python3-meshio, python3-vtk9)")
   endif()
+endif()
+set(sweep_test_solids ${CMAKE_CURRENT_SOURCE_DIR}/../../test/Sweep_mesher_3/data/solids)
+
+if(BUILD_TESTING AND TEST execution___of__sweep_write_formats)
   add_test(NAME example_outputs_readback
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_example_outputs.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
@@ -65,10 +69,6 @@ if(SWEEP_MESHER_3_WITH_VTK AND TARGET sweep_mesh)
 endif()
 
 if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
-  find_program(SWEEP_MESHER_3_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-  if(NOT SWEEP_MESHER_3_PYTHON)
-    message(FATAL_ERROR "examples: /usr/bin/python3 with VTK (python3-vtk9) is required for the picture tests")
-  endif()
   if(SWEEP_MESHER_3_WITH_VTK)
     find_program(SWEEP_MESHER_3_XVFB_RUN xvfb-run)
     if(NOT SWEEP_MESHER_3_XVFB_RUN)
@@ -78,7 +78,7 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
     # The L-shaped prism: small (a second or so), and its layers are easy to see.
     add_test(NAME sweep_mesh_picture
       COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a -e /dev/stderr $<TARGET_FILE:sweep_mesh>
-              ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off --size 0.25
+              ${sweep_test_solids}/l_shaped_prism.off --size 0.25
               -o picture.vtu --picture picture.png --picture-cut --quiet
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     add_test(NAME sweep_mesh_picture_readback
@@ -87,7 +87,7 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
     # The surface alone, at another size: no scaled Jacobian colors then.
     add_test(NAME sweep_mesh_picture_surface
       COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a -e /dev/stderr $<TARGET_FILE:sweep_mesh>
-              ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off --size 0.25
+              ${sweep_test_solids}/l_shaped_prism.off --size 0.25
               -o picture_surface.vtu --picture picture_surface.png --picture-size 640x480 --quiet
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     add_test(NAME sweep_mesh_picture_surface_readback
@@ -96,7 +96,7 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     add_test(NAME sweep_mesh_picture_without_display
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-display
-              $<TARGET_FILE:sweep_mesh> ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off
+              $<TARGET_FILE:sweep_mesh> ${sweep_test_solids}/l_shaped_prism.off
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     # xvfb-run -a picks a free display by its lock file: two at once can pick the same one.
     set_tests_properties(sweep_mesh_picture sweep_mesh_picture_surface PROPERTIES RESOURCE_LOCK xvfb_run)
@@ -110,7 +110,7 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
   else()
     add_test(NAME sweep_mesh_picture_needs_vtk
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-vtk
-              $<TARGET_FILE:sweep_mesh> ${CMAKE_SOURCE_DIR}/test/Sweep_mesher_3/data/solids/l_shaped_prism.off
+              $<TARGET_FILE:sweep_mesh> ${sweep_test_solids}/l_shaped_prism.off
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     set(sweep_picture_tests sweep_mesh_picture_needs_vtk)
   endif()

@@ -52,21 +52,7 @@ def mesh_geo_boundary(h, reference_volume):
         for et, en in zip(*gmsh.model.mesh.getElements(2, surface)[::2]):
             assert et == 2, "unexpected element type %d" % et
             tris.extend(np.asarray(en, int).reshape(-1, 3).tolist())
-    T = [[index_of_tag[int(n)] for n in t] for t in tris]
-    diag = float(np.linalg.norm(coords.max(0) - coords.min(0)))
-    q = 1e-9 * diag
-    key_to_new, remap, newV = {}, {}, []
-    for i in sorted(set(v for t in T for v in t)):
-        key = tuple(int(round(c / q)) for c in coords[i])
-        if key not in key_to_new:
-            key_to_new[key] = len(newV)
-            newV.append(coords[i])
-        remap[i] = key_to_new[key]
-    V = np.array(newV, float)
-    V[np.abs(V) < 1e-12 * diag] = 0.0
-    F = ms.orient_consistently(np.array([[remap[v] for v in t] for t in T], int))
-    if ms.signed_volume(V, F) < 0:
-        F = F[:, [0, 2, 1]]
+    V, F = ms.merged_outward_surface(coords, [[index_of_tag[int(n)] for n in t] for t in tris])
     return V, F, reference_volume
 
 

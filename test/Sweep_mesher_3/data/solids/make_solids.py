@@ -319,6 +319,33 @@ def euler_genus(F, nv):
 # gmsh -> indexed triangle mesh
 # --------------------------------------------------------------------------
 
+def merged_outward_surface(coords, T):
+    """Indexed triangles of gmsh's nodes (rows of `coords`) as one surface: coincident nodes
+    merged (within 1e-9 of the diagonal; gmsh already shares the nodes of common curves, this
+    also catches duplicates along seams), unused ones dropped, round-off zeros snapped to 0,
+    triangles oriented consistently and outward.  Returns (V, F)."""
+    T = np.asarray(T, int)
+    diag = float(np.linalg.norm(coords.max(0) - coords.min(0)))
+    q = 1e-9 * diag
+    key_to_new, remap, newV = {}, {}, []
+    used = sorted(set(T.ravel().tolist()))
+    for i in used:
+        key = tuple(int(round(c / q)) for c in coords[i])
+        if key not in key_to_new:
+            key_to_new[key] = len(newV)
+            newV.append(coords[i])
+        remap[i] = key_to_new[key]
+    V = np.array(newV, float)
+    # OCC transformations leave round-off such as -7.8e-17 on exact zeros
+    # (e.g. on the x=0 cap of the bent block): snap those to 0.
+    V[np.abs(V) < 1e-12 * diag] = 0.0
+    F = np.array([[remap[int(i)] for i in t] for t in T], int)
+    F = orient_consistently(F)
+    if signed_volume(V, F) < 0:
+        F = F[:, [0, 2, 1]]
+    return V, F
+
+
 def mesh_current_volume(h, per_2pi):
     """Mesh the single OCC volume of the current model, return (V, F, occ_volume)."""
     gmsh.model.occ.synchronize()
@@ -346,26 +373,7 @@ def mesh_current_volume(h, per_2pi):
             tris.extend(np.asarray(en, int).reshape(-1, 3).tolist())
     T = np.array([[index_of_tag[int(n)] for n in t] for t in tris], int)
 
-    # Merge coincident nodes (gmsh already shares the nodes of common curves;
-    # this also catches duplicates along seams, if any).
-    diag = float(np.linalg.norm(coords.max(0) - coords.min(0)))
-    q = 1e-9 * diag
-    key_to_new, remap, newV = {}, {}, []
-    used = sorted(set(T.ravel().tolist()))
-    for i in used:
-        key = tuple(int(round(c / q)) for c in coords[i])
-        if key not in key_to_new:
-            key_to_new[key] = len(newV)
-            newV.append(coords[i])
-        remap[i] = key_to_new[key]
-    V = np.array(newV, float)
-    # OCC transformations leave round-off such as -7.8e-17 on exact zeros
-    # (e.g. on the x=0 cap of the bent block): snap those to 0.
-    V[np.abs(V) < 1e-12 * diag] = 0.0
-    F = np.array([[remap[int(i)] for i in t] for t in T], int)
-    F = orient_consistently(F)
-    if signed_volume(V, F) < 0:
-        F = F[:, [0, 2, 1]]
+    V, F = merged_outward_surface(coords, T)
     return V, F, occ_volume
 
 
