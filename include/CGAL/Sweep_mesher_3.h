@@ -107,6 +107,12 @@ public:
     smooth_target_below_ = smooth_below;
   }
 
+  /// Whether the misfit of each level's blended map at its loop nodes is spread over the layer's
+  /// inner nodes (`Sweep_3::Boundary_residual_correction`; default `true`). With `false` the
+  /// layers are the paper's eq. (28) exactly. Either way an affine family of levels is reproduced
+  /// exactly, since its misfit is zero.
+  void set_loop_misfit_correction(bool correct) { correct_loop_misfit_ = correct; }
+
   /// Runs the stages and returns the hexahedral mesh.
   /// \throws Sweep_3::Sweep_error with a message naming the problem when the input is invalid.
   Hexahedral_mesh mesh()
@@ -183,8 +189,13 @@ public:
     for(const auto& loop : source_->boundary_loops)
       loop_node_to_cap_node.insert(loop_node_to_cap_node.end(), loop.begin(), loop.end());
     Hexahedral_mesh hexahedra;
+    std::optional<Sweep_3::Boundary_residual_correction> correction;
+    if(correct_loop_misfit_)
+      correction.emplace(source_->quads, source_->number_of_nodes(), loop_node_to_cap_node);
     level_reports_ = Sweep_3::compute_layers(boundary_.levels, loop_node_to_cap_node, source_->points,
-                                             target_.points, hexahedra.points(), traits_); // eq. (27)-(28)
+                                             target_.points, hexahedra.points(), traits_,
+                                             Sweep_3::default_min_reciprocal_condition,
+                                             correction ? &*correction : nullptr); // eq. (27)-(28)
     source_reversed_ = Sweep_3::assemble_hexahedra(*source_, boundary_.levels.intervals,
                                                    boundary_.side_patch_of_edge, hexahedra, traits_);
     return hexahedra;
@@ -226,6 +237,7 @@ private:
   double relative_tolerance_ = 1e-7;
   Sweep_3::Target_smoothing target_smoothing_ = Sweep_3::Target_smoothing::WHEN_NEEDED;
   double smooth_target_below_ = 0.;
+  bool correct_loop_misfit_ = true;
 
   Sweep_3::Sweep_boundary boundary_;
   Sweep_3::Parametric_affine_map_2 psi_;

@@ -112,14 +112,14 @@ int main()
 {
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse
-  // fails here (measured: 0.807, 0.706, 1, 0.721, 0.730, 0.750, 0.625).
+  // fails here (measured: 0.807, 0.706, 1, 0.734, 0.729, 0.764, 0.652).
   check_solid("extruded_disc.off", 0.78);
   check_solid("toothed_prism.off", 0.68);
   check_solid("l_shaped_prism.off", 0.98);
   check_solid("curved_cap_cylinder.off", 0.70);
   check_solid("twisted_elliptic_loft.off", 0.71);
-  check_solid("tilted_tube.off", 0.73);
-  check_solid("bent_block_two_holes.off", 0.60);
+  check_solid("tilted_tube.off", 0.74);
+  check_solid("bent_block_two_holes.off", 0.63);
 
   // Size control: the unit cube (the inward box, reoriented) with small elements at one corner of
   // its source cap, as in the paper's example 7. Uniform size 0.125: a structured 8 x 8 x 8 grid.
@@ -145,7 +145,7 @@ int main()
   }
 
   // The paper's examples 1 and 5 at the paper's sizes. Example 1, the spring (a disc screwed
-  // round 2 turns): measured 23868 hexahedra, min 0.793. Example 5, a convex source and a
+  // round 2 turns): measured 23868 hexahedra, min 0.790. Example 5, a convex source and a
   // four-lobed target: the projection of eq. 14 folds target quads and leaves the target, the
   // target smoothing unfolds them (measured: 25 folded, 16 outside; 8265 hexahedra, min 0.716);
   // without it the solid is refused.
@@ -164,6 +164,20 @@ int main()
     SW::read_solid(paper + "convex_to_concave.off", lobed);
     SW::Solid_sweep_report refused;
     SWEEP_CHECK_THROWS_WITH(SW::sweep_solid(lobed, options, refused), "outside the target cap");
+
+    // Example 4 finer than the paper's size: the levels (ellipses turning into a circle) are not
+    // affine images of the caps, and without the loop misfit correction the layers cross the wall
+    // (measured: 5 inverted hexahedra); with it none (measured min 0.598).
+    SW::Solid_sweep_options<Point_3> fine;
+    fine.element_size = 0.111;
+    check_solid(paper + "rotating_ellipses.off", 0.57, fine);
+    fine.loop_misfit_correction = false;
+    Mesh ellipses;
+    SW::read_solid(paper + "rotating_ellipses.off", ellipses);
+    SW::Solid_sweep_report plain_report;
+    const SW::Quality_summary plain = SW::compute_quality_summary(SW::sweep_solid(ellipses, fine, plain_report));
+    std::cout << "  without the loop misfit correction: " << plain.number_of_inverted << " inverted" << std::endl;
+    SWEEP_CHECK(plain.number_of_inverted > 0);
   }
 
   // A solid that is not sweepable is refused with the reason.

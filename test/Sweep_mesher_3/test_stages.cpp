@@ -3,6 +3,7 @@
 #include "sweep_test_checks.h"
 
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Sweep_mesher_3/Boundary_residual_correction.h>
 #include <CGAL/Sweep_mesher_3/Element_size_field.h>
 #include <CGAL/Sweep_mesher_3/Inner_layers.h>
 #include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
@@ -365,8 +366,66 @@ void test_loop_discretization()
 
 } // namespace
 
+// Boundary_residual_correction: the harmonic extension on a 6 x 6 node grid reproduces constant
+// and linear values exactly; in compute_layers it leaves an affine family of levels unchanged and
+// moves the inner nodes next to a loop node that leaves the affine image the same way.
+void test_boundary_residual_correction()
+{
+  const int n = 5; // intervals per side
+  const auto node = [n](int i, int j) { return std::size_t(j * (n + 1) + i); };
+  std::vector<Eigen::Vector3d> cap;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) cap.emplace_back(double(i) / n, double(j) / n, 0.);
+  std::vector<std::array<std::size_t, 4>> quads;
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) quads.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)});
+  std::vector<std::size_t> loop;
+  for(int i = 0; i < n; ++i) loop.push_back(node(i, 0));
+  for(int j = 0; j < n; ++j) loop.push_back(node(n, j));
+  for(int i = n; i > 0; --i) loop.push_back(node(i, n));
+  for(int j = n; j > 0; --j) loop.push_back(node(0, j));
+  const SW::Boundary_residual_correction correction(quads, cap.size(), loop);
+  SWEEP_CHECK(correction.valid());
+  std::vector<Eigen::Vector3d> values;
+  for(std::size_t c : loop) values.push_back(Eigen::Vector3d(0.3, -0.2, 0.1) + 0.5 * cap[c]);
+  std::vector<Eigen::Vector3d> layer(cap.size(), Eigen::Vector3d::Zero());
+  correction.add_extension(values, layer.data());
+  double worst = 0;
+  for(int j = 1; j < n; ++j)
+    for(int i = 1; i < n; ++i)
+      worst = std::max(worst, (layer[node(i, j)] - (Eigen::Vector3d(0.3, -0.2, 0.1) + 0.5 * cap[node(i, j)])).norm());
+  SWEEP_CHECK(worst < 1e-12);
+  for(std::size_t c : loop) SWEEP_CHECK(layer[c].norm() == 0.); // loop nodes are not touched
+
+  // Levels: the cap translated up by 1 and 2 (an affine family), then the same with one loop node
+  // of level 1, the middle of the side y = 0, pushed outwards (-y) by 0.05.
+  SW::Sweep_levels levels;
+  levels.loop_nodes = loop.size();
+  levels.intervals = 2;
+  for(int k = 0; k <= 2; ++k)
+    for(std::size_t c : loop) levels.nodes.push_back(cap[c] + Eigen::Vector3d(0, 0, k));
+  std::vector<Eigen::Vector3d> target;
+  for(const auto& x : cap) target.push_back(x + Eigen::Vector3d(0, 0, 2));
+  std::vector<K::Point_3> plain, corrected;
+  SW::compute_layers(levels, loop, cap, target, plain, K());
+  SW::compute_layers(levels, loop, cap, target, corrected, K(), SW::default_min_reciprocal_condition, &correction);
+  double change = 0;
+  for(std::size_t i = 0; i < plain.size(); ++i) change = std::max(change, std::sqrt(CGAL::squared_distance(plain[i], corrected[i])));
+  SWEEP_CHECK(change < 1e-12);
+  const std::size_t pushed = 2; // loop node 2 is node(2, 0)
+  levels.node(1, pushed) += Eigen::Vector3d(0, -0.05, 0);
+  SW::compute_layers(levels, loop, cap, target, plain, K());
+  const auto reports = SW::compute_layers(levels, loop, cap, target, corrected, K(), SW::default_min_reciprocal_condition, &correction);
+  SWEEP_CHECK(reports[1].max_loop_misfit > 0.03);
+  const std::size_t N = cap.size(), above = N + node(2, 1); // the inner node next to the pushed one, layer 1
+  const double moved = CGAL::to_double(corrected[above].y() - plain[above].y());
+  std::cout << "residual correction: misfit " << reports[1].max_loop_misfit << ", inner neighbour moved " << moved << std::endl;
+  SWEEP_CHECK(moved < 0 && moved > -0.05); // towards the pushed node, by less than its push
+}
+
 int main()
 {
+  test_boundary_residual_correction();
   test_parametric_map_exact();
   test_parametric_map_least_squares();
   test_parametric_map_bad_input();

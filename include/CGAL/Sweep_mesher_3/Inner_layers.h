@@ -6,6 +6,7 @@
 // Section 2.4, eq. (27)-(28): the nodes of layer k are the source mesh mapped to level k from
 // the source side and the target mesh mapped from the target side, blended by k/m.
 
+#include <CGAL/Sweep_mesher_3/Boundary_residual_correction.h>
 #include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
@@ -55,6 +56,9 @@ struct Level_fit_report
   /// Both affine fits were singular and the level used least-squares similarities from both
   /// caps instead (`fit_level_similarity_map()`), blended by k/m.
   bool similarity_fallback = false;
+  /// The largest distance between a loop node of the level and the blended map's image of its
+  /// cap nodes (the misfit that `Boundary_residual_correction` spreads inside, when given).
+  double max_loop_misfit = 0;
 };
 
 namespace internal {
@@ -114,6 +118,9 @@ inline Blended_level_map blend_level_maps(const Level_affine_map_3& from_source,
 /// of the two systems is singular (for instance planar cap loops whose level centroid lies in the
 /// cap plane, as in a U-shaped sweep), the level uses the other map alone and the report says so.
 ///
+/// With `correction`, the misfit of the blended map at the level's loop nodes is spread over the
+/// inner nodes (`Boundary_residual_correction`); without it the layers are eq. (28) exactly.
+///
 /// \throws Sweep_error with `DEGENERATE_LOOPS_3` when both fits of a level are singular,
 /// `TOO_FEW_LEVELS` when m < 1, `NON_FINITE_RESULT` on a non-finite node.
 template <class Traits>
@@ -122,7 +129,8 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
                const std::vector<Eigen::Vector3d>& source_nodes,
                const std::vector<Eigen::Vector3d>& target_nodes,
                std::vector<typename Traits::Point_3>& layer_points, const Traits& traits,
-               double min_reciprocal_condition = default_min_reciprocal_condition)
+               double min_reciprocal_condition = default_min_reciprocal_condition,
+               const Boundary_residual_correction* correction = nullptr)
 {
   const std::size_t m = levels.intervals, N = source_nodes.size(), n = levels.loop_nodes;
   if(m < 1)
@@ -142,7 +150,7 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
   const std::vector<Eigen::Vector3d> source_loops = levels.level(0), target_loops = levels.level(m);
   std::vector<Level_fit_report> reports(m + 1);
   reports[m].target_weight = 1;
-  std::vector<Eigen::Vector3d> level_loops(n);
+  std::vector<Eigen::Vector3d> level_loops(n), layer_nodes(N), misfit(n);
   try
   {
     for(std::size_t k = 1; k < m; ++k)
@@ -188,12 +196,23 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
       }
       const Eigen::Vector3d* level_k = levels.nodes.data() + k * n;
       typename Traits::Point_3* layer_k = layer_points.data() + k * N;
+      const auto phi = [&](std::size_t i) {
+        return Eigen::Vector3d(phi_k.source_part * source_nodes[i] + phi_k.target_part * target_nodes[i] + phi_k.translation);
+      };
       for(std::size_t i = 0; i < N; ++i) // eq. (27)-(28); loop nodes take the level's node exactly
       {
         const std::size_t j = loop_node_of_cap_node[i];
-        Eigen::Vector3d x;
-        if(j < n) x = level_k[j];
-        else x = phi_k.source_part * source_nodes[i] + phi_k.target_part * target_nodes[i] + phi_k.translation;
+        layer_nodes[i] = j < n ? level_k[j] : phi(i);
+      }
+      for(std::size_t j = 0; j < n; ++j)
+      {
+        misfit[j] = level_k[j] - phi(loop_node_to_cap_node[j]);
+        report.max_loop_misfit = std::max(report.max_loop_misfit, misfit[j].norm());
+      }
+      if(correction) correction->add_extension(misfit, layer_nodes.data());
+      for(std::size_t i = 0; i < N; ++i)
+      {
+        const Eigen::Vector3d& x = layer_nodes[i];
         if(!internal::is_finite(x))
         {
           std::ostringstream msg;

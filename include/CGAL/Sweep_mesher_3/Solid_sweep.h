@@ -57,6 +57,9 @@ struct Solid_sweep_options
   double size_grading = 0.25;
   /// When the projected target cap mesh is smoothed (see `Sweep_mesher_3::set_target_smoothing()`).
   Target_smoothing target_smoothing = Target_smoothing::WHEN_NEEDED;
+  /// Whether each level's loop misfit is spread over the layer (see
+  /// `Sweep_mesher_3::set_loop_misfit_correction()`); `false` gives the paper's eq. (28) exactly.
+  bool loop_misfit_correction = true;
 };
 
 /// \ingroup PkgSweepMesher3Ref
@@ -575,6 +578,7 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
   mesher.set_source_cap(source_mesh);
   mesher.set_target_cap(target_cap, target_loops_uv);
   mesher.set_target_smoothing(options.target_smoothing);
+  mesher.set_loop_misfit_correction(options.loop_misfit_correction);
   Hexahedral_mesh_3<Point_3> hexahedra = mesher.mesh();
   report.target_smoothing = mesher.target_smoothing_report();
   std::ostringstream sweep_line;
