@@ -45,6 +45,22 @@ def verdict_quality(points, cells, cell_type):
     return vtk_to_numpy(mq.GetOutput().GetCellData().GetArray("Quality"))
 
 
+def vtu_hex_quality(path):
+    """(min, mean, inverted count, count) of the hexahedra of a VTU file, read by VTK's own reader
+    and measured by its Verdict (vtkMeshQuality, hex scaled Jacobian)."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    quality = vtk.vtkMeshQuality()
+    quality.SetInputData(reader.GetOutput())
+    quality.SetHexQualityMeasureToScaledJacobian()
+    quality.Update()
+    q = vtk_to_numpy(quality.GetOutput().GetCellData().GetArray("Quality"))
+    return float(q.min()), float(q.mean()), int((q <= 0).sum()), len(q)
+
+
 def replace_results_section(results, marker, lines):
     """Writes `lines` (starting with `marker`) in place of that section of `results`: from the
     marker to the next "<!-- section: " marker or the end; appended when it is not there."""

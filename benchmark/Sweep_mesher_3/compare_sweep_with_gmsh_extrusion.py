@@ -24,7 +24,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchmark_common import build_release_target, machine_line, replace_results_section, verdict_quality  # noqa: E402
+from benchmark_common import build_release_target, machine_line, replace_results_section, verdict_quality, vtu_hex_quality  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -171,17 +171,6 @@ def hex_quality(points, hexes):
     return float(q.min()), float(q.mean()), int((q <= 0).sum()), len(hexes)
 
 
-def vtu_quality(path):
-    import vtk
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    grid = reader.GetOutput()
-    points = [grid.GetPoint(i) for i in range(grid.GetNumberOfPoints())]
-    hexes = [[grid.GetCell(c).GetPointId(k) for k in range(8)] for c in range(grid.GetNumberOfCells())]
-    return hex_quality(points, hexes)
-
-
 def main():
     if len(sys.argv) == 5 and sys.argv[1] == "--gmsh-child":
         return gmsh_child(sys.argv[2], sys.argv[3], sys.argv[4])
@@ -217,7 +206,7 @@ def main():
             rows.append((name, None, None, theirs, g["seconds"], result.stderr.strip()))
             print(name, "sweep_mesh failed:", result.stderr.strip())
             continue
-        ours = vtu_quality(out)
+        ours = vtu_hex_quality(out)
         stages = json.load(open(report))["stage_seconds"]
         rows.append((name, ours, wall, theirs, g["seconds"], stages))
         print("%-22s ours %6d hex min %.3f mean %.3f inverted %d %.3f s | gmsh %6d hex min %.3f mean %.3f inverted %d %.3f s"

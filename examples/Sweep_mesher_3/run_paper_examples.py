@@ -26,26 +26,10 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "benchmark", "Sweep_mesher_3"))
-from benchmark_common import machine_line, replace_results_section  # noqa: E402
+from benchmark_common import machine_line, replace_results_section, vtu_hex_quality  # noqa: E402
 
 EXAMPLES = os.path.join(HERE, "data", "paper", "examples.json")
 MARKER = "<!-- section: paper examples -->"
-
-
-def verdict_of_vtu(path):
-    """(hexahedra, min, mean, inverted) of a VTU file, by VTK's own reader and Verdict."""
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    grid = reader.GetOutput()
-    quality = vtk.vtkMeshQuality()
-    quality.SetInputData(grid)
-    quality.SetHexQualityMeasureToScaledJacobian()
-    quality.Update()
-    values = vtk_to_numpy(quality.GetOutput().GetCellData().GetArray("Quality"))
-    return len(values), float(values.min()), float(values.mean()), int((values <= 0).sum())
 
 
 def run_example(sweep_mesh, example, out_dir):
@@ -58,7 +42,7 @@ def run_example(sweep_mesh, example, out_dir):
     if done.returncode == 0:
         with open(report) as f:
             result["report"] = json.load(f)
-        result["verdict"] = verdict_of_vtu(vtu)
+        result["verdict"] = vtu_hex_quality(vtu)
     return result
 
 
@@ -68,7 +52,7 @@ def check(result):
     if result["exit_code"] != 0:
         return ["%s: sweep_mesh exited with %d: %s" % (e["name"], result["exit_code"], result["stderr"])]
     r = result["report"]
-    hexahedra, vtk_min, vtk_mean, vtk_inverted = result["verdict"]
+    vtk_min, vtk_mean, vtk_inverted, hexahedra = result["verdict"]
     if hexahedra != r["hexahedra"]:
         failures.append("%s: VTK reads %d hexahedra, the report says %d" % (e["name"], hexahedra, r["hexahedra"]))
     if abs(vtk_min - r["min_scaled_jacobian"]) > 1e-9 or abs(vtk_mean - r["mean_scaled_jacobian"]) > 1e-9:

@@ -36,7 +36,7 @@ public:
   /// \param loop_node_to_cap_node the cap node of each loop node (the loops' order of `Sweep_levels`)
   Boundary_residual_correction(const std::vector<std::array<std::size_t, 4>>& quads, std::size_t number_of_nodes,
                                const std::vector<std::size_t>& loop_node_to_cap_node)
-    : loop_node_to_cap_node_(loop_node_to_cap_node), inner_index_(number_of_nodes, no_index)
+    : inner_index_(number_of_nodes, no_index)
   {
     std::vector<bool> on_loop(number_of_nodes, false);
     for(std::size_t c : loop_node_to_cap_node) on_loop[c] = true;
@@ -96,7 +96,6 @@ private:
   {
     std::size_t inner, loop; // an edge from an inner node to a loop node
   };
-  std::vector<std::size_t> loop_node_to_cap_node_;
   std::vector<std::size_t> inner_index_, inner_nodes_;
   std::vector<Coupling> couplings_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -90,6 +91,19 @@ inline double quad_shape(const Point& p0, const Point& p1, const Point& p2, cons
     worst = (std::min)(worst, 2 * cross(a, b) / scale);
   }
   return worst;
+}
+
+// The quads in the orientation of their parameter plane: reversed when the mesh lies clockwise
+// there (a target cap whose parameterization mirrors it), so that valid quads have positive quality.
+inline std::vector<std::array<std::size_t, 4>> counterclockwise_quads(const std::vector<Point>& uv,
+                                                                      std::vector<std::array<std::size_t, 4>> quads)
+{
+  double signed_area = 0;
+  for(const auto& q : quads)
+    for(int c = 0; c < 4; ++c) signed_area += cross(uv[q[c]], uv[q[(c + 1) % 4]]);
+  if(signed_area < 0)
+    for(auto& q : quads) std::swap(q[1], q[3]);
+  return quads;
 }
 
 // Smoothing of `uv` in place; vertices with `fixed[v]` never move. Moves are judged by the
@@ -336,11 +350,7 @@ Quad_smoothing_report smooth_quad_mesh_in_uv(Surface_mesh<Point_3>& mesh, const 
   }
   // A mesh lying clockwise in uv (a target cap whose parameterization reverses it) is smoothed
   // with its quads reversed, so that valid quads have positive quality.
-  double signed_area = 0;
-  for(const auto& q : quads)
-    for(int c = 0; c < 4; ++c) signed_area += internal::quad_smoothing::cross(uv[q[c]], uv[q[(c + 1) % 4]]);
-  if(signed_area < 0)
-    for(auto& q : quads) std::swap(q[1], q[3]);
+  quads = internal::quad_smoothing::counterclockwise_quads(uv, std::move(quads));
   const Quad_smoothing_report report = internal::quad_smoothing::smooth(uv, quads, fixed, options);
   for(std::size_t i = 0; i < uv.size(); ++i)
   {

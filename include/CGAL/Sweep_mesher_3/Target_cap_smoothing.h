@@ -43,23 +43,6 @@ struct Target_smoothing_report
   std::size_t folded_after = 0;         ///< quads still folded after smoothing (then the sweep fails)
 };
 
-namespace internal {
-
-// Target quads in the orientation of the target's parameter space: reversed when the mesh lies
-// clockwise there (the parameterization mirrors it), so that valid quads have positive quality.
-inline std::vector<std::array<std::size_t, 4>> counterclockwise_quads(const std::vector<quad_smoothing::Point>& uv,
-                                                                      std::vector<std::array<std::size_t, 4>> quads)
-{
-  double signed_area = 0;
-  for(const auto& q : quads)
-    for(int c = 0; c < 4; ++c) signed_area += quad_smoothing::cross(uv[q[c]], uv[q[(c + 1) % 4]]);
-  if(signed_area < 0)
-    for(auto& q : quads) std::swap(q[1], q[3]);
-  return quads;
-}
-
-} // namespace internal
-
 /// \ingroup PkgSweepMesher3Ref
 /// Smooths the interior nodes of the projected target cap in its parameter space (the paper's
 /// target smoothing, section 3, examples 5 and 7), boundary nodes fixed, when `policy` asks for
@@ -79,7 +62,7 @@ inline Target_smoothing_report smooth_target_cap_parameters(const Cap_quad_mesh&
   using internal::quad_smoothing::quad_scaled_jacobian;
   std::vector<Point> uv(target_uv.size());
   for(std::size_t i = 0; i < uv.size(); ++i) uv[i] = {target_uv[i][0], target_uv[i][1]};
-  const std::vector<std::array<std::size_t, 4>> quads = internal::counterclockwise_quads(uv, source.quads);
+  const std::vector<std::array<std::size_t, 4>> quads = internal::quad_smoothing::counterclockwise_quads(uv, source.quads);
   std::vector<bool> fixed(uv.size(), false);
   for(const auto& loop : source.boundary_loops)
     for(std::size_t v : loop) fixed[v] = true;
