@@ -28,6 +28,7 @@ set(sweep_tests
   test_sweep_topology
   test_triangle_patch_parameterization
   test_quad_mesh_of_uv_domain
+  test_target_cap_smoothing
   test_solid_sweep)
 foreach(t ${sweep_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -2,11 +2,10 @@
 // boundary nodes (concave, with holes, uneven spacing, thin, odd loops, very few nodes), and the
 // refusal of an odd total. Each case checks all-quad, the boundary nodes (coordinates, count,
 // cyclic order), no inverted quad, the Euler characteristic and the lifted points. Also the
-// public smoother of Quad_mesh_smoothing.h on a distorted grid, and the target smoothing of
-// Target_cap_smoothing.h on a projection that folds.
+// public smoother of Quad_mesh_smoothing.h on a distorted grid (the target smoothing of
+// Target_cap_smoothing.h is tested in test_target_cap_smoothing.cpp).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
-#include <CGAL/Sweep_mesher_3/Target_cap_smoothing.h>
 
 #include "sweep_test_checks.h"
 
@@ -237,63 +236,9 @@ void check_smoother()
 
 } // namespace
 
-// The target smoothing on an n x n grid of the unit square (the source) whose target keeps the
-// interior nodes (psi = identity) while the top side dips to y = 1 - 0.35 sin(pi x): the rows
-// above the dip fold, as near the concavities of the paper's example 5.
-void check_target_smoothing()
-{
-  const int n = 10;
-  SM::Cap_quad_mesh grid;
-  const auto node = [n](int i, int j) { return std::size_t(j * (n + 1) + i); };
-  for(int j = 0; j <= n; ++j)
-    for(int i = 0; i <= n; ++i)
-    {
-      grid.uv.emplace_back(double(i) / n, double(j) / n);
-      grid.points.emplace_back(double(i) / n, double(j) / n, 0.);
-    }
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i) grid.quads.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)});
-  grid.boundary_loops.emplace_back();
-  for(int i = 0; i < n; ++i) grid.boundary_loops[0].push_back(node(i, 0));
-  for(int j = 0; j < n; ++j) grid.boundary_loops[0].push_back(node(n, j));
-  for(int i = n; i > 0; --i) grid.boundary_loops[0].push_back(node(i, n));
-  for(int j = n; j > 0; --j) grid.boundary_loops[0].push_back(node(0, j));
-  std::vector<Eigen::Vector2d> dipped = grid.uv;
-  for(int i = 0; i <= n; ++i) dipped[node(i, n)][1] = 1 - 0.35 * std::sin(pi * i / n);
-  const std::vector<bool> none_outside(grid.uv.size(), false);
-
-  std::vector<Eigen::Vector2d> uv = dipped;
-  SM::Target_smoothing_report kept = SM::smooth_target_cap_parameters(grid, uv, none_outside, SM::Target_smoothing::NEVER);
-  SWEEP_CHECK(!kept.smoothed);
-  SWEEP_CHECK(kept.folded_before > 0);
-  SWEEP_CHECK(uv == dipped);
-
-  SM::Target_smoothing_report fixed = SM::smooth_target_cap_parameters(grid, uv, none_outside, SM::Target_smoothing::WHEN_NEEDED);
-  std::cout << "target smoothing: " << fixed.folded_before << " folded, min " << fixed.min_before << " -> " << fixed.min_after
-            << " after " << fixed.untangling_passes << " untangling passes" << std::endl;
-  SWEEP_CHECK(fixed.smoothed);
-  SWEEP_CHECK(fixed.folded_after == 0);
-  SWEEP_CHECK(fixed.min_after >= 0.6); // measured 0.679
-  for(const auto& loop : grid.boundary_loops)
-    for(std::size_t v : loop) SWEEP_CHECK(uv[v] == dipped[v]); // boundary nodes exactly kept
-
-  // A node flagged outside the target is moved even when nothing folds; without folds or
-  // outside nodes WHEN_NEEDED leaves the projection exactly as it is.
-  uv = grid.uv;
-  SM::Target_smoothing_report clean = SM::smooth_target_cap_parameters(grid, uv, none_outside, SM::Target_smoothing::WHEN_NEEDED);
-  SWEEP_CHECK(!clean.smoothed && clean.folded_before == 0 && uv == grid.uv);
-  std::vector<bool> one_outside(grid.uv.size(), false);
-  one_outside[node(5, 5)] = true;
-  uv[node(5, 5)] = Eigen::Vector2d(0.58, 0.52);
-  SM::Target_smoothing_report moved = SM::smooth_target_cap_parameters(grid, uv, one_outside, SM::Target_smoothing::WHEN_NEEDED);
-  SWEEP_CHECK(moved.smoothed && moved.outside_before == 1 && moved.folded_after == 0);
-  SWEEP_CHECK((uv[node(5, 5)] - Eigen::Vector2d(0.5, 0.5)).norm() < 1e-6); // back to its neighbours' mean
-}
-
 int main()
 {
   check_smoother();
-  check_target_smoothing();
   // L-shaped domain with a re-entrant corner, nodes every 0.1.
   const std::vector<Point_2> l_corners = {Point_2(0, 0), Point_2(2, 0), Point_2(2, 1),
                                           Point_2(1, 1), Point_2(1, 2), Point_2(0, 2)};

@@ -6,16 +6,23 @@
 // When the caps are not affine images of each other (a convex source, a target with
 // concavities: the paper's example 5), the projected target mesh of eq. (14) folds near the
 // concavities or leaves the target. The paper then smooths the target surface mesh; this stage
-// does it in the target's parameter space, boundary nodes fixed: Laplacian moves untangle the
-// folded region, then the guarded smoother of Quad_mesh_smoothing.h raises the worst quads.
+// does it in the target's parameter space, boundary nodes fixed. First try, the paper's examples'
+// way: Laplacian moves untangle the folded region, then the guarded smoother of
+// Quad_mesh_smoothing.h raises the worst quads. Where that leaves folds (stars, holes that move
+// and resize), the fallback of internal/Target_cap_untangling.h: a harmonic map of the source mesh
+// onto the target boundary, Knupp's untangling by optimization where it still folds, then the
+// guarded smoother. With the boundary fixed and no quad folded the mesh is an embedding, so every
+// node lies inside the target's boundary loops.
 
 #include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
 #include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
+#include <CGAL/Sweep_mesher_3/internal/Target_cap_untangling.h>
 
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <array>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -31,6 +38,16 @@ enum class Target_smoothing
 };
 
 /// \ingroup PkgSweepMesher3Ref
+/// The method whose target cap mesh `smooth_target_cap_parameters()` kept.
+enum class Target_smoothing_method
+{
+  NONE,                 ///< not smoothed: the projection of eq.\ (14) as it is
+  LAPLACIAN_UNTANGLING, ///< the first try: the projection, its folded region moved to its neighbours' means, then the guarded smoother
+  HARMONIC_MAP,         ///< the fallback: the harmonic map of the source mesh onto the target boundary, then the guarded smoother
+  OPTIMIZATION_UNTANGLING ///< the fallback: the harmonic map untangled by Knupp's optimization, then the guarded smoother
+};
+
+/// \ingroup PkgSweepMesher3Ref
 /// What the target smoothing found and did; qualities are scaled Jacobians of the quads in the
 /// target's parameter space (`quad_scaled_jacobian_in_uv()` semantics, 1 for a rectangle).
 struct Target_smoothing_report
@@ -41,54 +58,33 @@ struct Target_smoothing_report
   double min_before = 0, min_after = 0; ///< worst quad in uv before and after (the same if not smoothed)
   std::size_t untangling_passes = 0;    ///< Laplacian passes spent removing folds
   std::size_t folded_after = 0;         ///< quads still folded after smoothing (then the sweep fails)
+  /// the method whose mesh was kept; when folds remain, the one that left the fewest
+  Target_smoothing_method method = Target_smoothing_method::NONE;
+  /// quads the first try (Laplacian untangling and the guarded smoother) left folded: the
+  /// fallback runs when there are any
+  std::size_t folded_after_first_try = 0;
+  /// quads the fallback's harmonic map folds, before Knupp's untangling (0 if the fallback did not run)
+  std::size_t folded_after_harmonic_map = 0;
+  /// Gauss-Seidel sweeps of Knupp's untangling (0 if it did not run)
+  std::size_t optimization_sweeps = 0;
+  /// when `folded_after > 0`: why the target cannot be meshed without folds, in words a user can act on
+  std::string failure_reason;
 };
 
-/// \ingroup PkgSweepMesher3Ref
-/// Smooths the interior nodes of the projected target cap in its parameter space (the paper's
-/// target smoothing, section 3, examples 5 and 7), boundary nodes fixed, when `policy` asks for
-/// it.
-///
-/// \param source the source cap (its quads and boundary loops give the target's connectivity)
-/// \param target_uv the projected target parameters, node `i` for source node `i`; changed in place
-/// \param outside `outside[i]` is `true` when node `i` could not be lifted onto the target
-/// \param policy when to smooth
-/// \param smooth_below with `WHEN_NEEDED`, smooth also when the worst quad in uv is below this
-inline Target_smoothing_report smooth_target_cap_parameters(const Cap_quad_mesh& source,
-                                                            std::vector<Eigen::Vector2d>& target_uv,
-                                                            const std::vector<bool>& outside, Target_smoothing policy,
-                                                            double smooth_below = 0.)
+namespace internal {
+namespace target_smoothing {
+
+using quad_smoothing::Point;
+typedef std::array<std::size_t, 4> Quad;
+
+// The first try: the free nodes of folded quads and the nodes off the target move to the mean of
+// their edge neighbours; when that stalls, the moving region grows by one ring of quads. Returns
+// the number of passes.
+inline std::size_t untangle_by_laplacian_moves(std::vector<Point>& uv, const std::vector<Quad>& quads,
+                                               const std::vector<bool>& fixed, const std::vector<bool>& outside,
+                                               std::size_t folded_before)
 {
-  using internal::quad_smoothing::Point;
-  using internal::quad_smoothing::quad_scaled_jacobian;
-  std::vector<Point> uv(target_uv.size());
-  for(std::size_t i = 0; i < uv.size(); ++i) uv[i] = {target_uv[i][0], target_uv[i][1]};
-  const std::vector<std::array<std::size_t, 4>> quads = internal::quad_smoothing::counterclockwise_quads(uv, source.quads);
-  std::vector<bool> fixed(uv.size(), false);
-  for(const auto& loop : source.boundary_loops)
-    for(std::size_t v : loop) fixed[v] = true;
-
-  const auto folded_quads = [&]() {
-    std::vector<std::size_t> folded;
-    for(std::size_t q = 0; q < quads.size(); ++q)
-      if(!(quad_scaled_jacobian(uv[quads[q][0]], uv[quads[q][1]], uv[quads[q][2]], uv[quads[q][3]]) > 0)) folded.push_back(q);
-    return folded;
-  };
-  const auto worst_quad = [&]() {
-    double worst = 1.;
-    for(const auto& q : quads) worst = (std::min)(worst, quad_scaled_jacobian(uv[q[0]], uv[q[1]], uv[q[2]], uv[q[3]]));
-    return worst;
-  };
-
-  Target_smoothing_report report;
-  report.folded_before = folded_quads().size();
-  report.outside_before = std::size_t(std::count(outside.begin(), outside.end(), true));
-  report.min_before = report.min_after = worst_quad();
-  const bool needed = report.folded_before > 0 || report.outside_before > 0 || report.min_before < smooth_below;
-  if(policy == Target_smoothing::NEVER || (policy == Target_smoothing::WHEN_NEEDED && !needed)) return report;
-  report.smoothed = true;
-
-  // Untangling: the free nodes of folded quads and the nodes off the target move to the mean of
-  // their edge neighbours; when that stalls, the moving region grows by one ring of quads.
+  using target_untangling::folded_quads;
   std::vector<std::vector<std::size_t>> neighbours(uv.size());
   for(const auto& q : quads)
     for(int c = 0; c < 4; ++c)
@@ -98,10 +94,10 @@ inline Target_smoothing_report smooth_target_cap_parameters(const Cap_quad_mesh&
     }
   std::vector<bool> moving(uv.size(), false);
   for(std::size_t i = 0; i < uv.size(); ++i) moving[i] = outside[i] && !fixed[i];
-  std::size_t best_folded = report.folded_before, stalled = 0;
+  std::size_t best_folded = folded_before, stalled = 0, passes = 0;
   for(std::size_t pass = 0; pass < 400; ++pass)
   {
-    const std::vector<std::size_t> folded = folded_quads();
+    const std::vector<std::size_t> folded = folded_quads(uv, quads);
     for(std::size_t q : folded)
       for(std::size_t v : quads[q]) moving[v] = moving[v] || !fixed[v];
     if(folded.size() < best_folded) { best_folded = folded.size(); stalled = 0; }
@@ -119,13 +115,110 @@ inline Target_smoothing_report smooth_target_cap_parameters(const Cap_quad_mesh&
       for(std::size_t w : neighbours[v]) mean = mean + uv[w];
       uv[v] = (1. / double(neighbours[v].size())) * mean;
     }
-    report.untangling_passes = pass + 1;
+    passes = pass + 1;
     if(folded.empty()) break; // only nodes off the target had to move: one pass brought them in
   }
+  return passes;
+}
+
+// The fallback, from the projection `uv`: the harmonic map of the source mesh, Knupp's untangling
+// where it folds, then the guarded smoother. Fills the fallback's fields of `report`.
+inline void untangle_from_harmonic_map(const std::vector<Point>& source_uv, std::vector<Point>& uv,
+                                       const std::vector<Quad>& quads, const std::vector<bool>& fixed,
+                                       Target_smoothing_report& report)
+{
+  using namespace target_untangling;
+  // A safety net: test_target_cap_smoothing's caps need at most 324 sweeps.
+  const std::size_t max_untangling_sweeps = 5000;
+  // The untangled mesh is valid but distorted where nodes had to travel: more local optimization
+  // than the default 8 passes. On test_target_cap_smoothing's caps whose harmonic map folds, the
+  // worst quad after 8 / 40 / 100 / 200 passes is 0.19 / 0.40 / 0.41 / 0.41 in the ranges
+  // and 0.05 / 0.14 / 0.16 / 0.16 beyond them (stopping when a round of 10 passes raises it by
+  // less than 0.005 gives 0.29 and 0.11 in the same time).
+  Quad_smoothing_options options;
+  options.optimization_passes = 100;
+  report.method = Target_smoothing_method::HARMONIC_MAP;
+  harmonic_map(source_uv, quads, fixed, uv); // if it cannot be solved, the untangling starts from the projection
+  report.folded_after_harmonic_map = folded_quads(uv, quads).size();
+  if(report.folded_after_harmonic_map > 0)
+  {
+    report.method = Target_smoothing_method::OPTIMIZATION_UNTANGLING;
+    const std::vector<double> floors = corner_area_floors(source_uv, uv, quads);
+    report.optimization_sweeps = Corner_untangler(uv, quads, fixed, floors).untangle(max_untangling_sweeps);
+  }
+  quad_smoothing::smooth(uv, quads, fixed, options);
+}
+
+} // namespace target_smoothing
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// Smooths the interior nodes of the projected target cap in its parameter space (the paper's
+/// target smoothing, section 3, examples 5 and 7), boundary nodes fixed, when `policy` asks for
+/// it. First Laplacian untangling of the folded region and the guarded smoother of
+/// `smooth_quad_mesh_in_uv()`; if quads stay folded, a harmonic map of the source mesh onto the
+/// target boundary (mean-value weights of the source mesh), Knupp's untangling by optimization
+/// where that folds, and the guarded smoother. This unfolds any target whose loops correspond to
+/// the source's (a simple outer loop, the holes inside it, in the same directions); if quads stay
+/// folded, `failure_reason` says why.
+///
+/// \param source the source cap (its quads and boundary loops give the target's connectivity)
+/// \param target_uv the projected target parameters, node `i` for source node `i`; changed in place
+/// \param outside `outside[i]` is `true` when node `i` could not be lifted onto the target
+/// \param policy when to smooth
+/// \param smooth_below with `WHEN_NEEDED`, smooth also when the worst quad in uv is below this
+inline Target_smoothing_report smooth_target_cap_parameters(const Cap_quad_mesh& source,
+                                                            std::vector<Eigen::Vector2d>& target_uv,
+                                                            const std::vector<bool>& outside, Target_smoothing policy,
+                                                            double smooth_below = 0.)
+{
+  using internal::quad_smoothing::Point;
+  using internal::target_untangling::folded_quads;
+  using internal::target_untangling::worst_quad;
+  std::vector<Point> uv(target_uv.size()), source_uv(source.uv.size());
+  for(std::size_t i = 0; i < uv.size(); ++i) uv[i] = {target_uv[i][0], target_uv[i][1]};
+  for(std::size_t i = 0; i < source_uv.size(); ++i) source_uv[i] = {source.uv[i][0], source.uv[i][1]};
+  const std::vector<std::array<std::size_t, 4>> quads = internal::quad_smoothing::counterclockwise_quads(uv, source.quads);
+  std::vector<bool> fixed(uv.size(), false);
+  for(const auto& loop : source.boundary_loops)
+    for(std::size_t v : loop) fixed[v] = true;
+
+  Target_smoothing_report report;
+  report.folded_before = folded_quads(uv, quads).size();
+  report.outside_before = std::size_t(std::count(outside.begin(), outside.end(), true));
+  report.min_before = report.min_after = worst_quad(uv, quads);
+  const bool needed = report.folded_before > 0 || report.outside_before > 0 || report.min_before < smooth_below;
+  if(policy == Target_smoothing::NEVER || (policy == Target_smoothing::WHEN_NEEDED && !needed)) return report;
+  report.smoothed = true;
+
+  const std::vector<Point> projected = uv;
+  report.method = Target_smoothing_method::LAPLACIAN_UNTANGLING;
+  report.untangling_passes = internal::target_smoothing::untangle_by_laplacian_moves(uv, quads, fixed, outside, report.folded_before);
   internal::quad_smoothing::smooth(uv, quads, fixed, Quad_smoothing_options());
-  report.folded_after = folded_quads().size();
-  report.min_after = worst_quad();
-  for(std::size_t i = 0; i < uv.size(); ++i) target_uv[i] = Eigen::Vector2d(uv[i].u, uv[i].v);
+  report.folded_after = report.folded_after_first_try = folded_quads(uv, quads).size();
+  if(report.folded_after_first_try > 0)
+  {
+    std::vector<Point> fallback = projected;
+    Target_smoothing_report fallback_report = report;
+    internal::target_smoothing::untangle_from_harmonic_map(source_uv, fallback, quads, fixed, fallback_report);
+    fallback_report.folded_after = folded_quads(fallback, quads).size();
+    if(fallback_report.folded_after <= report.folded_after)
+    {
+      uv.swap(fallback);
+      report = fallback_report;
+    }
+    else // keep the first try's mesh, report what the fallback did
+    {
+      report.folded_after_harmonic_map = fallback_report.folded_after_harmonic_map;
+      report.optimization_sweeps = fallback_report.optimization_sweeps;
+    }
+  }
+  report.min_after = worst_quad(uv, quads);
+  if(report.folded_after > 0)
+    report.failure_reason = internal::target_untangling::why_target_stays_folded(source_uv, uv, quads, source.boundary_loops,
+                                                                                 fixed, folded_quads(uv, quads));
+  for(std::size_t i = 0; i < uv.size(); ++i)
+    if(!fixed[i]) target_uv[i] = Eigen::Vector2d(uv[i].u, uv[i].v);
   return report;
 }
 
