@@ -31,6 +31,7 @@ namespace {
 const char* const usage_text =
   "usage: sweep_mesh INPUT [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--size-at x,y,z,h]... [--size-grading G]\n"
   "                  [--layers M] [--sharp-angle DEG] [--target-smoothing never|when-needed|always]\n"
+  "                  [--optimize never|when-needed|always]\n"
   "                  [--source-near x,y,z] [--target-near x,y,z]\n"
   "                  [--report REPORT.json] [--picture PICTURE.png [--picture-cut] [--picture-size WxH]]\n"
   "                  [--quiet]\n";
@@ -41,7 +42,9 @@ const char* const help_text =
   "  INPUT                 closed triangulated surface: .off, .obj, .stl (ASCII or binary), .ply\n"
   "  -o OUTPUT             output mesh: .vtu (ParaView), .msh (Gmsh 4.1) or .mesh (MEDIT);\n"
   "                        default: INPUT with the extension .vtu\n"
-  "  --size H              target element size (default: bounding-box diagonal / 30)\n"
+  "  --size H              target element size (default: bounding-box diagonal / 30, or less\n"
+  "                        where the chords of curved cap boundaries would lose more than 0.4 %\n"
+  "                        of the volume)\n"
   "  --size-at x,y,z,h     element size h wanted near the point (x,y,z); repeatable. The size\n"
   "                        grows from h by G per unit of distance up to H (cap loops and source\n"
   "                        cap; the layers stay uniform)\n"
@@ -51,6 +54,9 @@ const char* const help_text =
   "  --sharp-angle DEG     dihedral angle above which an edge splits two faces (default 40)\n"
   "  --target-smoothing P  when the projected target cap is smoothed: never, when-needed (a\n"
   "                        projected quad folds or a node leaves the target; default) or always\n"
+  "  --optimize P          when the hexahedra's inner nodes are optimized (the minimum scaled\n"
+  "                        Jacobian never decreases): never, when-needed (an inverted hexahedron or\n"
+  "                        a minimum below 0.5; default) or always\n"
   "  --source-near x,y,z   choose as source cap the face nearest to this point\n"
   "  --target-near x,y,z   choose as target cap the face nearest to this point\n"
   "  --report FILE.json    write the figures and the stage times as JSON\n"
@@ -151,6 +157,14 @@ Options parse_arguments(int argc, char** argv)
       else if(policy == "always") options.sweep.target_smoothing = SW::Target_smoothing::ALWAYS;
       else throw Usage_error("--target-smoothing expects never, when-needed or always, not '" + policy + "'");
     }
+    else if(arg == "--optimize")
+    {
+      const std::string policy = value();
+      if(policy == "never") options.sweep.optimization.policy = SW::Mesh_optimization::NEVER;
+      else if(policy == "when-needed") options.sweep.optimization.policy = SW::Mesh_optimization::WHEN_NEEDED;
+      else if(policy == "always") options.sweep.optimization.policy = SW::Mesh_optimization::ALWAYS;
+      else throw Usage_error("--optimize expects never, when-needed or always, not '" + policy + "'");
+    }
     else if(arg == "--source-near") options.sweep.source_near = parse_point(arg, value());
     else if(arg == "--target-near") options.sweep.target_near = parse_point(arg, value());
     else if(arg == "--report") options.report = value();
@@ -214,6 +228,7 @@ void write_report(const std::string& filename, const Options& options, const SW:
        << "  \"sweep\": " << json_string(sweep.description) << ",\n"
        << "  \"reoriented_input\": " << (sweep.input_reoriented ? "true" : "false") << ",\n"
        << "  \"element_size\": " << sweep.element_size << ",\n"
+       << "  \"size_from_curvature\": " << (sweep.size_from_curvature ? "true" : "false") << ",\n"
        << "  \"layers\": " << sweep.layers << ",\n"
        << "  \"source_cap_quadrilaterals\": " << sweep.source_quads << ",\n"
        << "  \"source_cap_min_scaled_jacobian\": " << sweep.source_cap_min_scaled_jacobian << ",\n"
@@ -221,6 +236,11 @@ void write_report(const std::string& filename, const Options& options, const SW:
        << "  \"target_smoothed\": " << (sweep.target_smoothing.smoothed ? "true" : "false") << ",\n"
        << "  \"target_folded_before\": " << sweep.target_smoothing.folded_before << ",\n"
        << "  \"target_outside_before\": " << sweep.target_smoothing.outside_before << ",\n"
+       << "  \"optimized\": " << (sweep.optimization.optimized ? "true" : "false") << ",\n"
+       << "  \"min_scaled_jacobian_before_optimization\": " << sweep.optimization.min_before << ",\n"
+       << "  \"inverted_before_optimization\": " << sweep.optimization.inverted_before << ",\n"
+       << "  \"optimization_node_moves\": " << sweep.optimization.moved_nodes << ",\n"
+       << "  \"optimization_seconds\": " << sweep.optimization.seconds << ",\n"
        << "  \"hexahedra\": " << quality.number_of_hexahedra << ",\n"
        << "  \"vertices\": " << vertices << ",\n"
        << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"

@@ -10,6 +10,7 @@
 #include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
 #include <CGAL/Sweep_mesher_3/Hexahedra_from_layers.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
+#include <CGAL/Sweep_mesher_3/Hexahedral_mesh_optimization.h>
 #include <CGAL/Sweep_mesher_3/Inner_layers.h>
 #include <CGAL/Sweep_mesher_3/Linking_side_mesh.h>
 #include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
@@ -23,6 +24,9 @@
 #include <CGAL/Kernel_traits.h>
 
 #include <algorithm>
+#include <array>
+#include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -113,6 +117,12 @@ public:
   /// exactly, since its misfit is zero.
   void set_loop_misfit_correction(bool correct) { correct_loop_misfit_ = correct; }
 
+  /// When and how the hexahedral mesh is optimized after the layers (the volume smoothing of
+  /// `Sweep_3::optimize_hexahedral_mesh()`: inner nodes only, the minimum scaled Jacobian never
+  /// decreases). By default when a hexahedron is inverted or the minimum is below 0.5; with
+  /// `Sweep_3::Mesh_optimization::NEVER` the nodes are the layers' exactly.
+  void set_mesh_optimization(const Sweep_3::Hexahedral_optimization_options& options) { optimization_ = options; }
+
   /// Runs the stages and returns the hexahedral mesh.
   /// \throws Sweep_3::Sweep_error with a message naming the problem when the input is invalid.
   Hexahedral_mesh mesh()
@@ -181,6 +191,7 @@ public:
       std::ostringstream msg;
       msg << target_smoothing_report_.folded_after << " target cap quadrilaterals stay folded after the target smoothing ("
           << target_smoothing_report_.folded_before << " folded after the projection of eq. 14)";
+      if(!target_smoothing_report_.failure_reason.empty()) msg << ": " << target_smoothing_report_.failure_reason;
       throw Sweep_3::Sweep_error(Sweep_3::Error_code::FOLDED_TARGET_CAP, msg.str());
     }
 
@@ -198,6 +209,7 @@ public:
                                              correction ? &*correction : nullptr); // eq. (27)-(28)
     source_reversed_ = Sweep_3::assemble_hexahedra(*source_, boundary_.levels.intervals,
                                                    boundary_.side_patch_of_edge, hexahedra, traits_);
+    optimization_report_ = Sweep_3::optimize_hexahedral_mesh(hexahedra, optimization_, sliding_side_nodes(grids, hexahedra), traits_);
     return hexahedra;
   }
 
@@ -211,6 +223,8 @@ public:
   const Sweep_3::Target_smoothing_report& target_smoothing_report() const { return target_smoothing_report_; }
   /// The fitted map \f$ \psi_0 \f$ between the caps' parameter spaces (eq.\ 14).
   const Sweep_3::Parametric_affine_map_2& parametric_map() const { return psi_; }
+  /// Whether the hexahedral mesh was optimized, and its quality before and after.
+  const Sweep_3::Hexahedral_optimization_report& optimization_report() const { return optimization_report_; }
   /// How each level was computed (conditioning, residuals, blend weight).
   const std::vector<Sweep_3::Level_fit_report>& level_reports() const { return level_reports_; }
   /// The level loops, target loop parameters and side patches, in source loop order.
@@ -222,6 +236,58 @@ public:
   /// @}
 
 private:
+  // The nodes strictly inside each linking side's structured grid, which the optimization may
+  // move in the side's parameter space: the mesh's node is found by its point, which the layers
+  // copy exactly from the side grids.
+  std::vector<Sweep_3::Surface_sliding_node>
+  sliding_side_nodes(const std::vector<std::vector<Sweep_3::Structured_side_grid>>& grids, const Hexahedral_mesh& hexahedra) const
+  {
+    typedef std::array<double, 3> Key;
+    std::vector<Sweep_3::Surface_sliding_node> sliding;
+    std::vector<bool> taken(hexahedra.number_of_vertices(), false);
+    std::size_t patch = 0;
+    for(std::size_t b = 0; b < grids.size(); ++b)
+      for(std::size_t s = 0; s < grids[b].size(); ++s, ++patch)
+      {
+        const Sweep_3::Structured_side_grid& grid = grids[b][s];
+        std::map<Key, std::size_t> grid_node;
+        for(std::size_t k = 1; k + 1 < grid.levels; ++k)
+          for(std::size_t i = 1; i + 1 < grid.columns; ++i)
+          {
+            const Eigen::Vector3d& p = grid.point(i, k);
+            grid_node[{p[0], p[1], p[2]}] = grid.index(i, k);
+          }
+        const SideSurface* surface = &bands_[b][s].surface;
+        const Traits traits = traits_;
+        for(const auto& face : hexahedra.boundary_quads())
+          if(face.tag == Sweep_3::Boundary_tag::LINKING_SIDE && face.patch == patch)
+            for(std::size_t v : face.vertices)
+            {
+              if(taken[v]) continue;
+              const Eigen::Vector3d p = Sweep_3::internal::to_eigen(hexahedra.point(v), traits_);
+              const auto found = grid_node.find({p[0], p[1], p[2]});
+              if(found == grid_node.end()) continue;
+              taken[v] = true;
+              const std::size_t g = found->second;
+              double step = std::numeric_limits<double>::infinity();
+              for(std::size_t neighbour : {g - 1, g + 1, g - grid.columns, g + grid.columns})
+                step = (std::min)(step, (grid.uv[neighbour] - grid.uv[g]).norm());
+              Sweep_3::Surface_sliding_node node;
+              node.node = v;
+              node.uv = {grid.uv[g][0], grid.uv[g][1]};
+              node.uv_step = step;
+              node.point_at = [surface, traits](const std::array<double, 2>& uv, std::array<double, 3>& out) {
+                const Eigen::Vector3d q = Sweep_3::internal::to_eigen(
+                  surface->point(Sweep_3::internal::to_point_2(Eigen::Vector2d(uv[0], uv[1]), traits)), traits);
+                out = {q[0], q[1], q[2]};
+                return Sweep_3::internal::is_finite(q);
+              };
+              sliding.push_back(std::move(node));
+            }
+      }
+    return sliding;
+  }
+
   double source_diagonal() const
   {
     Eigen::Vector3d lo = source_->points.front(), hi = lo;
@@ -238,11 +304,13 @@ private:
   Sweep_3::Target_smoothing target_smoothing_ = Sweep_3::Target_smoothing::WHEN_NEEDED;
   double smooth_target_below_ = 0.;
   bool correct_loop_misfit_ = true;
+  Sweep_3::Hexahedral_optimization_options optimization_;
 
   Sweep_3::Sweep_boundary boundary_;
   Sweep_3::Parametric_affine_map_2 psi_;
   Sweep_3::Target_cap_nodes target_;
   Sweep_3::Target_smoothing_report target_smoothing_report_;
+  Sweep_3::Hexahedral_optimization_report optimization_report_;
   std::vector<Sweep_3::Level_fit_report> level_reports_;
   bool source_reversed_ = false;
 };

@@ -29,6 +29,8 @@ set(sweep_tests
   test_triangle_patch_parameterization
   test_quad_mesh_of_uv_domain
   test_target_cap_smoothing
+  test_hexahedral_mesh_optimization
+  test_curvature_element_sizes
   test_solid_sweep)
 foreach(t ${sweep_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

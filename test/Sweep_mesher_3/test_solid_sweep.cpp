@@ -112,14 +112,17 @@ int main()
 {
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse
-  // fails here (measured: 0.807, 0.706, 1, 0.734, 0.729, 0.764, 0.652).
+  // fails here (measured: 0.807, 0.706, 1, 0.734, 0.729, 0.724, 0.687). The tilted tube and the
+  // bent block get a finer default size since issue 11 (their holes' chords; 8762 and 7236
+  // hexahedra instead of 3240 and 2628): the tube's minimum went from 0.764 to 0.724, the
+  // block's from 0.652 to 0.687.
   check_solid("extruded_disc.off", 0.78);
   check_solid("toothed_prism.off", 0.68);
   check_solid("l_shaped_prism.off", 0.98);
   check_solid("curved_cap_cylinder.off", 0.70);
   check_solid("twisted_elliptic_loft.off", 0.71);
-  check_solid("tilted_tube.off", 0.74);
-  check_solid("bent_block_two_holes.off", 0.63);
+  check_solid("tilted_tube.off", 0.70);
+  check_solid("bent_block_two_holes.off", 0.66);
 
   // Size control: the unit cube (the inward box, reoriented) with small elements at one corner of
   // its source cap, as in the paper's example 7. Uniform size 0.125: a structured 8 x 8 x 8 grid.
@@ -172,6 +175,7 @@ int main()
     fine.element_size = 0.111;
     check_solid(paper + "rotating_ellipses.off", 0.57, fine);
     fine.loop_misfit_correction = false;
+    fine.optimization.policy = SW::Mesh_optimization::NEVER; // the layers as eq. (28) makes them
     Mesh ellipses;
     SW::read_solid(paper + "rotating_ellipses.off", ellipses);
     SW::Solid_sweep_report plain_report;

@@ -51,15 +51,35 @@ constexpr int hex_corner_frames[8][4] = {
   { 0, 1, 3, 4 }, { 1, 2, 0, 5 }, { 2, 3, 1, 6 }, { 3, 0, 2, 7 },
   { 4, 7, 5, 0 }, { 5, 4, 6, 1 }, { 6, 5, 7, 2 }, { 7, 6, 4, 3 } };
 
-// c: 8 nodes x 3 coordinates in VTK_HEXAHEDRON order.
-inline Hex_quality_values hex_quality_values(const double (&c)[8][3])
+// The nine Jacobian matrices Verdict examines, as columns: frames[0] the centre's principal
+// axes (each the sum of one face's nodes minus the opposite face's), frames[1 + i] the edges
+// leaving corner i in the order of hex_corner_frames.
+inline void hex_jacobian_frames(const double (&c)[8][3], double (&frames)[9][3][3])
+{
+  for(int d = 0; d < 3; ++d)
+  {
+    frames[0][0][d] = (c[1][d] + c[2][d] + c[5][d] + c[6][d]) - (c[0][d] + c[3][d] + c[4][d] + c[7][d]);
+    frames[0][1][d] = (c[2][d] + c[3][d] + c[6][d] + c[7][d]) - (c[0][d] + c[1][d] + c[4][d] + c[5][d]);
+    frames[0][2][d] = (c[4][d] + c[5][d] + c[6][d] + c[7][d]) - (c[0][d] + c[1][d] + c[2][d] + c[3][d]);
+  }
+  for(int i = 0; i < 8; ++i)
+  {
+    const int* f = hex_corner_frames[i];
+    for(int k = 0; k < 3; ++k)
+      for(int d = 0; d < 3; ++d) frames[i + 1][k][d] = c[f[k + 1]][d] - c[f[0]][d];
+  }
+}
+
+// c: 8 nodes x 3 coordinates in VTK_HEXAHEDRON order. Without `with_condition` only the
+// scaled Jacobian is computed (condition_number is then 0).
+inline Hex_quality_values hex_quality_values(const double (&c)[8][3], bool with_condition = true)
 {
   Hex_quality_values out{ 0., 0., false };
   double min_sj = verdict_huge_value;
   double max_cond = 0.;
 
   // One frame: the columns u, v, w of a Jacobian matrix.
-  auto frame = [&](const double* u, const double* v, const double* w, bool with_condition) {
+  auto frame = [&](const double* u, const double* v, const double* w, bool condition) {
     const double vxw[3] = { v[1] * w[2] - v[2] * w[1], v[2] * w[0] - v[0] * w[2],
                             v[0] * w[1] - v[1] * w[0] };
     const double det = u[0] * vxw[0] + u[1] * vxw[1] + u[2] * vxw[2];
@@ -70,7 +90,7 @@ inline Hex_quality_values hex_quality_values(const double (&c)[8][3])
       out.degenerate = true;
     else
       min_sj = (std::min)(min_sj, det / std::sqrt(lu * lv * lw));
-    if(!with_condition)
+    if(!condition)
       return;
     double cond = verdict_huge_value;
     if(det > verdict_tiny)
@@ -88,25 +108,10 @@ inline Hex_quality_values hex_quality_values(const double (&c)[8][3])
     max_cond = (std::max)(max_cond, cond);
   };
 
-  // Centre: principal axes, each the sum of one face's nodes minus the opposite face's.
-  double axes[3][3];
-  for(int d = 0; d < 3; ++d)
-  {
-    axes[0][d] = (c[1][d] + c[2][d] + c[5][d] + c[6][d]) - (c[0][d] + c[3][d] + c[4][d] + c[7][d]);
-    axes[1][d] = (c[2][d] + c[3][d] + c[6][d] + c[7][d]) - (c[0][d] + c[1][d] + c[4][d] + c[5][d]);
-    axes[2][d] = (c[4][d] + c[5][d] + c[6][d] + c[7][d]) - (c[0][d] + c[1][d] + c[2][d] + c[3][d]);
-  }
-  frame(axes[0], axes[1], axes[2], false); // Verdict's hex condition ignores the centre
-
-  for(int i = 0; i < 8; ++i)
-  {
-    const int* f = hex_corner_frames[i];
-    double e[3][3];
-    for(int k = 0; k < 3; ++k)
-      for(int d = 0; d < 3; ++d)
-        e[k][d] = c[f[k + 1]][d] - c[f[0]][d];
-    frame(e[0], e[1], e[2], true);
-  }
+  double frames[9][3][3];
+  hex_jacobian_frames(c, frames);
+  frame(frames[0][0], frames[0][1], frames[0][2], false); // Verdict's hex condition ignores the centre
+  for(int i = 1; i < 9; ++i) frame(frames[i][0], frames[i][1], frames[i][2], with_condition);
 
   out.scaled_jacobian = out.degenerate ? verdict_huge_value : min_sj;
   out.condition_number = (std::min)(max_cond / 3., verdict_huge_value);

@@ -9,7 +9,9 @@
 // header; this one only connects them.
 
 #include <CGAL/Sweep_mesher_3.h>
+#include <CGAL/Sweep_mesher_3/Curvature_element_sizes.h>
 #include <CGAL/Sweep_mesher_3/Element_size_field.h>
+#include <CGAL/Sweep_mesher_3/Hexahedral_mesh_optimization.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
 #include <CGAL/Sweep_mesher_3/Loop_discretization.h>
 #include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
@@ -37,11 +39,19 @@ namespace CGAL {
 namespace Sweep_3 {
 
 /// \ingroup PkgSweepMesher3Ref
+/// The volume the default element size may lose to the chords of curved cap boundaries, as a
+/// fraction (predicted, `curvature_element_size()`): 0.4 %, so that the mesh's volume is within
+/// 1 % of the solid's with room for the other approximations (curved caps, bent sweeps).
+constexpr double default_volume_budget = 0.004;
+
+/// \ingroup PkgSweepMesher3Ref
 /// Options of `sweep_solid()`.
 template <class Point_3>
 struct Solid_sweep_options
 {
-  /// Target element size; 0 chooses the bounding-box diagonal / 30.
+  /// Target element size; 0 chooses the bounding-box diagonal / 30, or less where the chords of
+  /// curved cap boundaries would lose more than `default_volume_budget` of the volume
+  /// (`curvature_element_size()`).
   double element_size = 0;
   /// Layers of hexahedra along the sweep; 0 chooses the mean length of the linking edges / size.
   std::size_t layers = 0;
@@ -60,12 +70,15 @@ struct Solid_sweep_options
   /// Whether each level's loop misfit is spread over the layer (see
   /// `Sweep_mesher_3::set_loop_misfit_correction()`); `false` gives the paper's eq. (28) exactly.
   bool loop_misfit_correction = true;
+  /// When the hexahedra are optimized after the sweep (see `optimize_hexahedral_mesh()`).
+  Hexahedral_optimization_options optimization;
 };
 
 /// \ingroup PkgSweepMesher3Ref
 /// What `sweep_solid()` chose and did.
 struct Solid_sweep_report
 {
+  bool size_from_curvature = false; ///< whether the default size was lowered for curved cap boundaries
   std::string description;       ///< the caps and linking faces found, and why this pair
   bool input_reoriented = false; ///< set by the caller when the input surface was reversed
   double element_size = 0;       ///< the size used
@@ -74,6 +87,7 @@ struct Solid_sweep_report
   double source_cap_min_scaled_jacobian = 0;  ///< worst `quadrilateral_scaled_jacobian()` of the source cap
   double source_cap_mean_scaled_jacobian = 0; ///< mean of the same
   Target_smoothing_report target_smoothing;   ///< whether the target cap was smoothed, and why
+  Hexahedral_optimization_report optimization; ///< whether the hexahedra were optimized, quality before and after
 };
 
 /// \ingroup PkgSweepMesher3Ref
@@ -352,10 +366,8 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
   for(Vertex_index v : solid.vertices()) box += solid.point(v).bbox();
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin()));
-  const double h = options.element_size > 0 ? options.element_size : diagonal / 30;
+  double h = options.element_size > 0 ? options.element_size : diagonal / 30;
   report.element_size = h;
-  const Element_size_field_3<Point_3> size_field(h, options.local_sizes, options.size_grading);
-  const auto size_at = [&size_field](const Eigen::Vector3d& x) { return size_field(Point_3(x[0], x[1], x[2])); };
 
   // The curves of every face: bottom, top (source to target direction of the loops) and the
   // linking edges, as vertex lists of the solid.
@@ -397,16 +409,43 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
         c.right = internal::vertices_of_chain(solid, face.right);
         curves[b].push_back(c);
       }
+  }
+
+  // The default size resolves the caps' curved boundaries (Curvature_element_sizes.h); a size
+  // the user gives is kept as it is.
+  if(!(options.element_size > 0))
+  {
+    std::vector<std::pair<std::vector<Cap_curve>, double>> caps(2);
+    for(const auto& band_curves : curves)
+      for(const Face_curves& c : band_curves)
+      {
+        caps[0].first.push_back({internal::polyline_of(solid, c.bottom), c.annular});
+        caps[1].first.push_back({internal::polyline_of(solid, c.top), c.annular});
+      }
+    for(int cap = 0; cap < 2; ++cap)
+      for(Face_index f : topology.patches.patches[cap == 0 ? topology.source_patch : topology.target_patch].faces)
+      {
+        const auto hf = solid.halfedge(f);
+        caps[cap].second += std::sqrt(CGAL::to_double(CGAL::squared_area(
+          solid.point(solid.source(hf)), solid.point(solid.target(hf)), solid.point(solid.target(solid.next(hf))))));
+      }
+    h = curvature_element_size(caps, h, default_volume_budget);
+    report.element_size = h;
+    report.size_from_curvature = h < diagonal / 30;
+  }
+  const Element_size_field_3<Point_3> size_field(h, options.local_sizes, options.size_grading);
+  const auto size_at = [&size_field](const Eigen::Vector3d& x) { return size_field(Point_3(x[0], x[1], x[2])); };
+  for(std::size_t b = 0; b < topology.bands.size(); ++b)
     for(const Face_curves& c : curves[b])
     {
-      // In elements of the local size: the counts below are then for a unit size.
+      // In elements of the local size: the counts below are then for a unit size. The finer
+      // of the two caps decides (a target with lobes needs more nodes than a round source).
       const double along_source = element_count_along(internal::polyline_of(solid, c.bottom), size_at);
       const double along_target = element_count_along(internal::polyline_of(solid, c.top), size_at);
-      cap_side_lengths.push_back(size_field.is_uniform() ? std::max(along_source, along_target) : along_source);
+      cap_side_lengths.push_back(std::max(along_source, along_target));
       linking_length += internal::polyline_length(internal::polyline_of(solid, c.left));
       ++linking_edges;
     }
-  }
   // Each side of a linking face gets an even number of boundary edges, so every loop is even
   // too: an odd side forces the cap's quadrilateral mesher into a parity path across the cap
   // (measured: the toothed prism at size 0.2 goes from min 0.54 / mean 0.77 to 0.82 / 0.91).
@@ -508,7 +547,9 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
     }
     mesher.add_linking_band(sides);
   }
-  progress("discretize", "element size " + std::to_string(h) + ", " + std::to_string(m) + " layers");
+  progress("discretize", "element size " + std::to_string(h) +
+                           (report.size_from_curvature ? " (lowered for the caps' curved boundaries)" : "") + ", " +
+                           std::to_string(m) + " layers");
 
   // Step 1: the source cap's quadrilaterals in its parameter space.
   double uv_length = 0, length_3 = 0;
@@ -579,14 +620,26 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
   mesher.set_target_cap(target_cap, target_loops_uv);
   mesher.set_target_smoothing(options.target_smoothing);
   mesher.set_loop_misfit_correction(options.loop_misfit_correction);
+  mesher.set_mesh_optimization(options.optimization);
   Hexahedral_mesh_3<Point_3> hexahedra = mesher.mesh();
   report.target_smoothing = mesher.target_smoothing_report();
+  report.optimization = mesher.optimization_report();
   std::ostringstream sweep_line;
   sweep_line << hexahedra.number_of_hexahedra() << " hexahedra";
   if(report.target_smoothing.smoothed)
     sweep_line << "; target cap smoothed (" << report.target_smoothing.folded_before << " folded quadrilaterals, "
                << report.target_smoothing.outside_before << " nodes outside after the projection)";
   progress("project and sweep", sweep_line.str());
+  if(report.optimization.optimized)
+  {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(4) << "scaled Jacobian min " << report.optimization.min_before << " -> "
+         << report.optimization.min_after << ", inverted " << report.optimization.inverted_before << " -> "
+         << report.optimization.inverted_after << " (" << report.optimization.moved_nodes << " node moves, "
+         << report.optimization.passes << " passes, " << std::setprecision(3) << report.optimization.seconds << " s"
+         << (report.optimization.reverted ? "; not kept: worse" : "") << ")";
+    progress("optimize", line.str());
+  }
   return hexahedra;
 }
 

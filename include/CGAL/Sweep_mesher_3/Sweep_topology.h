@@ -10,9 +10,11 @@
 // parameterizing and discretizing them is the job of later stages).
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Planar_regions.h>
 
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -126,6 +128,8 @@ struct Surface_patches
   double sharp_edge_angle = default_sharp_edge_angle;
   /// the corner angle used, in degrees
   double corner_angle = default_corner_angle;
+  /// whether planar regions were separated from their smooth neighbours
+  bool planar_regions_separated = false;
 
   /// the patch id of the triangle `f`
   std::size_t patch_of(face_descriptor f) const { return face_patch[get(face_index_map, f)]; }
@@ -169,11 +173,14 @@ double angle_in_degrees(const Point_3& v, const Point_3& a, const Point_3& b)
 /// \param corner_angle a loop vertex is a corner when the interior angle of the patch there
 ///        differs from 180 degrees by more than this many degrees (besides the vertices where
 ///        the neighbouring patch changes)
+/// \param separate_planar_regions whether planar regions that sharp edges do not bound (a planar
+///        cap meeting its side through a tangent fillet or at a shallow angle) become patches of
+///        their own (see `internal/Planar_regions.h`)
 /// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
 template <class TriangleMesh>
 Surface_patches<TriangleMesh>
 make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default_sharp_edge_angle,
-                     double corner_angle = default_corner_angle)
+                     double corner_angle = default_corner_angle, bool separate_planar_regions = false)
 {
   typedef Surface_patches<TriangleMesh> Result;
   typedef typename Result::halfedge_descriptor halfedge_descriptor;
@@ -189,9 +196,14 @@ make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default
 
   auto is_sharp = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
   auto patch_id = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
-  const std::size_t number_of_patches =
+  std::size_t number_of_patches =
     Polygon_mesh_processing::sharp_edges_segmentation(mesh, sharp_edge_angle, is_sharp, patch_id,
                                                       parameters::first_index(0)); // PMP numbers from 1 by default
+  if(separate_planar_regions &&
+     internal::mark_planar_region_borders(mesh, is_sharp, patch_id, number_of_patches) > 0)
+    number_of_patches = Polygon_mesh_processing::connected_components(
+      mesh, patch_id, parameters::edge_is_constrained_map(is_sharp));
+  result.planar_regions_separated = separate_planar_regions;
 
   // Creases that end inside a face (sharp edges with the same face on both sides, in a chain with
   // a free end) would be slits, extra boundary loops; on triangulated smooth surfaces they are
@@ -807,45 +819,18 @@ private:
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
-/// Finds the source cap, the target cap and the linking bands of a one-to-one sweepable solid.
-///
-/// The boundary is split into patches by `make_surface_patches()`. Two patches `S` and `T`
-/// qualify as caps when they have the same number of boundary loops and every other patch is a
-/// linking face, that is either
-/// - mappable: one loop with exactly four logical sides, one on `S` (bottom), one on `T` (top)
-///   opposite to it, the other two (left, right) on linking faces; or
-/// - smooth annular: two loops, one all along a loop of `S`, the other all along a loop of `T`;
-///
-/// and when, for each loop of `S`, the linking faces along it form one band: one annular face,
-/// or mappable faces each sharing its whole right side with the next one's left side, whose tops
-/// go once around one loop of `T`, each loop of `T` being reached by one band.
-///
-/// Choice among qualifying pairs, unless the caller names caps: the pair with the highest score,
-/// the distance between the cap centroids divided by the square root of the mean cap area (the
-/// longest sweep relative to the size of its caps; a 1 x 2 x 4 box is swept along its length 4).
-/// Scores equal to a relative 1e-9 are broken by the lower patch ids. Of the two caps, the one
-/// with the larger area is the source (equal areas: the lower patch id). A cap named by a point
-/// (`options.source_near`, `options.target_near`) is the patch nearest to it (`nearest_patch()`);
-/// when one cap is named the other is the best-scoring partner that qualifies.
-///
-/// \tparam TriangleMesh see `Surface_patches`
-/// \param mesh a closed triangle mesh, oriented outward, without self-intersections
-/// \param options angles for the patches, and the optional points naming the caps
-/// \returns the sweep, with `description` summing up the choice in one line
-/// \throws Sweep_error with code `Error_code::NOT_SWEEPABLE` when no pair qualifies, or when the
-///         named caps do not; the message says why (for instance "face 12 has 5 logical sides")
-/// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
+namespace internal {
+
 template <class TriangleMesh>
 Sweep_topology<TriangleMesh>
-find_sweep_topology(const TriangleMesh& mesh,
-                    const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options =
-                      Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>())
+find_sweep_topology_of_patches(const TriangleMesh& mesh,
+                               const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options,
+                               bool separate_planar_regions)
 {
   typedef Sweep_topology<TriangleMesh> Topology;
   typedef typename Topology::Cap_pair Cap_pair;
   Topology result;
-  result.patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle);
+  result.patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, separate_planar_regions);
   const auto& P = result.patches.patches;
   const std::size_t N = P.size();
   const internal::Sweep_pair_checker<TriangleMesh> checker(mesh, result.patches);
@@ -987,6 +972,59 @@ find_sweep_topology(const TriangleMesh& mesh,
   if(alternatives == 0) line << "; no alternative";
   result.description = line.str();
   return result;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// Finds the source cap, the target cap and the linking bands of a one-to-one sweepable solid.
+///
+/// The boundary is split into patches by `make_surface_patches()`: at sharp edges, and, when no
+/// sweep is found so, also around the planar regions that sharp edges do not bound (a planar cap
+/// that meets its side through a tangent fillet or at a shallow angle). Two patches `S` and `T`
+/// qualify as caps when they have the same number of boundary loops and every other patch is a
+/// linking face, that is either
+/// - mappable: one loop with exactly four logical sides, one on `S` (bottom), one on `T` (top)
+///   opposite to it, the other two (left, right) on linking faces; or
+/// - smooth annular: two loops, one all along a loop of `S`, the other all along a loop of `T`;
+///
+/// and when, for each loop of `S`, the linking faces along it form one band: one annular face,
+/// or mappable faces each sharing its whole right side with the next one's left side, whose tops
+/// go once around one loop of `T`, each loop of `T` being reached by one band.
+///
+/// Choice among qualifying pairs, unless the caller names caps: the pair with the highest score,
+/// the distance between the cap centroids divided by the square root of the mean cap area (the
+/// longest sweep relative to the size of its caps; a 1 x 2 x 4 box is swept along its length 4).
+/// Scores equal to a relative 1e-9 are broken by the lower patch ids. Of the two caps, the one
+/// with the larger area is the source (equal areas: the lower patch id). A cap named by a point
+/// (`options.source_near`, `options.target_near`) is the patch nearest to it (`nearest_patch()`);
+/// when one cap is named the other is the best-scoring partner that qualifies.
+///
+/// \tparam TriangleMesh see `Surface_patches`
+/// \param mesh a closed triangle mesh, oriented outward, without self-intersections
+/// \param options angles for the patches, and the optional points naming the caps
+/// \returns the sweep, with `description` summing up the choice in one line
+/// \throws Sweep_error with code `Error_code::NOT_SWEEPABLE` when no pair qualifies, or when the
+///         named caps do not; the message says why (for instance "face 12 has 5 logical sides")
+/// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
+template <class TriangleMesh>
+Sweep_topology<TriangleMesh>
+find_sweep_topology(const TriangleMesh& mesh,
+                    const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options =
+                      Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>())
+{
+  try { return internal::find_sweep_topology_of_patches(mesh, options, false); }
+  catch(const Sweep_error& at_sharp_edges)
+  {
+    if(at_sharp_edges.code() != Error_code::NOT_SWEEPABLE) throw;
+    try
+    {
+      Sweep_topology<TriangleMesh> topology = internal::find_sweep_topology_of_patches(mesh, options, true);
+      topology.description += "; planar faces separated where no sharp edge bounds them";
+      return topology;
+    }
+    catch(const Sweep_error&) { throw at_sharp_edges; } // the first reason is the one the user can act on
+  }
 }
 
 } // namespace Sweep_3

@@ -44,6 +44,9 @@ grep -q "expects x,y,z,h" "$scratch/stderr" || fail "--size-at 1,2,3: no message
 "$sweep_mesh" "$data/extruded_disc.off" --size-grading -1 > /dev/null 2>&1; [[ $? -eq 2 ]] || fail "--size-grading -1: exit status not 2"
 "$sweep_mesh" "$data/extruded_disc.off" --target-smoothing sometimes > "$scratch/stderr" 2>&1; [[ $? -eq 2 ]] || fail "--target-smoothing sometimes: exit status not 2"
 grep -q "expects never, when-needed or always" "$scratch/stderr" || fail "--target-smoothing sometimes: no message naming the choices"
+"$sweep_mesh" "$data/extruded_disc.off" --optimize sometimes > "$scratch/stderr" 2>&1; [[ $? -eq 2 ]] || fail "--optimize sometimes: exit status not 2"
+grep -q "optimize expects never, when-needed or always" "$scratch/stderr" || fail "--optimize sometimes: no message naming the choices"
+"$sweep_mesh" --help | grep -q -- "--optimize P" || fail "--help does not explain --optimize"
 "$sweep_mesh" --help | grep -q -- "--sharp-angle" || fail "--help does not explain --sharp-angle"
 "$sweep_mesh" --help | grep -q -- "--size-at x,y,z,h" || fail "--help does not explain --size-at"
 

@@ -1,0 +1,103 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
+#define CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
+
+// A default element size that resolves the part: where the caps' boundary curves bend, a chord of
+// length h cuts off about h^2 kappa / 12 of area per unit length of curve (a circular segment of
+// sagitta h^2 kappa / 8), and the swept mesh loses that much volume per unit of area. This stage
+// predicts that loss and lowers the size until it fits a budget: a thin tube gets elements that
+// follow its curvature, a large part with small fillets keeps its size.
+
+#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+/// \ingroup PkgSweepMesher3Ref
+/// A boundary curve of a cap, as a polyline of the solid's vertices, and whether it is closed
+/// (its last vertex then repeats the first).
+struct Cap_curve
+{
+  std::vector<Eigen::Vector3d> points; ///< the vertices along the curve
+  bool closed = false;                 ///< whether the curve is a whole loop
+};
+
+namespace internal {
+
+// The curves are resampled at this fraction of the size before their turns are summed.
+constexpr double turn_sampling = 0.125;
+// The default size is lowered by at most this factor (at most 64 times the hexahedra): a part
+// whose boundary turns more than that would need sizes of its own, `--size` or `--size-at`.
+constexpr double max_refinement = 4.;
+
+// The curve resampled at equal arc-length steps of about `step`: the triangulation's zigzags
+// finer than that (a spline edge's facets, rounding) would otherwise add turns of their own.
+inline Cap_curve resampled(const Cap_curve& curve, double step)
+{
+  Cap_curve out;
+  out.closed = curve.closed;
+  if(curve.points.size() < 2) return curve;
+  const std::vector<double> s = cumulative_arc_lengths(curve.points);
+  if(!(s.back() > 0) || !(step > 0)) return curve;
+  const std::size_t n = (std::max)(std::size_t(2), std::size_t(std::ceil(s.back() / step)));
+  for(std::size_t i = 0; i <= n; ++i)
+    out.points.push_back(point_on_polyline(curve.points, position_at_arc_length_fraction(s, double(i) / double(n))));
+  return out;
+}
+
+// The sum of a polyline's exterior angles (the integral of kappa ds), its ends excluded unless it
+// is closed (they are the corners of the face, not bends).
+inline double total_turn(const Cap_curve& curve)
+{
+  const std::vector<Eigen::Vector3d>& p = curve.points;
+  const std::size_t n = p.size();
+  double sum = 0;
+  for(std::size_t i = 0; i + 1 < n; ++i)
+  {
+    if(i == 0 && !curve.closed) continue;
+    const Eigen::Vector3d before = p[i] - p[i == 0 ? n - 2 : i - 1], after = p[i + 1] - p[i];
+    if(before.norm() > 0 && after.norm() > 0) sum += std::atan2(before.cross(after).norm(), before.dot(after));
+  }
+  return sum;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// The largest uniform element size at most `uniform_size` whose chords along the caps'
+/// boundary curves cut off at most `volume_budget` (a fraction) of each cap's area, predicted as
+/// h^2 / 12 times the curves' total turn (the integral of kappa ds) over the cap's area. One size
+/// for the whole mesh, not local sizes along the curves: refining the caps alone would leave the
+/// layers coarse, and a twisting section then shears the small elements at the wall (measured on
+/// the non-affine family: graded caps lowered the minimum scaled Jacobian, 0.45 to 0.19 on a
+/// moving hole).
+///
+/// \param caps for each cap, its boundary curves and its area
+/// \param uniform_size the size wanted otherwise, H
+/// \param volume_budget the largest predicted relative loss, e.g. 0.004
+inline double curvature_element_size(const std::vector<std::pair<std::vector<Cap_curve>, double>>& caps,
+                                     double uniform_size, double volume_budget)
+{
+  double size = uniform_size;
+  for(const auto& cap : caps)
+  {
+    double total_turn = 0;
+    for(const Cap_curve& curve : cap.first)
+      total_turn += internal::total_turn(internal::resampled(curve, internal::turn_sampling * uniform_size));
+    if(cap.second > 0 && total_turn > 0) size = (std::min)(size, std::sqrt(12 * volume_budget * cap.second / total_turn));
+  }
+  return (std::max)(size, uniform_size / internal::max_refinement);
+}
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H

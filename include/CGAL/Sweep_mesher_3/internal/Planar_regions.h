@@ -1,0 +1,122 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_PLANAR_REGIONS_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_PLANAR_REGIONS_H
+
+// Planar regions of a triangulated boundary, for the faces a CAD kernel would have drawn where
+// sharp edges do not show them: a planar cap that meets its side through a tangent fillet, or
+// at a shallow angle (the side of a strongly twisted loft leans over the cap). Region growing
+// from the largest triangles: a neighbour joins when its normal is within `max_angle` of the
+// seed's and its vertices lie on the seed's plane; a region large enough, and smaller than the
+// sharp-edge patch it lies in, gets its border marked as sharp.
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/number_utils.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+namespace internal {
+
+// Normals within 1 degree, vertices within 1e-5 of the bounding-box diagonal of the seed's
+// plane: a CAD plane's triangles are coplanar to rounding, a curved face's neighbours turn by
+// far more at any triangulation that follows its curvature.
+constexpr double planar_region_max_angle = 1.0;
+constexpr double planar_region_distance = 1e-5;
+// Regions under this fraction of the surface's area are not separated (a few coplanar
+// triangles of a curved face).
+constexpr double planar_region_min_area = 0.01;
+
+/// Marks as sharp the border edges of the planar regions of `mesh` that are smaller than the
+/// patch they lie in (`patch_id`, faces between sharp edges); returns how many were separated.
+template <class TriangleMesh, class EdgeIsSharpMap, class FacePatchMap>
+std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap is_sharp, FacePatchMap patch_id,
+                                       std::size_t number_of_patches)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  const auto point = [&](auto v) {
+    const auto& p = get(vpm, v);
+    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  const auto face_index = CGAL::get_initialized_face_index_map(mesh);
+  std::vector<face_descriptor> all_faces(faces(mesh).begin(), faces(mesh).end());
+  std::size_t bound = 0;
+  for(face_descriptor f : all_faces) bound = (std::max)(bound, std::size_t(get(face_index, f)) + 1);
+  std::vector<Eigen::Vector3d> normal(bound);
+  std::vector<double> area(bound, 0.);
+  std::vector<double> patch_area(number_of_patches, 0.);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
+  double total_area = 0;
+  for(face_descriptor f : all_faces)
+  {
+    const auto h = halfedge(f, mesh);
+    const Eigen::Vector3d a = point(source(h, mesh)), b = point(target(h, mesh)), c = point(target(next(h, mesh), mesh));
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const std::size_t i = get(face_index, f);
+    area[i] = 0.5 * n.norm();
+    normal[i] = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+    patch_area[get(patch_id, f)] += area[i];
+    total_area += area[i];
+    for(const Eigen::Vector3d& p : {a, b, c}) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  }
+  const double tolerance = planar_region_distance * (hi - lo).norm();
+  const double cos_max = std::cos(planar_region_max_angle * CGAL_PI / 180.);
+
+  std::sort(all_faces.begin(), all_faces.end(),
+            [&](face_descriptor f, face_descriptor g) { return area[get(face_index, f)] > area[get(face_index, g)]; });
+  std::vector<int> region(bound, -1);
+  std::size_t separated = 0;
+  int regions = 0;
+  for(face_descriptor seed : all_faces)
+  {
+    const std::size_t s = get(face_index, seed);
+    if(region[s] >= 0 || normal[s].squaredNorm() == 0) continue;
+    const int r = regions++;
+    const Eigen::Vector3d n = normal[s], origin = point(target(halfedge(seed, mesh), mesh));
+    std::vector<face_descriptor> members = {seed}, stack = {seed};
+    region[s] = r;
+    double region_area = area[s];
+    while(!stack.empty())
+    {
+      const face_descriptor f = stack.back();
+      stack.pop_back();
+      for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
+      {
+        if(get(is_sharp, edge(h, mesh))) continue;
+        const face_descriptor g = face(opposite(h, mesh), mesh);
+        const std::size_t j = get(face_index, g);
+        if(region[j] >= 0 || normal[j].dot(n) < cos_max) continue;
+        const auto hg = halfedge(g, mesh);
+        const auto off_plane = [&](auto v) { return std::abs((point(v) - origin).dot(n)) > tolerance; };
+        if(off_plane(source(hg, mesh)) || off_plane(target(hg, mesh)) || off_plane(target(next(hg, mesh), mesh))) continue;
+        region[j] = r;
+        region_area += area[j];
+        members.push_back(g);
+        stack.push_back(g);
+      }
+    }
+    const double whole = patch_area[get(patch_id, seed)];
+    if(region_area < planar_region_min_area * total_area || region_area >= whole * (1 - 1e-9)) continue;
+    ++separated;
+    for(face_descriptor f : members)
+      for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
+        if(region[get(face_index, face(opposite(h, mesh), mesh))] != r) put(is_sharp, edge(h, mesh), true);
+  }
+  return separated;
+}
+
+} // namespace internal
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_PLANAR_REGIONS_H

@@ -1,0 +1,75 @@
+// Tests of Curvature_element_sizes.h: the default size's refinement along curved cap
+// boundaries, checked against the predicted chord loss h^2 kappa / 12 per unit length.
+#include <CGAL/Sweep_mesher_3/Curvature_element_sizes.h>
+
+#include "sweep_test_checks.h"
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+namespace SM = CGAL::Sweep_3;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+SM::Cap_curve circle(double r, int n, double z = 0)
+{
+  SM::Cap_curve c;
+  for(int i = 0; i <= n; ++i) c.points.emplace_back(r * std::cos(2 * pi * i / n), r * std::sin(2 * pi * i / n), z);
+  c.closed = true;
+  return c;
+}
+
+// A thin tube's cap: with H = 0.5 r the chords would cut off H^2 / (6 r^2) = 4.2 % of the
+// area; the budget 0.4 % needs h^2 / (6 r^2) = 0.004, h = sqrt(0.024) r = 0.155 r (40 elements
+// round the circle). The hole of an annulus counts as much as its outer loop. The size is never
+// lowered below H / 4.
+void check_thin_circle()
+{
+  const double r = 0.5, H = 0.5 * r;
+  const double h = SM::curvature_element_size({{{circle(r, 400)}, pi * r * r}}, H, 0.004);
+  std::cout << "thin circle: size " << h / r << " r" << std::endl;
+  SWEEP_CHECK_NEAR(h, std::sqrt(0.024) * r, 1e-3 * r);
+  const double annulus = SM::curvature_element_size({{{circle(r, 400), circle(0.5 * r, 200)}, 0.75 * pi * r * r}}, 0.3 * r, 0.004);
+  SWEEP_CHECK_NEAR(annulus, std::sqrt(12 * 0.004 * 0.75 * pi * r * r / (4 * pi)), 1e-3 * r);
+  SWEEP_CHECK_NEAR(SM::curvature_element_size({{{circle(r, 400)}, pi * r * r}}, 2 * r, 0.004), 0.5 * r, 1e-12);
+  // A finely zigzagging circle (the facets of a spline edge) turns like the circle.
+  SM::Cap_curve zigzag = circle(r, 2000);
+  for(std::size_t i = 1; i + 1 < zigzag.points.size(); i += 2) zigzag.points[i] *= 1.0005;
+  SWEEP_CHECK_NEAR(SM::curvature_element_size({{{zigzag}, pi * r * r}}, H, 0.004), std::sqrt(0.024) * r, 2e-3 * r);
+  // The size the user asks for is never raised.
+  SWEEP_CHECK(SM::curvature_element_size({{{circle(r, 400)}, pi * r * r}}, 0.01 * r, 0.004) == 0.01 * r);
+}
+
+// A large square cap with rounded corners of radius 0.05: at H = 0.3 the corners' chords lose
+// 0.3^2 2 pi / 12 / 16 = 0.29 % of the area, within the budget, so the size stays.
+void check_large_square_with_fillets()
+{
+  SM::Cap_curve square;
+  const double a = 2, f = 0.05;
+  for(int corner = 0; corner < 4; ++corner)
+  {
+    const double cx = (corner == 0 || corner == 3) ? a - f : -a + f, cy = corner < 2 ? a - f : -a + f;
+    const double start = corner * pi / 2;
+    for(int i = 0; i <= 8; ++i)
+      square.points.emplace_back(cx + f * std::cos(start + i * pi / 16), cy + f * std::sin(start + i * pi / 16), 0.);
+  }
+  square.points.push_back(square.points.front());
+  square.closed = true;
+  SWEEP_CHECK(SM::curvature_element_size({{{square}, 4 * a * a}}, 0.3, 0.004) == 0.3);
+  // A straight open curve has no curvature at all.
+  SM::Cap_curve line;
+  for(int i = 0; i <= 10; ++i) line.points.emplace_back(0.1 * i, 0., 0.);
+  SWEEP_CHECK(SM::curvature_element_size({{{line}, 1.}}, 0.3, 0.004) == 0.3);
+}
+
+} // namespace
+
+int main()
+{
+  check_thin_circle();
+  check_large_square_with_fillets();
+  return sweep_test::finish("test_curvature_element_sizes");
+}
