@@ -300,6 +300,7 @@ def main():
     parser.add_argument("--sweep-mesh", help="the sweep_mesh program (default: build/tests/..., else build/release/...)")
     parser.add_argument("--first", type=int, default=0, help="first case index")
     parser.add_argument("--count", type=int, default=200, help="number of case indices")
+    parser.add_argument("--indices", help="comma-separated case indices (instead of --first/--count)")
     parser.add_argument("--kinds", help="comma-separated kinds to keep (%s)" % ", ".join(family.KINDS))
     parser.add_argument("--jobs", type=int, default=2, help="cases generated / sweep_mesh runs at a time")
     parser.add_argument("--timeout", type=float, default=120.0, help="seconds per sweep_mesh run")
@@ -310,6 +311,8 @@ def main():
     parser.add_argument("--write-results", action="store_true", help="write the section into RESULTS.md")
     parser.add_argument("--label", default="", help="what the binary is, for the section's title")
     parser.add_argument("--note", default="", help="a sentence for the section (how the binary was built)")
+    parser.add_argument("--section", default="",
+                        help="a name of the RESULTS.md section besides the baseline's (e.g. 'current'), so that both stay")
     parser.add_argument("--check", action="store_true", help="exit 1 unless every case meets the thresholds")
     args = parser.parse_args()
 
@@ -317,6 +320,8 @@ def main():
     if not os.access(sweep_mesh, os.X_OK):
         sys.exit("no sweep_mesh program at %s (--sweep-mesh)" % sweep_mesh)
     indices = list(range(args.first, args.first + args.count))
+    if args.indices:
+        indices = [int(i) for i in args.indices.split(",")]
     if args.kinds:
         kinds = args.kinds.split(",")
         unknown = set(kinds) - set(family.KINDS)
@@ -356,8 +361,9 @@ def main():
         generation_cpu = [c["cpu_seconds"] for c in cases if "cpu_seconds" in c]
         retries = sum(c["retries"] for c in cases)
         heading = "## sweep_mesh on the non-affine family (issue 11)" + (": " + args.label if args.label else "")
-        replace_results_section(os.path.join(HERE, "RESULTS.md"), MARKER, [
-            MARKER, heading, "",
+        marker = MARKER if not args.section else MARKER.replace(" -->", ": %s -->" % args.section)
+        replace_results_section(os.path.join(HERE, "RESULTS.md"), marker, [
+            marker, heading, "",
             "`%s` (from the repository root). %s%s" % (command, args.note + " " if args.note else "", machine_line()), "",
             "Cases: `test/Sweep_mesher_3/checks/nonaffine_family.py` indices %d-%d%s, %d cases (%s; its docstring "
             "gives the shapes and the parameter ranges), each drawn from `random.Random(index)`, checked (closed, "

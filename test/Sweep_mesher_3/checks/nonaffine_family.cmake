@@ -1,0 +1,13 @@
+# nonaffine_family: cases of the randomized non-affine family (nonaffine_family.py, made with
+# Gmsh's OCC kernel) through sweep_mesh at its defaults, read back by VTK: exit 0, no inverted
+# hexahedron, minimum scaled Jacobian >= 0.3, mesh volume within 1 % of the CAD volume
+# (run_nonaffine_family.py --check). One case of each kind that meets these today (an ellipse
+# loft, a helical pipe, a square-to-round duct, a convex-to-concave loft, a moving hole): a
+# regression guard, not the issue's whole family (benchmark/Sweep_mesher_3/RESULTS.md has that;
+# strongly twisted star lofts still fail).
+if(TARGET sweep_mesh)
+  add_test(NAME nonaffine_family
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
+            --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 1,4,5,8,21 --jobs 1 --check)
+  set_tests_properties(nonaffine_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()
