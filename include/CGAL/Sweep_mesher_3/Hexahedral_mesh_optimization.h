@@ -224,11 +224,12 @@ public:
   }
 
   // Only the nodes that moved are written, so that the others keep their exact points.
-  template <class Point_3>
-  void write_back(Hexahedral_mesh_3<Point_3>& mesh, const std::vector<bool>& moved) const
+  template <class Point_3, class Traits>
+  void write_back(Hexahedral_mesh_3<Point_3>& mesh, const std::vector<bool>& moved, const Traits& traits) const
   {
+    const auto construct = traits.construct_point_3_object();
     for(std::size_t v = 0; v < x_.size(); ++v)
-      if(moved[v]) mesh.points()[v] = Point_3(x_[v][0], x_[v][1], x_[v][2]);
+      if(moved[v]) mesh.points()[v] = construct(x_[v][0], x_[v][1], x_[v][2]);
   }
 
   static constexpr std::size_t none = std::size_t(-1);
@@ -473,11 +474,11 @@ inline bool optimize_sliding_node(Optimized_mesh& mesh, Surface_sliding_node& no
 /// the boundary (caps and linking sides) stay exactly where they are, but for the
 /// `sliding_nodes`, which move in their surface's parameter space and so stay on the surface.
 ///
-/// \tparam Point_3 the mesh's point type, constructible from three doubles
+/// \tparam Point_3 the mesh's point type
 /// \param mesh the mesh, changed in place
 /// \param options when to optimize, which hexahedra, how many passes
 /// \param sliding_nodes boundary nodes that may move on their surface (their `uv` is updated)
-/// \param traits provides `Compute_x_3`, `Compute_y_3`, `Compute_z_3` for `Point_3`
+/// \param traits provides `Compute_x_3`, `Compute_y_3`, `Compute_z_3` and `Construct_point_3` for `Point_3`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 Hexahedral_optimization_report optimize_hexahedral_mesh(Hexahedral_mesh_3<Point_3>& mesh,
                                                         const Hexahedral_optimization_options& options = {},
@@ -596,7 +597,7 @@ Hexahedral_optimization_report optimize_hexahedral_mesh(Hexahedral_mesh_3<Point_
     report.seconds = elapsed();
     return report;
   }
-  work.write_back(mesh, ever_moved);
+  work.write_back(mesh, ever_moved, traits);
   measure(report.min_after, report.mean_after, report.inverted_after);
   report.seconds = elapsed();
   return report;
