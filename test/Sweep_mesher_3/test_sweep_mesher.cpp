@@ -47,6 +47,11 @@ void test_affine_family(const Affine_family& family, const char* name)
   const Surface_mesh source = disc_mesh(loft.source, 6, 4);
   const std::size_t m = 7;
   Mesher mesher;
+  // The optimization of the hexahedra (on by default where the minimum is below 0.5, as the
+  // stretched and sheared families here are) moves nodes off the exact images.
+  SW::Hexahedral_optimization_options exact;
+  exact.policy = SW::Mesh_optimization::NEVER;
+  mesher.set_mesh_optimization(exact);
   const Hex_mesh mesh = sweep(loft, source, m, mesher);
   const std::size_t N = source.number_of_vertices();
   SWEEP_CHECK(mesh.number_of_vertices() == (m + 1) * N);
