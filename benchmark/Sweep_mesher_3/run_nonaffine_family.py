@@ -369,8 +369,8 @@ def main():
             "gives the shapes and the parameter ranges), each drawn from `random.Random(index)`, checked (closed, "
             "manifold, outward, triangulated volume within 1 %% of the CAD volume, sections that do not cut "
             "themselves; %d redraws in all), %d-%d triangles, scaled, turned and moved at random. Each is meshed by "
-            "`sweep_mesh CASE.off -o CASE.vtu --report CASE.json --quiet` (defaults: size = bounding-box diagonal / "
-            "30), %d at a time, timeout %g s; the VTU is read back by VTK and measured by its Verdict; the volume "
+            "`sweep_mesh CASE.off -o CASE.vtu --report CASE.json --quiet` (its defaults, see `sweep_mesh --help`), "
+            "%d at a time, timeout %g s; the VTU is read back by VTK and measured by its Verdict; the volume "
             "of the hexahedra (24 tetrahedra each) is compared with the CAD volume (divergence theorem on the OCC "
             "faces). Time: the wall time of the sweep_mesh process. Generation: %s s per case (median wall "
             "time, max %.1f s, %d processes; CPU time median %s s, max %s s)." % (
