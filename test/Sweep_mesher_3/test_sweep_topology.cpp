@@ -521,6 +521,35 @@ void test_corner_angle()
 
 } // namespace
 
+// A flat frustum (radius 2 at z = 0 to radius 1 at z = 0.3): its side rises by 16.7 degrees, so
+// at the default 40 degrees the top cap and the side are one face and no sweep is found at sharp
+// edges; the retry with planar regions separates the top again (internal/Planar_regions.h).
+void test_planar_faces()
+{
+  Mesh_builder b;
+  const std::size_t n = 48;
+  const Polygon_2 bottom = regular_polygon(n, 2), top = regular_polygon(n, 1);
+  const auto at = [](const std::array<double, 2>& q, double z) { return Point(q[0], q[1], z); };
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t k = (i + 1) % n;
+    b.quad(at(bottom[i], 0), at(bottom[k], 0), at(top[k], 0.3), at(top[i], 0.3));
+    b.triangle(at({0, 0}, 0.3), at(top[i], 0.3), at(top[k], 0.3));
+    b.triangle(at({0, 0}, 0), at(bottom[k], 0), at(bottom[i], 0));
+  }
+  const Mesh frustum = finish(b);
+  SWEEP_CHECK(CGAL::Sweep_3::make_surface_patches(frustum).patches.size() == 2);
+  const Topology topo = CGAL::Sweep_3::find_sweep_topology(frustum);
+  check_invariants(frustum, topo);
+  SWEEP_CHECK(topo.patches.planar_regions_separated);
+  SWEEP_CHECK(topo.patches.patches.size() == 3);
+  SWEEP_CHECK(topo.bands.size() == 1 && topo.bands[0].is_annular());
+  SWEEP_CHECK(contains(topo.description, "planar faces separated where no sharp edge bounds them"));
+  // A solid that sharp edges already split keeps its faces: no retry.
+  const Mesh cylinder = prism(regular_polygon(24, 1), 2, 2);
+  SWEEP_CHECK(!CGAL::Sweep_3::find_sweep_topology(cylinder).patches.planar_regions_separated);
+}
+
 int main()
 {
   test_box();
@@ -531,5 +560,6 @@ int main()
   test_refused_solids();
   test_pentagonal_prism();
   test_corner_angle();
+  test_planar_faces();
   return sweep_test::finish("test_sweep_topology");
 }
