@@ -209,7 +209,11 @@ public:
                                              correction ? &*correction : nullptr); // eq. (27)-(28)
     source_reversed_ = Sweep_3::assemble_hexahedra(*source_, boundary_.levels.intervals,
                                                    boundary_.side_patch_of_edge, hexahedra, traits_);
-    optimization_report_ = Sweep_3::optimize_hexahedral_mesh(hexahedra, optimization_, sliding_side_nodes(grids, hexahedra), traits_);
+    optimization_report_ = Sweep_3::optimize_hexahedral_mesh(
+      hexahedra, optimization_,
+      optimization_.policy == Sweep_3::Mesh_optimization::NEVER ? std::vector<Sweep_3::Surface_sliding_node>()
+                                                                 : sliding_side_nodes(grids, hexahedra),
+      traits_);
     return hexahedra;
   }
 
@@ -243,48 +247,55 @@ private:
   sliding_side_nodes(const std::vector<std::vector<Sweep_3::Structured_side_grid>>& grids, const Hexahedral_mesh& hexahedra) const
   {
     typedef std::array<double, 3> Key;
-    std::vector<Sweep_3::Surface_sliding_node> sliding;
-    std::vector<bool> taken(hexahedra.number_of_vertices(), false);
-    std::size_t patch = 0;
+    // Per linking side (patch), its band and side, and its inner grid nodes by point.
+    std::vector<std::pair<std::size_t, std::size_t>> side_of_patch;
+    std::vector<std::map<Key, std::size_t>> grid_node;
     for(std::size_t b = 0; b < grids.size(); ++b)
-      for(std::size_t s = 0; s < grids[b].size(); ++s, ++patch)
+      for(std::size_t s = 0; s < grids[b].size(); ++s)
       {
         const Sweep_3::Structured_side_grid& grid = grids[b][s];
-        std::map<Key, std::size_t> grid_node;
+        side_of_patch.emplace_back(b, s);
+        grid_node.emplace_back();
         for(std::size_t k = 1; k + 1 < grid.levels; ++k)
           for(std::size_t i = 1; i + 1 < grid.columns; ++i)
           {
             const Eigen::Vector3d& p = grid.point(i, k);
-            grid_node[{p[0], p[1], p[2]}] = grid.index(i, k);
+            grid_node.back()[{p[0], p[1], p[2]}] = grid.index(i, k);
           }
-        const SideSurface* surface = &bands_[b][s].surface;
-        const Traits traits = traits_;
-        for(const auto& face : hexahedra.boundary_quads())
-          if(face.tag == Sweep_3::Boundary_tag::LINKING_SIDE && face.patch == patch)
-            for(std::size_t v : face.vertices)
-            {
-              if(taken[v]) continue;
-              const Eigen::Vector3d p = Sweep_3::internal::to_eigen(hexahedra.point(v), traits_);
-              const auto found = grid_node.find({p[0], p[1], p[2]});
-              if(found == grid_node.end()) continue;
-              taken[v] = true;
-              const std::size_t g = found->second;
-              double step = std::numeric_limits<double>::infinity();
-              for(std::size_t neighbour : {g - 1, g + 1, g - grid.columns, g + grid.columns})
-                step = (std::min)(step, (grid.uv[neighbour] - grid.uv[g]).norm());
-              Sweep_3::Surface_sliding_node node;
-              node.node = v;
-              node.uv = {grid.uv[g][0], grid.uv[g][1]};
-              node.uv_step = step;
-              node.point_at = [surface, traits](const std::array<double, 2>& uv, std::array<double, 3>& out) {
-                const Eigen::Vector3d q = Sweep_3::internal::to_eigen(
-                  surface->point(Sweep_3::internal::to_point_2(Eigen::Vector2d(uv[0], uv[1]), traits)), traits);
-                out = {q[0], q[1], q[2]};
-                return Sweep_3::internal::is_finite(q);
-              };
-              sliding.push_back(std::move(node));
-            }
       }
+    std::vector<Sweep_3::Surface_sliding_node> sliding;
+    std::vector<bool> taken(hexahedra.number_of_vertices(), false);
+    const Traits traits = traits_;
+    for(const auto& face : hexahedra.boundary_quads())
+    {
+      if(face.tag != Sweep_3::Boundary_tag::LINKING_SIDE || face.patch >= grid_node.size()) continue;
+      const std::size_t patch = face.patch;
+      const Sweep_3::Structured_side_grid& grid = grids[side_of_patch[patch].first][side_of_patch[patch].second];
+      const SideSurface* surface = &bands_[side_of_patch[patch].first][side_of_patch[patch].second].surface;
+        for(std::size_t v : face.vertices)
+        {
+          if(taken[v]) continue;
+          const Eigen::Vector3d p = Sweep_3::internal::to_eigen(hexahedra.point(v), traits_);
+          const auto found = grid_node[patch].find({p[0], p[1], p[2]});
+          if(found == grid_node[patch].end()) continue;
+          taken[v] = true;
+          const std::size_t g = found->second;
+          double step = std::numeric_limits<double>::infinity();
+          for(std::size_t neighbour : {g - 1, g + 1, g - grid.columns, g + grid.columns})
+            step = (std::min)(step, (grid.uv[neighbour] - grid.uv[g]).norm());
+          Sweep_3::Surface_sliding_node node;
+          node.node = v;
+          node.uv = {grid.uv[g][0], grid.uv[g][1]};
+          node.uv_step = step;
+          node.point_at = [surface, traits](const std::array<double, 2>& uv, std::array<double, 3>& out) {
+            const Eigen::Vector3d q = Sweep_3::internal::to_eigen(
+              surface->point(Sweep_3::internal::to_point_2(Eigen::Vector2d(uv[0], uv[1]), traits)), traits);
+            out = {q[0], q[1], q[2]};
+            return Sweep_3::internal::is_finite(q);
+          };
+          sliding.push_back(std::move(node));
+        }
+    }
     return sliding;
   }
 

@@ -422,13 +422,8 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
         caps[0].first.push_back({internal::polyline_of(solid, c.bottom), c.annular});
         caps[1].first.push_back({internal::polyline_of(solid, c.top), c.annular});
       }
-    for(int cap = 0; cap < 2; ++cap)
-      for(Face_index f : topology.patches.patches[cap == 0 ? topology.source_patch : topology.target_patch].faces)
-      {
-        const auto hf = solid.halfedge(f);
-        caps[cap].second += std::sqrt(CGAL::to_double(CGAL::squared_area(
-          solid.point(solid.source(hf)), solid.point(solid.target(hf)), solid.point(solid.target(solid.next(hf))))));
-      }
+    caps[0].second = topology.patches.patches[topology.source_patch].area;
+    caps[1].second = topology.patches.patches[topology.target_patch].area;
     h = curvature_element_size(caps, h, default_volume_budget);
     report.element_size = h;
     report.size_from_curvature = h < diagonal / 30;
