@@ -10,6 +10,7 @@
 // parameterizing and discretizing them is the job of later stages).
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Composite_linking_sides.h>
 #include <CGAL/Sweep_mesher_3/internal/Planar_regions.h>
 
 #include <CGAL/Dynamic_property_map.h>
@@ -130,6 +131,14 @@ struct Surface_patches
   double corner_angle = default_corner_angle;
   /// whether planar regions were separated from their smooth neighbours
   bool planar_regions_separated = false;
+  /// whether side faces stacked along the sweep were merged into composite linking faces
+  bool stacked_faces_merged = false;
+  /// the edge index map that indexes `edge_is_sharp`
+  typedef typename CGAL::GetInitializedEdgeIndexMap<TriangleMesh>::const_type Edge_index_map;
+  /// the edge index map that indexes `edge_is_sharp`
+  Edge_index_map edge_index_map;
+  /// whether each edge bounds patches (or is a crease inside one), indexed by `get(edge_index_map, e)`
+  std::vector<bool> edge_is_sharp;
 
   /// the patch id of the triangle `f`
   std::size_t patch_of(face_descriptor f) const { return face_patch[get(face_index_map, f)]; }
@@ -159,51 +168,26 @@ double angle_in_degrees(const Point_3& v, const Point_3& a, const Point_3& b)
   return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot) * 180. / CGAL_PI;
 }
 
-} // namespace internal
-
-/// \ingroup PkgSweepMesher3Ref
-/// Splits a closed triangle mesh into patches along its sharp edges (with
-/// `CGAL::Polygon_mesh_processing::sharp_edges_segmentation()`) and computes the boundary
-/// loops, corners and logical sides of every patch.
-///
-/// \tparam TriangleMesh see `Surface_patches`
-/// \param mesh a closed triangle mesh, oriented outward
-/// \param sharp_edge_angle an edge is sharp when the normals of its two triangles make an angle
-///        of at least this many degrees (0: every edge, 180: none)
-/// \param corner_angle a loop vertex is a corner when the interior angle of the patch there
-///        differs from 180 degrees by more than this many degrees (besides the vertices where
-///        the neighbouring patch changes)
-/// \param separate_planar_regions whether planar regions that sharp edges do not bound (a planar
-///        cap meeting its side through a tangent fillet or at a shallow angle) become patches of
-///        their own (see `internal/Planar_regions.h`)
-/// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
-template <class TriangleMesh>
-Surface_patches<TriangleMesh>
-make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default_sharp_edge_angle,
-                     double corner_angle = default_corner_angle, bool separate_planar_regions = false)
+// The patches of `mesh` between the edges marked in `is_sharp` (which loses the creases that end
+// inside a patch), with their loops, corners and logical sides; the body of
+// make_surface_patches(), also used on the sharp edges that remain once stacked side faces are
+// merged (internal/Composite_linking_sides.h).
+template <class TriangleMesh, class EdgeIsSharpMap>
+Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh& mesh, EdgeIsSharpMap is_sharp,
+                                                             double corner_angle)
 {
   typedef Surface_patches<TriangleMesh> Result;
   typedef typename Result::halfedge_descriptor halfedge_descriptor;
   typedef typename Result::face_descriptor face_descriptor;
   typedef typename Result::Point_3 Point_3;
-  CGAL_precondition(CGAL::is_closed(mesh) && CGAL::is_triangle_mesh(mesh));
 
   Result result;
-  result.sharp_edge_angle = sharp_edge_angle;
   result.corner_angle = corner_angle;
   result.face_index_map = CGAL::get_initialized_face_index_map(mesh);
   const auto vpm = get(CGAL::vertex_point, mesh);
-
-  auto is_sharp = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
   auto patch_id = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
-  std::size_t number_of_patches =
-    Polygon_mesh_processing::sharp_edges_segmentation(mesh, sharp_edge_angle, is_sharp, patch_id,
-                                                      parameters::first_index(0)); // PMP numbers from 1 by default
-  if(separate_planar_regions &&
-     internal::mark_planar_region_borders(mesh, is_sharp, patch_id, number_of_patches) > 0)
-    number_of_patches = Polygon_mesh_processing::connected_components(
-      mesh, patch_id, parameters::edge_is_constrained_map(is_sharp));
-  result.planar_regions_separated = separate_planar_regions;
+  const std::size_t number_of_patches =
+    Polygon_mesh_processing::connected_components(mesh, patch_id, parameters::edge_is_constrained_map(is_sharp));
 
   // Creases that end inside a face (sharp edges with the same face on both sides, in a chain with
   // a free end) would be slits, extra boundary loops; on triangulated smooth surfaces they are
@@ -340,6 +324,49 @@ make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default
                      [](const typename Result::Boundary_loop& a, const typename Result::Boundary_loop& b) {
                        return a.halfedges.size() > b.halfedges.size();
                      });
+  result.edge_index_map = CGAL::get_initialized_edge_index_map(mesh);
+  for(auto e : edges(mesh))
+  {
+    const std::size_t i = get(result.edge_index_map, e);
+    if(i >= result.edge_is_sharp.size()) result.edge_is_sharp.resize(i + 1, false);
+    result.edge_is_sharp[i] = get(is_sharp, e);
+  }
+  return result;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Ref
+/// Splits a closed triangle mesh into patches along its sharp edges (with
+/// `CGAL::Polygon_mesh_processing::sharp_edges_segmentation()`) and computes the boundary
+/// loops, corners and logical sides of every patch.
+///
+/// \tparam TriangleMesh see `Surface_patches`
+/// \param mesh a closed triangle mesh, oriented outward
+/// \param sharp_edge_angle an edge is sharp when the normals of its two triangles make an angle
+///        of at least this many degrees (0: every edge, 180: none)
+/// \param corner_angle a loop vertex is a corner when the interior angle of the patch there
+///        differs from 180 degrees by more than this many degrees (besides the vertices where
+///        the neighbouring patch changes)
+/// \param separate_planar_regions whether planar regions that sharp edges do not bound (a planar
+///        cap meeting its side through a tangent fillet or at a shallow angle) become patches of
+///        their own (see `internal/Planar_regions.h`)
+/// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
+template <class TriangleMesh>
+Surface_patches<TriangleMesh>
+make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default_sharp_edge_angle,
+                     double corner_angle = default_corner_angle, bool separate_planar_regions = false)
+{
+  CGAL_precondition(CGAL::is_closed(mesh) && CGAL::is_triangle_mesh(mesh));
+  auto is_sharp = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
+  auto patch_id = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
+  const std::size_t number_of_patches =
+    Polygon_mesh_processing::sharp_edges_segmentation(mesh, sharp_edge_angle, is_sharp, patch_id,
+                                                      parameters::first_index(0)); // PMP numbers from 1 by default
+  if(separate_planar_regions) internal::mark_planar_region_borders(mesh, is_sharp, patch_id, number_of_patches);
+  Surface_patches<TriangleMesh> result = internal::surface_patches_of_sharp_edges(mesh, is_sharp, corner_angle);
+  result.sharp_edge_angle = sharp_edge_angle;
+  result.planar_regions_separated = separate_planar_regions;
   return result;
 }
 
@@ -821,16 +848,18 @@ private:
 
 namespace internal {
 
+// The sweep on the given patches; with `forced_caps`, only that pair (source, target) is tried.
 template <class TriangleMesh>
 Sweep_topology<TriangleMesh>
 find_sweep_topology_of_patches(const TriangleMesh& mesh,
                                const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options,
-                               bool separate_planar_regions)
+                               Surface_patches<TriangleMesh> patches,
+                               std::optional<std::pair<std::size_t, std::size_t>> forced_caps = std::nullopt)
 {
   typedef Sweep_topology<TriangleMesh> Topology;
   typedef typename Topology::Cap_pair Cap_pair;
   Topology result;
-  result.patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, separate_planar_regions);
+  result.patches = std::move(patches);
   const auto& P = result.patches.patches;
   const std::size_t N = P.size();
   const internal::Sweep_pair_checker<TriangleMesh> checker(mesh, result.patches);
@@ -851,6 +880,19 @@ find_sweep_topology_of_patches(const TriangleMesh& mesh,
     return a_first ? Cap_pair{a, b, score(a, b)} : Cap_pair{b, a, score(a, b)};
   };
 
+  if(forced_caps)
+  {
+    const Cap_pair pair{forced_caps->first, forced_caps->second, score(forced_caps->first, forced_caps->second)};
+    const std::string why = checker.check(pair.source, pair.target, &result.bands);
+    if(!why.empty()) fail(why);
+    result.candidates.push_back(pair);
+    result.source_patch = pair.source;
+    result.target_patch = pair.target;
+    result.source_named = bool(options.source_near);
+    result.target_named = bool(options.target_near);
+  }
+  else
+  {
   for(std::size_t a = 0; a < N; ++a)
     for(std::size_t b = a + 1; b < N; ++b)
     {
@@ -944,6 +986,7 @@ find_sweep_topology_of_patches(const TriangleMesh& mesh,
 
   const std::string why = checker.check(result.source_patch, result.target_patch, &result.bands);
   if(!why.empty()) fail(why); // cannot happen: the checks do not depend on which cap is the source
+  }
 
   // The one-line description.
   std::size_t mappable = 0, annular = 0;
@@ -972,6 +1015,88 @@ find_sweep_topology_of_patches(const TriangleMesh& mesh,
   if(alternatives == 0) line << "; no alternative";
   result.description = line.str();
   return result;
+}
+
+// The sweep once the side faces stacked along it are merged (internal/Composite_linking_sides.h),
+// on the patches with planar regions separated: the pairs of caps (those the user named, or all
+// with as many loops, not touching) are tried by decreasing score, the first that qualifies
+// wins. Nothing when none does; `not_one_to_one` then says why the best-scoring pair of parallel
+// planar caps is no one-to-one sweep when that is the reason (a plane at a third height).
+template <class TriangleMesh>
+std::optional<Sweep_topology<TriangleMesh>>
+find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
+                                       const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options,
+                                       std::string& not_one_to_one)
+{
+  typedef Surface_patches<TriangleMesh> Patches;
+  const Patches patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true);
+  const auto& P = patches.patches;
+  std::optional<std::size_t> named_source, named_target;
+  if(options.source_near) named_source = nearest_patch(mesh, patches, *options.source_near);
+  if(options.target_near) named_target = nearest_patch(mesh, patches, *options.target_near);
+
+  struct Pair { std::size_t source, target; double score; };
+  std::vector<Pair> pairs;
+  for(std::size_t a = 0; a < P.size(); ++a)
+    for(std::size_t b = 0; b < P.size(); ++b)
+    {
+      if(a == b || P[a].loops.empty() || P[a].loops.size() != P[b].loops.size()) continue;
+      if(named_source && a != *named_source) continue;
+      if(named_target && b != *named_target) continue;
+      // Unnamed, the larger cap is the source (equal areas: the lower id), as for the other passes.
+      if(!named_source && !named_target && (P[a].area < P[b].area || (P[a].area == P[b].area && a > b))) continue;
+      pairs.push_back({a, b, std::sqrt(squared_distance_3(P[a].centroid, P[b].centroid)) /
+                               std::sqrt(0.5 * (P[a].area + P[b].area))});
+    }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.score > y.score; });
+
+  const Stacked_side_merger<TriangleMesh, Patches> merger(mesh, patches);
+  // Each try solves one Laplace problem on the side triangles; the 24 best-scoring pairs are
+  // plenty (the caps of the bundled CAD parts rank first to fifth). Of the pairs that qualify,
+  // the one that merges the fewest chains wins (ties: the higher score): it keeps the most of
+  // the faces the designer drew. Merging can make a sweep of nearly anything (a nut swept from
+  // one bore chamfer around its cross-section to the other, through its top, sides and bottom
+  // merged: 12 chains), the nut's real sweep merges 2.
+  const std::size_t max_tries = 24;
+  std::optional<Sweep_topology<TriangleMesh>> best;
+  std::size_t best_chains = 0;
+  for(std::size_t k = 0; k < pairs.size() && k < max_tries; ++k)
+  {
+    const Stacked_side_faces merged = merger.merge(pairs[k].source, pairs[k].target);
+    if(!merged.not_one_to_one.empty())
+    {
+      if(not_one_to_one.empty()) not_one_to_one = merged.not_one_to_one; // the best-scoring such pair
+      continue;
+    }
+    if(merged.merged_chains == 0) continue; // the same patches: the planar pass has tried them
+    if(best && merged.merged_chains >= best_chains) continue;
+    auto marks = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
+    for(auto e : edges(mesh)) put(marks, e, bool(merged.edge_is_sharp[get(patches.edge_index_map, e)]));
+    Patches composite = surface_patches_of_sharp_edges(mesh, marks, options.corner_angle);
+    composite.sharp_edge_angle = options.sharp_edge_angle;
+    composite.planar_regions_separated = true;
+    composite.stacked_faces_merged = true;
+    // Merging side faces keeps the caps' triangles together; find their new ids.
+    const std::size_t source = composite.patch_of(P[pairs[k].source].faces.front());
+    const std::size_t target = composite.patch_of(P[pairs[k].target].faces.front());
+    try
+    {
+      best = find_sweep_topology_of_patches(mesh, options, std::move(composite), std::make_pair(source, target));
+      best_chains = merged.merged_chains;
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() != Error_code::NOT_SWEEPABLE) throw;
+    }
+  }
+  if(best)
+  {
+    std::ostringstream note;
+    note << "; planar faces separated and side faces stacked along the sweep merged (" << best_chains
+         << " chain" << (best_chains == 1 ? "" : "s") << " of edges across it)";
+    best->description += note.str();
+  }
+  return best;
 }
 
 } // namespace internal
@@ -1013,17 +1138,28 @@ find_sweep_topology(const TriangleMesh& mesh,
                     const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options =
                       Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>())
 {
-  try { return internal::find_sweep_topology_of_patches(mesh, options, false); }
+  const auto patches = [&](bool separate_planar_regions) {
+    return make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, separate_planar_regions);
+  };
+  try { return internal::find_sweep_topology_of_patches(mesh, options, patches(false)); }
   catch(const Sweep_error& at_sharp_edges)
   {
     if(at_sharp_edges.code() != Error_code::NOT_SWEEPABLE) throw;
     try
     {
-      Sweep_topology<TriangleMesh> topology = internal::find_sweep_topology_of_patches(mesh, options, true);
+      Sweep_topology<TriangleMesh> topology = internal::find_sweep_topology_of_patches(mesh, options, patches(true));
       topology.description += "; planar faces separated where no sharp edge bounds them";
       return topology;
     }
-    catch(const Sweep_error&) { throw at_sharp_edges; } // the first reason is the one the user can act on
+    catch(const Sweep_error& e)
+    {
+      if(e.code() != Error_code::NOT_SWEEPABLE) throw;
+    }
+    std::string not_one_to_one;
+    if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, not_one_to_one))
+      return *topology;
+    if(!not_one_to_one.empty()) throw Sweep_error(Error_code::NOT_SWEEPABLE, not_one_to_one);
+    throw at_sharp_edges; // the first reason is the one the user can act on
   }
 }
 

@@ -1,0 +1,11 @@
+# cad_parts: the bundled real-looking CAD parts (data/cad_parts, made by make_cad_parts.py with
+# Gmsh's OCC kernel: fillets, chamfers, grooves, stacked side faces) through sweep_mesh at its
+# defaults, read back by VTK: each sweepable part exits 0 with no inverted hexahedron, minimum
+# scaled Jacobian >= 0.2, volume within 3 % and its boundary on the input; each part that is not
+# one-to-one sweepable (a stepped pin, a headed bolt, a filleted knob) exits 1 with its reason in
+# one line and writes nothing.
+if(TARGET sweep_mesh)
+  add_test(NAME cad_parts
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cad_parts.py --sweep-mesh $<TARGET_FILE:sweep_mesh>)
+  set_tests_properties(cad_parts PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()

@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+"""The bundled CAD parts (test/Sweep_mesher_3/data/cad_parts, made by make_cad_parts.py) through
+sweep_mesh at its defaults, each checked by readers we did not write:
+
+    /usr/bin/python3 cad_parts.py --sweep-mesh PATH [--parts DIR] [--only NAME,...] [--table]
+
+A sweepable part must exit 0 with no inverted hexahedron and a minimum scaled Jacobian of at
+least 0.2 (Verdict, through VTK's reader of the VTU), its mesh volume within 3 % of the CAD
+volume and every boundary node of the mesh on the input surface (within 1e-6 of the bounding-box
+diagonal, VTK's cell locator). A part that is not one-to-one sweepable must exit 1 with one line
+naming its reason (the part's `reason_words`) and write nothing. Prints one line per part (the
+actual figures) and exits 1 when any part fails.
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PARTS = os.path.normpath(os.path.join(HERE, "..", "data", "cad_parts"))
+MIN_SCALED_JACOBIAN = 0.2
+VOLUME_TOLERANCE = 0.03
+ON_SURFACE = 1e-6
+
+# The 6 faces of a VTK hexahedron, each oriented outward for a positive cell.
+HEX_FACES = np.array([[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]])
+
+
+def read_vtu(path):
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 8)
+    quality = vtk.vtkMeshQuality()
+    quality.SetInputData(grid)
+    quality.SetHexQualityMeasureToScaledJacobian()
+    quality.Update()
+    q = vtk_to_numpy(quality.GetOutput().GetCellData().GetArray("Quality"))
+    return points, cells, q
+
+
+def hexahedra_volume(points, cells):
+    """Signed volume, each hexahedron split into 24 tetrahedra around its centre and face centres."""
+    X = points[cells]
+    centre = X.mean(axis=1)
+    total = 0.0
+    for face in HEX_FACES:
+        Q = X[:, face]
+        c = Q.mean(axis=1)
+        for k in range(4):
+            a, b = Q[:, k] - centre, Q[:, (k + 1) % 4] - centre
+            total += float(np.sum(np.einsum("ij,ij->i", np.cross(a, b), c - centre))) / 6.0
+    return total
+
+
+def boundary_nodes(cells):
+    count = {}
+    for c in cells:
+        for f in HEX_FACES:
+            key = tuple(sorted(c[f]))
+            count[key] = count.get(key, 0) + 1
+    return sorted({v for key, n in count.items() if n == 1 for v in key})
+
+
+def distance_to_input(path, points):
+    reader = vtk.vtkOFFReader() if hasattr(vtk, "vtkOFFReader") else None
+    # VTK 9.1 of Debian 12 has no OFF reader: read the ASCII OFF (our own make_cad_parts output) here.
+    lines = [l for l in open(path) if l.strip() and not l.startswith("#")]
+    nv, nf = map(int, lines[1].split()[:2])
+    V = np.array([list(map(float, l.split()[:3])) for l in lines[2:2 + nv]])
+    F = [list(map(int, l.split()[1:4])) for l in lines[2 + nv:2 + nv + nf]]
+    poly = vtk.vtkPolyData()
+    vp = vtk.vtkPoints()
+    for p in V:
+        vp.InsertNextPoint(*p)
+    poly.SetPoints(vp)
+    tris = vtk.vtkCellArray()
+    for t in F:
+        tris.InsertNextCell(3, t)
+    poly.SetPolys(tris)
+    locator = vtk.vtkCellLocator()
+    locator.SetDataSet(poly)
+    locator.BuildLocator()
+    worst = 0.0
+    closest, cell, sub, d2 = [0.0, 0.0, 0.0], vtk.reference(0), vtk.reference(0), vtk.reference(0.0)
+    for p in points:
+        locator.FindClosestPoint(list(p), closest, cell, sub, d2)
+        worst = max(worst, float(d2) ** 0.5)
+    return worst, float(np.linalg.norm(V.max(0) - V.min(0)))
+
+
+def check_part(sweep_mesh, part, folder, work):
+    path = os.path.join(folder, part["file"])
+    out = os.path.join(work, part["name"] + ".vtu")
+    run = subprocess.run([sweep_mesh, path, "-o", out, "--quiet"], capture_output=True, text=True, timeout=600)
+    message = run.stderr.strip()
+    problems = []
+    if not part["sweepable"]:
+        if run.returncode != 1:
+            problems.append("exit %d, expected 1" % run.returncode)
+        if os.path.exists(out):
+            problems.append("an output was written")
+        if len(message.splitlines()) != 1:
+            problems.append("%d lines of message" % len(message.splitlines()))
+        missing = [w for w in part["reason_words"] if w not in message]
+        if missing:
+            problems.append("the message lacks %s" % missing)
+        return "refused: %s" % message, problems
+    if run.returncode != 0:
+        return "exit %d: %s" % (run.returncode, message), ["exit %d, expected 0" % run.returncode]
+    points, cells, q = read_vtu(out)
+    volume = hexahedra_volume(points, cells)
+    error = volume / part["volume"] - 1
+    worst, diagonal = distance_to_input(path, points[boundary_nodes(cells)])
+    if (q <= 0).any():
+        problems.append("%d inverted" % int((q <= 0).sum()))
+    if q.min() < MIN_SCALED_JACOBIAN:
+        problems.append("min scaled Jacobian %.3f < %.1f" % (q.min(), MIN_SCALED_JACOBIAN))
+    if abs(error) > VOLUME_TOLERANCE:
+        problems.append("volume %+.2f %%" % (100 * error))
+    if worst > ON_SURFACE * diagonal:
+        problems.append("a boundary node %.3g off the input (diagonal %.3g)" % (worst, diagonal))
+    return ("%d hexahedra, min scaled Jacobian %.3f, mean %.3f, volume %+.2f %%, boundary within %.1e of the diagonal"
+            % (len(cells), q.min(), q.mean(), 100 * error, worst / diagonal)), problems
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sweep-mesh", required=True)
+    ap.add_argument("--parts", default=PARTS)
+    ap.add_argument("--only", default="")
+    args = ap.parse_args()
+    parts = json.load(open(os.path.join(args.parts, "parts.json")))
+    if args.only:
+        names = args.only.split(",")
+        parts = [p for p in parts if p["name"] in names]
+    failed = 0
+    with tempfile.TemporaryDirectory() as work:
+        for part in parts:
+            text, problems = check_part(args.sweep_mesh, part, args.parts, work)
+            failed += bool(problems)
+            print("%-18s %s %s" % (part["name"], "FAIL" if problems else "ok  ", text))
+            for p in problems:
+                print("%-18s   - %s" % ("", p))
+    print("%d of %d parts as expected" % (len(parts) - failed, len(parts)))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
