@@ -487,13 +487,18 @@ void test_pentagonal_prism()
   const std::size_t pentagon_1 = CGAL::Sweep_3::nearest_patch(creased, topo.patches, Point(0.7, 1, 2));
   SWEEP_CHECK(same_pair(topo, pentagon_0, pentagon_1));
 
+  // Named across y, the pentagons have 5 logical sides at the sharp-edge pass; the crease runs
+  // across that sweep, so the composite pass merges the two creased faces into one linking side
+  // and the pentagons become mappable (the box is a loft along y as well).
   Options across;
   across.source_near = Point(0.5, -1, 0.5);
   across.target_near = Point(0.5, 3, 0.5);
-  const std::string message = refusal(creased, across);
-  SWEEP_CHECK(contains(message, "face " + std::to_string((std::min)(pentagon_0, pentagon_1)) + " has 5 logical sides"));
-  SWEEP_CHECK(contains(message, "named as the caps"));
-  std::cout << "refused: " << message << std::endl;
+  const Topology along_y = CGAL::Sweep_3::find_sweep_topology(creased, across);
+  check_invariants(creased, along_y);
+  SWEEP_CHECK(along_y.source_named && along_y.target_named && along_y.patches.stacked_faces_merged);
+  SWEEP_CHECK(along_y.bands.size() == 1 && along_y.bands[0].mappable_faces.size() == 4);
+  SWEEP_CHECK(contains(along_y.description, "(1 chain of edges across it)"));
+  std::cout << "across: " << along_y.description << std::endl;
 }
 
 void test_corner_angle()
@@ -550,6 +555,67 @@ void test_planar_faces()
   SWEEP_CHECK(!CGAL::Sweep_3::find_sweep_topology(cylinder).patches.planar_regions_separated);
 }
 
+// A prism of `polygon` whose section is scaled by `levels[k].second` at height `levels[k].first`:
+// one band of side faces between consecutive levels, fan-triangulated caps.
+Mesh stacked_prism(const Polygon_2& polygon, const std::vector<std::pair<double, double>>& levels)
+{
+  Mesh_builder b;
+  const std::size_t n = polygon.size();
+  const auto at = [&](std::size_t i, std::size_t level) {
+    const double s = levels[level].second;
+    return Point(s * polygon[i % n][0], s * polygon[i % n][1], levels[level].first);
+  };
+  const double bottom = levels.front().first, top = levels.back().first;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    for(std::size_t l = 0; l + 1 < levels.size(); ++l) b.quad(at(i, l), at(i + 1, l), at(i + 1, l + 1), at(i, l + 1));
+    b.triangle(Point(0, 0, top), at(i, levels.size() - 1), at(i + 1, levels.size() - 1));
+    b.triangle(Point(0, 0, bottom), at(i + 1, 0), at(i, 0));
+  }
+  return finish(b);
+}
+
+// Side faces stacked along the sweep (internal/Composite_linking_sides.h): a V groove around a
+// cylinder and around a square block gives three more side faces above one another; they are one
+// composite linking side, found after the sharp-edge and planar passes fail. A step is not
+// merged: its planar face parallel to both caps refuses the solid with its reason.
+void test_composite_sides()
+{
+  const std::vector<std::pair<double, double>> groove{{0, 1}, {1, 1}, {1.25, 0.7}, {1.5, 1}, {2.5, 1}};
+  const Mesh grooved = stacked_prism(regular_polygon(48, 1), groove);
+  SWEEP_CHECK(CGAL::Sweep_3::make_surface_patches(grooved).patches.size() == 6);
+  const Topology round = CGAL::Sweep_3::find_sweep_topology(grooved);
+  check_invariants(grooved, round);
+  SWEEP_CHECK(round.patches.stacked_faces_merged);
+  SWEEP_CHECK(round.patches.patches.size() == 3);
+  SWEEP_CHECK(round.bands.size() == 1 && round.bands[0].is_annular());
+  SWEEP_CHECK(contains(round.description, "side faces stacked along the sweep merged (3 chains"));
+
+  // The square block: the groove's loops run through the block's vertical edges, which stay.
+  const Mesh block = stacked_prism({{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, groove);
+  const Topology square = CGAL::Sweep_3::find_sweep_topology(block);
+  check_invariants(block, square);
+  SWEEP_CHECK(square.patches.stacked_faces_merged);
+  SWEEP_CHECK(square.bands.size() == 1 && square.bands[0].mappable_faces.size() == 4);
+  SWEEP_CHECK(contains(square.description, "(12 chains"));
+  // Named caps are honoured by the composite pass too, and a side face cannot be one.
+  Options named;
+  named.source_near = Point(0, 0, 2.6);
+  const Topology upside = CGAL::Sweep_3::find_sweep_topology(block, named);
+  SWEEP_CHECK(upside.source_named && upside.bands[0].mappable_faces.size() == 4);
+  SWEEP_CHECK(CGAL::to_double(upside.patches.patches[upside.source_patch].centroid.z()) == 2.5);
+  named.source_near = Point(1.1, 0, 0.5);
+  SWEEP_CHECK(!refusal(block, named).empty());
+
+  // A step (radius 1, then 0.6): the annulus at z = 1 faces the sweep.
+  const Mesh stepped = stacked_prism(regular_polygon(48, 1), {{0, 1}, {1, 1}, {1, 0.6}, {2, 0.6}});
+  const std::string why = refusal(stepped);
+  SWEEP_CHECK(contains(why, "is a plane parallel to the caps"));
+  SWEEP_CHECK(contains(why, "50 % of the way"));
+  SWEEP_CHECK(contains(why, "caps at three heights"));
+  SWEEP_CHECK(contains(why, "many-to-one sweep or a cut into pieces"));
+}
+
 int main()
 {
   test_box();
@@ -561,5 +627,6 @@ int main()
   test_pentagonal_prism();
   test_corner_angle();
   test_planar_faces();
+  test_composite_sides();
   return sweep_test::finish("test_sweep_topology");
 }

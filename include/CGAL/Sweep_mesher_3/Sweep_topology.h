@@ -172,10 +172,17 @@ double angle_in_degrees(const Point_3& v, const Point_3& a, const Point_3& b)
 // inside a patch), with their loops, corners and logical sides; the body of
 // make_surface_patches(), also used on the sharp edges that remain once stacked side faces are
 // merged (internal/Composite_linking_sides.h).
+// `no_angle_corner`, when given and true at a vertex index, keeps that vertex from being a corner
+// by its interior angle alone (the ends of merged chains, where the angle measures the crease).
 template <class TriangleMesh, class EdgeIsSharpMap>
 Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh& mesh, EdgeIsSharpMap is_sharp,
-                                                             double corner_angle)
+                                                             double corner_angle,
+                                                             const std::vector<bool>* no_angle_corner = nullptr)
 {
+  const auto vertex_index = CGAL::get_initialized_vertex_index_map(mesh);
+  const auto angle_may_make_a_corner = [&](auto v) {
+    return no_angle_corner == nullptr || !(*no_angle_corner)[get(vertex_index, v)];
+  };
   typedef Surface_patches<TriangleMesh> Result;
   typedef typename Result::halfedge_descriptor halfedge_descriptor;
   typedef typename Result::face_descriptor face_descriptor;
@@ -291,7 +298,8 @@ Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh&
       double interior_angle = 0;
       const halfedge_descriptor following = next_on_loop(current, interior_angle);
       corner_after.push_back(neighbour(current) != neighbour(following) ||
-                             std::abs(180. - interior_angle) > corner_angle);
+                             (std::abs(180. - interior_angle) > corner_angle &&
+                              angle_may_make_a_corner(target(current, mesh))));
       current = following;
     } while(current != h);
 
@@ -1019,8 +1027,8 @@ find_sweep_topology_of_patches(const TriangleMesh& mesh,
 
 // The sweep once the side faces stacked along it are merged (internal/Composite_linking_sides.h),
 // on the patches with planar regions separated: the pairs of caps (those the user named, or all
-// with as many loops, not touching) are tried by decreasing score, the first that qualifies
-// wins. Nothing when none does; `not_one_to_one` then says why the best-scoring pair of parallel
+// with as many loops, not touching) are tried by decreasing area, the one merging the fewest
+// chains wins. Nothing when none does; `not_one_to_one` then says why the best-scoring pair of parallel
 // planar caps is no one-to-one sweep when that is the reason (a plane at a third height).
 template <class TriangleMesh>
 std::optional<Sweep_topology<TriangleMesh>>
@@ -1048,20 +1056,27 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
       pairs.push_back({a, b, std::sqrt(squared_distance_3(P[a].centroid, P[b].centroid)) /
                                std::sqrt(0.5 * (P[a].area + P[b].area))});
     }
-  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.score > y.score; });
+  // Tried by decreasing area of the smaller cap: caps are the large faces of such parts, fillets,
+  // chamfers and grooves the small ones (by score, a grooved block has 60 pairs of its groove
+  // faces and walls ahead of its caps).
+  const auto smaller_area = [&](const Pair& x) { return (std::min)(P[x.source].area, P[x.target].area); };
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [&](const Pair& x, const Pair& y) { return smaller_area(x) > smaller_area(y); });
 
   const Stacked_side_merger<TriangleMesh, Patches> merger(mesh, patches);
-  // Each try solves one Laplace problem on the side triangles; the 24 best-scoring pairs are
-  // plenty (the caps of the bundled CAD parts rank first to fifth). Of the pairs that qualify,
+  // Each try solves one Laplace problem on the side triangles (about 30 ms for 10^4 vertices):
+  // the first 64 pairs whose caps do not touch. Of the pairs that qualify,
   // the one that merges the fewest chains wins (ties: the higher score): it keeps the most of
   // the faces the designer drew. Merging can make a sweep of nearly anything (a nut swept from
   // one bore chamfer around its cross-section to the other, through its top, sides and bottom
   // merged: 12 chains), the nut's real sweep merges 2.
-  const std::size_t max_tries = 24;
+  const std::size_t max_tries = 64;
   std::optional<Sweep_topology<TriangleMesh>> best;
-  std::size_t best_chains = 0;
-  for(std::size_t k = 0; k < pairs.size() && k < max_tries; ++k)
+  std::size_t best_chains = 0, tries = 0;
+  for(std::size_t k = 0; k < pairs.size() && tries < max_tries; ++k)
   {
+    if(merger.caps_touch(pairs[k].source, pairs[k].target)) continue;
+    ++tries;
     const Stacked_side_faces merged = merger.merge(pairs[k].source, pairs[k].target);
     if(!merged.not_one_to_one.empty())
     {
@@ -1072,7 +1087,8 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
     if(best && merged.merged_chains >= best_chains) continue;
     auto marks = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
     for(auto e : edges(mesh)) put(marks, e, bool(merged.edge_is_sharp[get(patches.edge_index_map, e)]));
-    Patches composite = surface_patches_of_sharp_edges(mesh, marks, options.corner_angle);
+    Patches composite =
+      surface_patches_of_sharp_edges(mesh, marks, options.corner_angle, &merged.vertex_on_merged_chain);
     composite.sharp_edge_angle = options.sharp_edge_angle;
     composite.planar_regions_separated = true;
     composite.stacked_faces_merged = true;

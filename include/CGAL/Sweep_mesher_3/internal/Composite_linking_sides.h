@@ -51,6 +51,7 @@ struct Stacked_side_faces
 {
   std::vector<bool> edge_is_sharp; // the patches' marks without the chains across the sweep
   std::size_t merged_chains = 0;   // chains of sharp edges removed
+  std::vector<bool> vertex_on_merged_chain; // by vertex index: its angle in a face measures a crease
   std::string not_one_to_one;      // non-empty: why the caps are no one-to-one sweep
 };
 
@@ -105,6 +106,7 @@ public:
     const auto is_junction = [&](vertex_descriptor v) { return degree[index(v)] != 2 || on_cap_[index(v)]; };
 
     std::vector<bool> visited(result.edge_is_sharp.size(), false);
+    result.vertex_on_merged_chain.assign(point_.size(), false);
     for(edge_descriptor first : edges(mesh_))
     {
       if(!is_side_chain_edge(first) || visited[get(patches_.edge_index_map, first)]) continue;
@@ -140,11 +142,28 @@ public:
       }
       if(expected > 0 && rise < stacked_chain_max_alignment * expected)
       {
-        for(edge_descriptor e : chain) result.edge_is_sharp[get(patches_.edge_index_map, e)] = false;
+        for(edge_descriptor e : chain)
+        {
+          result.edge_is_sharp[get(patches_.edge_index_map, e)] = false;
+          for(vertex_descriptor v : {source(halfedge(e, mesh_), mesh_), target(halfedge(e, mesh_), mesh_)})
+            result.vertex_on_merged_chain[index(v)] = true;
+        }
         ++result.merged_chains;
       }
     }
     return result;
+  }
+
+  // Whether the patches `s` and `t` share a vertex (then they are no caps of one sweep).
+  bool caps_touch(std::size_t s, std::size_t t) const
+  {
+    std::vector<bool> on_s(point_.size(), false);
+    for(face_descriptor f : patches_.patches[s].faces)
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, mesh_), mesh_)) on_s[get(vertex_index_, v)] = true;
+    for(face_descriptor f : patches_.patches[t].faces)
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, mesh_), mesh_))
+        if(on_s[get(vertex_index_, v)]) return true;
+    return false;
   }
 
 private:
