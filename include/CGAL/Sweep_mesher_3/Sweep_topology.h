@@ -1122,7 +1122,11 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
 ///
 /// The boundary is split into patches by `make_surface_patches()`: at sharp edges, and, when no
 /// sweep is found so, also around the planar regions that sharp edges do not bound (a planar cap
-/// that meets its side through a tangent fillet or at a shallow angle). Two patches `S` and `T`
+/// that meets its side through a tangent fillet or at a shallow angle). When that fails too, side
+/// patches stacked along the sweep are merged into composite linking faces for each candidate
+/// pair of caps (`internal/Composite_linking_sides.h`; the pair merging the fewest chains of
+/// edges wins), and planar parallel caps with a planar side face parallel to both between them
+/// (a step, a head) are refused with that reason. Two patches `S` and `T`
 /// qualify as caps when they have the same number of boundary loops and every other patch is a
 /// linking face, that is either
 /// - mappable: one loop with exactly four logical sides, one on `S` (bottom), one on `T` (top)
