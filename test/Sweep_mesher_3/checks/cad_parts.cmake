@@ -6,6 +6,6 @@
 # one line and writes nothing.
 if(TARGET sweep_mesh)
   add_test(NAME cad_parts
-    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cad_parts.py --sweep-mesh $<TARGET_FILE:sweep_mesh>)
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/cad_parts.py --sweep-mesh $<TARGET_FILE:sweep_mesh>)
   set_tests_properties(cad_parts PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()
