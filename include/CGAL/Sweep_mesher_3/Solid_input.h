@@ -8,14 +8,19 @@
 // guessing (merge equal points, drop repeated faces and unused points, triangulate polygons,
 // orient the faces outward) and refuse, with a message naming the problem, everything else.
 //
-// The file is read as a polygon soup with CGAL's readers and validated on the soup, before
+// The file is read as a polygon soup by the package's own readers (IO/internal/Read_*.h: CGAL
+// 5.5's crash on some PLY headers, accept malformed numbers and indices, and allocate what a
+// header declares before checking it), and validated on the soup, before
 // CGAL::Polygon_mesh_processing::orient_polygon_soup() gets a chance to hide non-manifold edges
 // and vertices by duplicating them (what PMP::IO::read_polygon_mesh() silently does in 5.5.1).
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Read_OBJ.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Read_OFF.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Read_PLY.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Read_STL.h>
 
 #include <CGAL/Bbox_3.h>
-#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -42,6 +47,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <new>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -142,89 +148,6 @@ inline std::string lowercase_extension(const std::string& filename)
   std::string ext = name.substr(dot + 1);
   for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext;
-}
-
-// CGAL's STL reader takes a file as binary when its size is 84 + 50 * (facet count of the header)
-// or when it does not start with "solid"; the same rule tells the report which one it was.
-inline bool is_binary_STL(const std::string& filename, std::uintmax_t size)
-{
-  std::ifstream in(filename, std::ios::binary);
-  char header[84];
-  if(size < 84 || !in.read(header, 84)) return false;
-  std::uint32_t n = 0;
-  std::memcpy(&n, header + 80, 4); // little endian, as on every platform we build on
-  if(size == 84 + 50 * std::uintmax_t(n)) return true;
-  std::size_t i = 0;
-  while(i < 80 && std::isspace(static_cast<unsigned char>(header[i]))) ++i;
-  return std::string(header + i, header + std::min<std::size_t>(i + 5, 84)) != "solid";
-}
-
-// CGAL's binary STL reader merges equal points in a std::map ordered by coordinates, where a
-// NaN compares equivalent to anything: a NaN corner is silently welded to another point. So the
-// facets of a binary STL file are checked before CGAL reads them. Returns false if all corners
-// are finite, otherwise the facet, corner and coordinates of the first non-finite one.
-inline bool find_non_finite_binary_STL_corner(const std::string& filename, std::size_t& facet,
-                                              std::size_t& corner, std::string& where)
-{
-  std::ifstream in(filename, std::ios::binary);
-  char header[84];
-  if(!in.read(header, 84)) return false;
-  std::uint32_t n = 0;
-  std::memcpy(&n, header + 80, 4);
-  char record[50];
-  for(std::uint32_t f = 0; f < n && in.read(record, 50); ++f)
-    for(int c = 0; c < 3; ++c)
-    {
-      float xyz[3];
-      std::memcpy(xyz, record + 12 + 12 * c, 12);
-      if(!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
-      {
-        std::ostringstream out;
-        out << "(" << xyz[0] << ", " << xyz[1] << ", " << xyz[2] << ")";
-        facet = f;
-        corner = std::size_t(c);
-        where = out.str();
-        return true;
-      }
-    }
-  return false;
-}
-
-// CGAL's text readers (OFF, OBJ, ASCII STL and PLY) fail on "nan", "inf" and numbers beyond the
-// double range, with no word on why. When a read failed, this finds the first such token outside
-// comments and headers, so that the refusal can name its line.
-inline bool find_non_finite_token(const std::string& filename, std::size_t& line_number, std::string& token)
-{
-  std::ifstream in(filename);
-  std::string line;
-  std::size_t number = 0;
-  bool in_ply_header = false;
-  while(std::getline(in, line))
-  {
-    ++number;
-    std::istringstream words(line);
-    std::string word;
-    if(!(words >> word)) continue;
-    if(number == 1 && word == "ply") { in_ply_header = true; continue; }
-    if(in_ply_header) { if(word == "end_header") in_ply_header = false; continue; }
-    if(word[0] == '#' || word == "solid" || word == "endsolid") continue;
-    do
-    {
-      if(word[0] == '#') break;
-      const char* begin = word.c_str();
-      char* end = nullptr;
-      errno = 0;
-      const double value = std::strtod(begin, &end);
-      if(end != begin && *end == '\0' && !std::isfinite(value))
-      {
-        line_number = number;
-        token = word;
-        return true;
-      }
-    }
-    while(words >> word);
-  }
-  return false;
 }
 
 // The soup checks that orient_polygon_soup() would otherwise paper over.
@@ -542,7 +465,9 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
 /// Reads a solid from its boundary surface: OFF, OBJ, STL (ASCII or binary) or PLY, chosen by
 /// the extension of `filename` (letter case ignored).
 ///
-/// The file is read with `CGAL::IO::read_polygon_soup()` and is never written to. The soup is
+/// The file is read by the package's own readers, front to back, and is never written to; the
+/// subset of each format that is read is described in the manual (section "Reading Files") and
+/// in the headers `IO/internal/Read_OFF.h`, `Read_OBJ.h`, `Read_STL.h` and `Read_PLY.h`. The soup is
 /// validated and repaired by `solid_from_polygon_soup()`: equal points are merged (an STL
 /// file needs it), repeated faces and unused vertices are removed, polygonal faces are
 /// triangulated, and an inward-oriented surface is reversed; the report counts each repair.
@@ -550,14 +475,21 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
 ///
 /// Refused, beyond the cases of `solid_from_polygon_soup()`:
 /// - a file that does not exist (`Error_code::FILE_NOT_FOUND`);
-/// - a directory, a file that cannot be opened, or a file that CGAL's reader cannot parse
-///   (`Error_code::UNREADABLE_FILE`);
+/// - a directory or another file that is not a regular file, a file that cannot be opened, a
+///   file that is not well formed in the subset of its format that is read, counts in a header
+///   that the file has no room for, and face indices of vertices the file does not have
+///   (`Error_code::UNREADABLE_FILE`, naming the line, or the byte of a binary file);
 /// - an extension other than `.off`, `.obj`, `.stl` and `.ply` (`Error_code::UNKNOWN_FORMAT`);
 /// - a file of zero bytes, or one without faces (`Error_code::EMPTY_MESH`);
-/// - a file with `nan`, `inf` or a number beyond the `double` range in a text format, which
-///   CGAL's text readers cannot parse (`Error_code::NON_FINITE_COORDINATE`, naming the line),
-///   and non-finite coordinates in a binary file (the same code, naming the facet of a binary
-///   STL file, or the vertex of a binary PLY file).
+/// - a face with fewer than three vertices (`Error_code::DEGENERATE_FACES`, naming the line);
+/// - a coordinate `nan`, `inf` or beyond the `double` range in a text format
+///   (`Error_code::NON_FINITE_COORDINATE`, naming the line), and non-finite coordinates in a
+///   binary file (the same code, naming the facet of a binary STL file, or the vertex of a
+///   binary PLY file).
+///
+/// No other exception leaves the function: running out of memory (only a file of a size
+/// comparable to the memory can cause it: counts are checked against the file's size before
+/// anything is allocated) is an `Error_code::UNREADABLE_FILE` too.
 ///
 /// \tparam Point_3 a point type of a CGAL kernel
 ///
@@ -582,6 +514,9 @@ Solid_input_report read_solid(const std::string& filename, Surface_mesh<Point_3>
     throw fail(Error_code::FILE_NOT_FOUND, "no such file");
   if(std::filesystem::is_directory(status))
     throw fail(Error_code::UNREADABLE_FILE, "is a directory, not a file");
+  // Before opening it: opening a FIFO blocks, and a device such as /dev/zero never ends.
+  if(!std::filesystem::is_regular_file(status))
+    throw fail(Error_code::UNREADABLE_FILE, "is not a regular file (a device, a pipe or a socket)");
   {
     errno = 0;
     std::ifstream probe(filename, std::ios::binary);
@@ -598,36 +533,35 @@ Solid_input_report read_solid(const std::string& filename, Surface_mesh<Point_3>
     throw fail(Error_code::UNKNOWN_FORMAT, "unknown format '." + ext + "'; " + accepted);
 
   const std::uintmax_t size = std::filesystem::file_size(filename, ec);
-  if(!ec && size == 0)
+  if(ec)
+    throw fail(Error_code::UNREADABLE_FILE, "its size cannot be read (" + ec.message() + ")");
+  if(size == 0)
     throw fail(Error_code::EMPTY_MESH, "the file is empty (0 bytes)");
-
-  std::string format = ext == "off" ? "OFF" : ext == "obj" ? "OBJ" : ext == "ply" ? "PLY" : "STL";
-  const bool binary_stl = ext == "stl" && internal::is_binary_STL(filename, size);
-  if(ext == "stl") format += binary_stl ? " (binary)" : " (ASCII)";
-
-  if(binary_stl)
-  {
-    std::size_t facet = 0, corner = 0;
-    std::string where;
-    if(internal::find_non_finite_binary_STL_corner(filename, facet, corner, where))
-      throw fail(Error_code::NON_FINITE_COORDINATE, "facet " + std::to_string(facet) + ", corner " +
-                 std::to_string(corner) + ", has the non-finite coordinate " + where +
-                 " (facets and corners counted from 0). Fix or remove that facet");
-  }
 
   std::vector<Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
-  if(!CGAL::IO::read_polygon_soup(filename, points, polygons))
+  std::string format;
+  try
   {
-    std::size_t line = 0;
-    std::string token;
-    if(!binary_stl && internal::find_non_finite_token(filename, line, token))
-      throw fail(Error_code::NON_FINITE_COORDINATE, "line " + std::to_string(line) + " has the non-finite number '" +
-                 token + "'; every coordinate must be a finite number. Fix or remove that vertex");
-    throw fail(Error_code::UNREADABLE_FILE, "could not be read as " + format +
-               ": CGAL's reader rejected it (wrong header, truncated data or a syntax error)");
+    IO::internal::Polygon_soup_data soup;
+    IO::internal::Input_file file(filename, size);
+    if(ext == "off") IO::internal::read_OFF(file, soup);
+    else if(ext == "obj") IO::internal::read_OBJ(file, soup);
+    else if(ext == "ply") IO::internal::read_PLY(file, soup);
+    else if(IO::internal::is_binary_STL(filename, size)) IO::internal::read_binary_STL(file, soup);
+    else IO::internal::read_ASCII_STL(file, soup);
+    format = soup.format;
+    points.reserve(soup.points.size());
+    for(const std::array<double, 3>& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+    soup.points = std::vector<std::array<double, 3>>();
+    polygons = std::move(soup.polygons);
+  }
+  catch(const std::bad_alloc&) // the counts are checked against the file's size: only a huge file gets here
+  {
+    throw fail(Error_code::UNREADABLE_FILE, "not enough memory to read the " + std::to_string(size) + "-byte file");
   }
 
+  const std::size_t read_vertices = points.size(), read_faces = polygons.size();
   Solid_input_report report;
   try
   {
@@ -637,6 +571,12 @@ Solid_input_report read_solid(const std::string& filename, Surface_mesh<Point_3>
   {
     mesh.clear();
     throw fail(e.code(), e.what());
+  }
+  catch(const std::bad_alloc&)
+  {
+    mesh.clear();
+    throw fail(Error_code::UNREADABLE_FILE, "not enough memory to check and repair the surface of " +
+               std::to_string(read_vertices) + " vertices and " + std::to_string(read_faces) + " faces");
   }
   report.filename = filename;
   report.format = format;
