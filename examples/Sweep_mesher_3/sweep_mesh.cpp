@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -364,6 +365,12 @@ int main(int argc, char** argv)
   catch(const SW::Sweep_error& e)
   {
     std::cerr << "sweep_mesh: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  }
+  catch(const std::bad_alloc&) // read_solid() checks the file's counts: only a mesh too large for the memory gets here
+  {
+    std::cerr << "sweep_mesh: " << options.input << ": out of memory (the mesh asked for is too large for this "
+                 "machine: try a larger --size)" << std::endl;
     return EXIT_FAILURE;
   }
   catch(const std::exception& e) // a stage's own precondition: still a clean refusal, no output

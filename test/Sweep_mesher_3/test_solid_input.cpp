@@ -1,7 +1,8 @@
 // Reading and validating a solid (issue 3, first stage): every format on the same solid, the
 // repairs and their report, and one refusal per Error_code with its message. The test writes
 // its own inputs into solid_input_work/ (so it does not depend on the bundled data) and, when
-// they are there, also checks the bundled solids of data/solids/.
+// they are there, also checks the bundled solids of data/solids/. Malformed files (issue 15) are
+// refused with the line or byte and the problem; tiny files with huge counts stay under 64 MB.
 #undef NDEBUG
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
@@ -20,6 +21,10 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point_3;
@@ -492,17 +497,21 @@ void test_refusals()
   EXPECT_REFUSAL(write("points_only.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), Error_code::EMPTY_MESH, "3 vertices and no face");
   EXPECT_REFUSAL(write("empty.stl", "solid nothing\nendsolid nothing\n"), Error_code::EMPTY_MESH, "no face");
   EXPECT_REFUSAL(write("garbage.off", "This is not a mesh.\nlorem ipsum 1 2 3\n"), Error_code::UNREADABLE_FILE,
-                 "could not be read as OFF");
+                 "line 1: the file does not start with the keyword OFF (found 'This')");
   const std::string box_off = off_text(box());
   EXPECT_REFUSAL(write("truncated.off", box_off.substr(0, box_off.size() / 2)), Error_code::UNREADABLE_FILE,
-                 "could not be read as OFF");
+                 "line 2: the header declares 12 faces, but the file has room for at most 9 after its 8 vertices");
   EXPECT_REFUSAL(write("truncated_binary.stl", binary_stl_bytes(box()).substr(0, 84 + 50 * 5 + 20)),
-                 Error_code::UNREADABLE_FILE, "could not be read as STL");
+                 Error_code::UNREADABLE_FILE,
+                 "byte 80: the header declares 12 facets, which take 84 + 50 x 12 = 684 bytes, but the file has 354 (it ends inside facet 5)");
   Soup out_of_range = box();
   out_of_range.faces[4][1] = 12;
-  EXPECT_REFUSAL(write("index_out_of_range.off", off_text(out_of_range)), Error_code::UNREADABLE_FILE, "could not be read as OFF");
-  EXPECT_REFUSAL(write("index_out_of_range.obj", obj_text(out_of_range)), Error_code::UNREADABLE_FILE, "");
-  EXPECT_REFUSAL(write("index_out_of_range.ply", ply_text(out_of_range)), Error_code::UNREADABLE_FILE, "");
+  EXPECT_REFUSAL(write("index_out_of_range.off", off_text(out_of_range)), Error_code::UNREADABLE_FILE,
+                 "line 15: face 4 refers to vertex 12, but the file has 8 vertices (indices start at 0)");
+  EXPECT_REFUSAL(write("index_out_of_range.obj", obj_text(out_of_range)), Error_code::UNREADABLE_FILE,
+                 "line 14: face 5 refers to vertex 13, but the file has 8 vertices (indices start at 1)");
+  EXPECT_REFUSAL(write("index_out_of_range.ply", ply_text(out_of_range)), Error_code::UNREADABLE_FILE,
+                 "line 23: face 4 refers to vertex 12, but the file has 8 vertices");
 
   // Non-finite coordinates: text readers fail on them, binary ones deliver them.
   Soup nan_box = box();
@@ -642,7 +651,7 @@ void test_bundled_solids()
     {"degenerate_face.off", Error_code::DEGENERATE_FACES, "1 degenerate face"},
     {"nan_coordinate.off", Error_code::NON_FINITE_COORDINATE, "line 10"},
     {"empty.off", Error_code::EMPTY_MESH, "no face"},
-    {"garbage.off", Error_code::UNREADABLE_FILE, "could not be read as OFF"}};
+    {"garbage.off", Error_code::UNREADABLE_FILE, "line 1: the file does not start with the keyword OFF"}};
   for(const Refusal& r : refusals)
     if(std::filesystem::exists(dir + r.file)) expect_refusal(dir + r.file, r.code, r.phrase, __LINE__);
     else std::cout << "  " << dir << r.file << " not there yet: skipped" << std::endl;
@@ -680,6 +689,168 @@ void test_bundled_solids()
   }
 }
 
+
+// ---------------------------------------------------------------- hostile input (issue 15)
+
+// Each class of malformed file the campaign of issue 15 found CGAL 5.5's readers crash on,
+// accept, or refuse without saying where: refused with its code, the line (or byte) and the problem.
+void test_hostile_input()
+{
+  const Soup b = box();
+  const std::string off = off_text(b), obj = obj_text(b), stl = ascii_stl_text(b), ply = ply_text(b);
+  auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    SWEEP_CHECK(at != std::string::npos);
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+
+  // The crash: a property before any element (CGAL 5.5's PLY header parser segfaults).
+  EXPECT_REFUSAL(write("property_first.ply", "ply\nformat ascii 1.0\nproperty double x\nend_header\n"),
+                 Error_code::UNREADABLE_FILE, "line 3: 'property' before any 'element'");
+  EXPECT_REFUSAL(write("no_property.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000000\nend_header\n"),
+                 Error_code::UNREADABLE_FILE, "line 4: element 'vertex' has no property");
+
+  // Indices CGAL reads as doubles and casts.
+  EXPECT_REFUSAL(write("index_2_64.off", replaced(off, "\n3 0 2 1\n", "\n3 0 2 18446744073709551616\n")),
+                 Error_code::UNREADABLE_FILE, "line 11: a vertex index '18446744073709551616' is too large");
+  EXPECT_REFUSAL(write("index_1e300.off", replaced(off, "\n3 0 2 1\n", "\n3 0 2 1e300\n")),
+                 Error_code::UNREADABLE_FILE, "line 11: '1e300' is not a vertex index (a non-negative integer)");
+  EXPECT_REFUSAL(write("index_4e9.off", replaced(off, "\n3 0 2 1\n", "\n3 0 2 4000000000\n")),
+                 Error_code::UNREADABLE_FILE, "face 0 refers to vertex 4000000000, but the file has 8 vertices");
+  EXPECT_REFUSAL(write("index_negative.off", replaced(off, "\n3 0 2 1\n", "\n3 0 2 -1\n")),
+                 Error_code::UNREADABLE_FILE, "line 11: a vertex index '-1' is negative");
+  EXPECT_REFUSAL(write("index_zero.obj", replaced(obj, "f 1 3 2", "f 0 3 2")), Error_code::UNREADABLE_FILE,
+                 "line 10: face 1 refers to vertex 0: OBJ indices start at 1");
+  EXPECT_REFUSAL(write("index_back.obj", replaced(obj, "f 1 3 2", "f -9 3 2")), Error_code::UNREADABLE_FILE,
+                 "face 1 refers to vertex -9, 9 back, but only 8 vertices come before it");
+  EXPECT_REFUSAL(write("index_range.ply", replaced(ply, "\n3 0 2 1\n", "\n3 0 2 300\n")),
+                 Error_code::UNREADABLE_FILE, "line 19: face 0 refers to vertex 300, but the file has 8 vertices");
+  EXPECT_REFUSAL(write("uchar_300.ply", replaced(ply, "\n3 0 2 1\n", "\n300 0 2 1\n")),
+                 Error_code::UNREADABLE_FILE, "line 19: the length of list 'vertex_indices' '300'");
+
+  // Malformed numbers and keywords CGAL accepts.
+  EXPECT_REFUSAL(write("number_1.0.0.off", replaced(off, "\n2 3 4\n", "\n2 1.0.0 4\n")), Error_code::UNREADABLE_FILE,
+                 "line 9: '1.0.0' is not a number");
+  EXPECT_REFUSAL(write("hex_number.obj", replaced(obj, "v 2 3 4", "v 2 0x3 4")), Error_code::UNREADABLE_FILE,
+                 "line 8: '0x3' is not a number");
+  EXPECT_REFUSAL(write("enloop.stl", replaced(stl, "endloop", "enloop")), Error_code::UNREADABLE_FILE,
+                 "line 7: expected 'endloop' after the three vertices of facet 0 (a facet is a triangle), found 'enloop'");
+  EXPECT_REFUSAL(write("four_vertices.stl", replaced(stl, "    endloop", "      vertex 0 0 0\n    endloop")),
+                 Error_code::UNREADABLE_FILE, "found 'vertex'");
+  EXPECT_REFUSAL(write("format.ply", replaced(ply, "format ascii 1.0", "fromat ascii 1.0")), Error_code::UNREADABLE_FILE,
+                 "line 2: expected 'format' after 'ply', found 'fromat'");
+  EXPECT_REFUSAL(write("format_kind.ply", replaced(ply, "format ascii 1.0", "format asci 1.0")), Error_code::UNREADABLE_FILE,
+                 "line 2: 'asci' is not a PLY format");
+  EXPECT_REFUSAL(write("keyword.obj", replaced(obj, "f 1 3 2", "fa 1 3 2")), Error_code::UNREADABLE_FILE,
+                 "line 10: unknown keyword 'fa'");
+  EXPECT_REFUSAL(write("line_element.obj", obj + "l 1 2\n"), Error_code::UNREADABLE_FILE,
+                 "line 22: a line element ('l') is not part of a closed surface");
+  EXPECT_REFUSAL(write("control_bytes.off", replaced(off, "\n2 3 4\n", std::string("\n2 3\x01\x7f 4\n"))),
+                 Error_code::UNREADABLE_FILE, "line 9: '3\\x01\\x7f' is not a number");
+
+  // Trailing bytes.
+  EXPECT_REFUSAL(write("trailing.off", off + "garbage\n"), Error_code::UNREADABLE_FILE,
+                 "line 23: unexpected 'garbage' after the last of the 12 faces the header declares");
+  EXPECT_REFUSAL(write("trailing.stl", stl + "solid second\n"), Error_code::UNREADABLE_FILE,
+                 "unexpected 'solid' after 'endsolid' (one solid per file)");
+  EXPECT_REFUSAL(write("trailing_binary.stl", binary_stl_bytes(b) + "xyz"), Error_code::UNREADABLE_FILE,
+                 "byte 80: the header declares 12 facets, which take 84 + 50 x 12 = 684 bytes, but the file has 687 (3 bytes follow the last facet)");
+  EXPECT_REFUSAL(write("trailing_binary.ply", binary_ply_bytes(b) + "xyz"), Error_code::UNREADABLE_FILE,
+                 "3 bytes follow the last element the header declares");
+  EXPECT_REFUSAL(write("trailing.ply", ply + "1 2 3\n"), Error_code::UNREADABLE_FILE,
+                 "line 31: unexpected '1' after the last element the header declares");
+
+  // Truncation.
+  EXPECT_REFUSAL(write("ends_in_vertices.off", off.substr(0, off.find("\n2 3 4\n") + 1)), Error_code::UNREADABLE_FILE,
+                 "line 2: the header declares 8 vertices, but the rest of the file (");
+  EXPECT_REFUSAL(write("ends_in_faces.off", off.substr(0, off.find("3 2 7 6"))), Error_code::UNREADABLE_FILE,
+                 "line 19: the file ends after 9 of the 12 faces the header declares");
+  EXPECT_REFUSAL(write("no_endsolid.stl", stl.substr(0, stl.find("endsolid"))), Error_code::UNREADABLE_FILE,
+                 "the file ends after 12 facets without 'endsolid'");
+  const std::string binary_ply = binary_ply_bytes(b);
+  EXPECT_REFUSAL(write("truncated_binary.ply", binary_ply.substr(0, binary_ply.size() - 3)), Error_code::UNREADABLE_FILE,
+                 "byte 508: list 'vertex_indices' of 'face' element 11 declares 3 items, but the file has only 2 more");
+
+  // Counts that the file has no room for: refused before anything is allocated.
+  EXPECT_REFUSAL(write("huge_face_count.off", "OFF\n0 100000000 0\n"), Error_code::UNREADABLE_FILE,
+                 "line 2: the header declares 100000000 faces, but the file has room for at most 0 after its 0 vertices");
+  EXPECT_REFUSAL(write("huge_faces_24_bytes.off", "OFF\n8 100000000 0\n0 0 0\n"), Error_code::UNREADABLE_FILE,
+                 "line 2: the header declares 8 vertices, but the rest of the file (6 bytes) has room for at most 1");
+  EXPECT_REFUSAL(write("huge_counts.off", replaced(off, "8 12 0", "8 100000000 0")), Error_code::UNREADABLE_FILE,
+                 "the header declares 100000000 faces, but the file has room for at most");
+  EXPECT_REFUSAL(write("huge_face.off", replaced(off, "\n3 0 2 1\n", "\n100000000 0 2 1\n")), Error_code::UNREADABLE_FILE,
+                 "line 11: face 0 declares 100000000 vertices, but the line has only 3 more numbers");
+  EXPECT_REFUSAL(write("huge_vertices.ply", replaced(ply, "element vertex 8", "element vertex 1000000000")),
+                 Error_code::UNREADABLE_FILE, "line 4: the header declares 1000000000 'vertex' elements, but the 144 bytes after the header have room for at most 24");
+  std::string huge_stl = binary_stl_bytes(b);
+  huge_stl.replace(80, 4, std::string("\xff\xff\xff\xff", 4));
+  EXPECT_REFUSAL(write("huge_count_binary.stl", huge_stl), Error_code::UNREADABLE_FILE,
+                 "byte 80: the header declares 4294967295 facets");
+  std::string huge_list = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                          "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+  for(int k = 0; k < 9; ++k) put(huge_list, float(k == 3 || k == 7 ? 1 : 0));
+  put(huge_list, std::uint32_t(4026531840u)); // items that would take 16 GB
+  for(int k = 0; k < 3; ++k) put(huge_list, std::int32_t(k));
+  EXPECT_REFUSAL(write("huge_list_binary.ply", huge_list), Error_code::UNREADABLE_FILE,
+                 "list 'vertex_indices' of 'face' element 0 declares 4026531840 items, but the file has only 3 more");
+
+  // Not a regular file: a device would never end, a pipe would block the opening.
+  std::filesystem::remove(work + "dev_zero.stl");
+  std::filesystem::create_symlink("/dev/zero", work + "dev_zero.stl");
+  EXPECT_REFUSAL(work + "dev_zero.stl", Error_code::UNREADABLE_FILE, "is not a regular file");
+
+  // What is accepted: the variants the readers document.
+  Mesh mesh;
+  expect_solid(write("counts_on_keyword_line.off", replaced(off, "OFF\n8 12 0", "OFF 8 12")), mesh);
+  expect_solid(write("coloured_faces.off", replaced(off, "\n3 0 2 1\n", "\n3 0 2 1 255 0 0\n")), mesh);
+  expect_solid(write("upper_case.stl", replaced(replaced(stl, "solid test", "SOLID test"), "endsolid", "ENDSOLID")), mesh);
+  const S3::Solid_input_report r =
+    expect_solid(write("corners.obj", replaced(replaced(obj, "f 1 3 2", "vt 0 0\nvn 0 0 -1\nf 1/1/1 3//1 -7/1"),
+                                               "# written", "o box\ng part\ns off\nusemtl m\n# written")), mesh);
+  SWEEP_CHECK(r.number_of_faces == 12 && r.number_of_vertices == 8);
+}
+
+// The memory a tiny file with huge counts makes a reader take: read in a child process, whose
+// maximum resident size (getrusage through wait4) must stay below 64 MB; CGAL 5.5 took 2.35 GB
+// for the first one.
+void test_memory_ceiling()
+{
+  struct Case { std::string file, bytes; };
+  std::string huge_stl = binary_stl_bytes(box());
+  huge_stl.replace(80, 4, std::string("\xff\xff\xff\x7f", 4));
+  const std::vector<Case> cases = {
+    {"tiny_huge_faces.off", "OFF\n3 100000000 0\n"},
+    {"tiny_huge_corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n100000000 0 1 2\n"},
+    {"tiny_huge_vertices.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty double x\n"
+                               "property double y\nproperty double z\nend_header\n"},
+    {"tiny_huge_facets.stl", huge_stl},
+    {"tiny_box.off", off_text(box())}}; // the baseline: a well-formed file
+  for(const Case& c : cases)
+  {
+    const std::string path = write(c.file, c.bytes);
+    std::cout.flush();
+    const pid_t pid = fork();
+    if(pid == 0)
+    {
+      Mesh mesh;
+      int status = 2;
+      try { S3::read_solid(path, mesh); status = 0; }
+      catch(const S3::Sweep_error&) { status = 1; }
+      catch(...) { status = 3; }
+      _exit(status);
+    }
+    int status = 0;
+    struct rusage usage;
+    SWEEP_CHECK(pid > 0 && wait4(pid, &status, 0, &usage) == pid);
+    const double megabytes = double(usage.ru_maxrss) / 1024.0; // ru_maxrss is in kilobytes on Linux
+    std::cout << "  " << c.file << " (" << c.bytes.size() << " bytes): exit " << WEXITSTATUS(status)
+              << ", max resident " << megabytes << " MB" << std::endl;
+    SWEEP_CHECK(WIFEXITED(status));
+    SWEEP_CHECK(WEXITSTATUS(status) == (c.file == "tiny_box.off" ? 0 : 1));
+    SWEEP_CHECK(megabytes < 64);
+  }
+}
+
 } // namespace
 
 int main()
@@ -693,6 +864,10 @@ int main()
   std::cout << "refusals" << std::endl;
   test_refusals();
   test_topology_refusals();
+  std::cout << "hostile input" << std::endl;
+  test_hostile_input();
+  std::cout << "memory ceiling" << std::endl;
+  test_memory_ceiling();
   std::cout << "polygon soup" << std::endl;
   test_soup_function();
   std::cout << "bundled solids" << std::endl;

@@ -1,7 +1,9 @@
 // A harness for read_solid() on arbitrary bytes: with -fsanitize=fuzzer (clang) it is a libFuzzer
 // target, otherwise a program that reads each file named on its command line. The first byte of
-// a fuzz input picks the format (its extension), the rest is the file. Any exception other than a
-// Sweep_error, and any message of more than one line or without the file name, is a finding.
+// a fuzz input picks the format (its extension: off, obj, stl, ply for 0, 1, 2, 3 modulo 4), the
+// rest is the file. Any exception other than a Sweep_error, and any message of more than one line
+// or without the file name, is a finding (an abort). The seeds are in corpus/; run by
+// scripts/run_sanitizers.sh.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
 

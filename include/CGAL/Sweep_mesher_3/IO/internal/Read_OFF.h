@@ -11,11 +11,12 @@
 //   k i_1 ... i_k [colour]   F lines: k >= 3 indices from 0 to V-1, then 0, 1, 3 or 4 colour numbers
 //
 // '#' starts a comment. Refused: binary and n-dimensional OFF, counts the file cannot hold (a
-// vertex takes at least 6 bytes, a face 8), anything that is not a number where one is expected,
+// vertex takes at least 6 bytes, a face 2), anything that is not a number where one is expected,
 // indices out of range, a file that ends early, anything after the last face.
 
 #include <CGAL/Sweep_mesher_3/IO/internal/Input_tokenizer.h>
 
+#include <algorithm>
 #include <string>
 
 namespace CGAL {
@@ -60,16 +61,17 @@ inline void read_OFF(Input_file& file, Polygon_soup_data& soup)
   if(in.next_token(t)) in.unsigned_integer(t, "an edge count");
   in.expect_end_of_line("the counts of vertices, faces and edges");
 
-  // Checked before anything is allocated: "0 0 0\n" and "3 0 1 2\n" are the shortest lines.
+  // Checked before anything is allocated: "0 0 0\n" and "0\n" are the shortest lines (a face of
+  // fewer than three vertices is refused below, with its own message).
   const std::uintmax_t room = file.remaining() + 1; // the last line needs no newline
   if(!fits(nv, 6, room))
     in.fail("the header declares " + counted(nv, "vertex", "vertices") + ", but the rest of the file (" +
             std::to_string(file.remaining()) + " bytes) has room for at most " + std::to_string(room / 6) +
             " (a vertex line takes at least 6 bytes)");
-  if(!fits(nf, 8, room - 6 * nv))
+  if(!fits(nf, 2, room - 6 * nv))
     in.fail("the header declares " + counted(nf, "face", "faces") + ", but the file has room for at most " +
-            std::to_string((room - 6 * nv) / 8) + " after its " + counted(nv, "vertex", "vertices") +
-            " (a face line takes at least 8 bytes)");
+            std::to_string((room - 6 * nv) / 2) + " after its " + counted(nv, "vertex", "vertices") +
+            " (a face line takes at least 2 bytes)");
 
   std::size_t extra_min = (texture ? 2 : 0) + (normal ? 3 : 0), extra_max = extra_min;
   if(colour) { extra_min += 3; extra_max += 4; }
@@ -95,7 +97,7 @@ inline void read_OFF(Input_file& file, Polygon_soup_data& soup)
     soup.points.push_back(p);
   }
 
-  soup.polygons.reserve(std::size_t(nf));
+  soup.polygons.reserve(std::size_t(std::min<std::uint64_t>(nf, room / 8))); // a triangle takes 8 bytes
   for(std::uint64_t f = 0; f < nf; ++f)
   {
     if(!in.next_line())

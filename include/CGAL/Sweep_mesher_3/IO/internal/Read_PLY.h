@@ -84,6 +84,7 @@ struct Ply_element
   std::string name;
   std::uint64_t count = 0;
   std::vector<Ply_property> properties;
+  std::size_t line = 0; // of its header line, for messages
 };
 
 /// One value of the data, as a double and, for the integer types, as an integer.
@@ -155,6 +156,7 @@ inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
       Ply_element e;
       e.name = std::string(in.expect_token("the element name"));
       e.count = in.unsigned_integer(in.expect_token("the element count"), "an element count");
+      e.line = in.line_number();
       in.expect_end_of_line("the element count");
       for(const Ply_element& other : elements)
         if(other.name == e.name) in.fail("a second element " + quote_token(e.name));
@@ -234,7 +236,8 @@ inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
       std::uint64_t least = 0;
       for(const Ply_property& p : el.properties) least += ascii ? 2 : ply_size(p.list ? p.count_type : p.type);
       if(!fits(el.count, least, available - used))
-        in.fail("the header declares " + std::to_string(el.count) + " " + quote_token(el.name) + " elements, but the " +
+        file.fail(Error_code::UNREADABLE_FILE, "line " + std::to_string(el.line) + ": the header declares " +
+                  std::to_string(el.count) + " " + quote_token(el.name) + " elements, but the " +
                 std::to_string(file.remaining()) + " bytes after the header have room for at most " +
                 std::to_string((available - used) / least) + (used > 0 ? " after the elements before it" : "") +
                 " (one takes at least " + std::to_string(least) + " bytes)");

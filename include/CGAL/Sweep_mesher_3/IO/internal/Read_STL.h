@@ -4,8 +4,8 @@
 #define CGAL_SWEEP_MESHER_3_IO_INTERNAL_READ_STL_H
 
 // The STL readers, ASCII and binary. A file is binary when its size is 84 + 50 n, n being the
-// facet count at byte 80, or when it does not start with "solid" (CGAL's rule, kept so that the
-// same files are read the same way); otherwise it is ASCII.
+// facet count at byte 80, or when it does not start with "solid" in any letter case (CGAL's
+// rule, but for the letter case); otherwise it is ASCII.
 //
 // ASCII: one keyword line at a time, keywords in any letter case:
 //   solid [name] / facet normal nx ny nz / outer loop / vertex x y z (three times) / endloop /
@@ -43,7 +43,7 @@ inline bool is_binary_STL(const std::string& filename, std::uintmax_t size)
   }
   std::size_t i = 0;
   while(i < got && i < 80 && (is_blank(header[i]) || header[i] == '\n')) ++i;
-  return !(i + 5 <= got && std::strncmp(header + i, "solid", 5) == 0);
+  return !(i + 5 <= got && lowercase(std::string_view(header + i, 5)) == "solid");
 }
 
 /// Merges equal points as they come: the index of `p`, new or not.
@@ -128,7 +128,7 @@ inline void read_ASCII_STL(Input_file& file, Polygon_soup_data& soup)
   Point_merger merge(soup);
   for(;;)
   {
-    const std::string after = "after facet " + std::to_string(soup.polygons.size());
+    const std::string after = "after " + counted(soup.polygons.size(), "facet", "facets");
     if(!in.next_line())
       in.fail("the file ends " + after + " without 'endsolid'");
     in.next_token(t);
