@@ -375,7 +375,9 @@ int main(int argc, char** argv)
   }
   catch(const std::exception& e) // a stage's own precondition: still a clean refusal, no output
   {
-    std::cerr << "sweep_mesh: " << options.input << ": " << e.what() << std::endl;
+    std::string what = e.what(); // CGAL's precondition texts span lines: a refusal is one line
+    for(char& c : what) if(c == '\n' || c == '\r') c = ' ';
+    std::cerr << "sweep_mesh: " << options.input << ": " << what << std::endl;
     return EXIT_FAILURE;
   }
 }

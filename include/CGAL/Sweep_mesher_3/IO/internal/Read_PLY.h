@@ -245,7 +245,8 @@ inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
     }
   }
   if(vertex_element < elements.size()) soup.points.resize(std::size_t(nv));
-  if(face_element < elements.size()) soup.polygons.reserve(std::size_t(elements[face_element].count));
+  if(face_element < elements.size()) // a triangle takes at least 4 bytes (uchar count and indices)
+    soup.polygons.reserve(std::size_t(std::min<std::uint64_t>(elements[face_element].count, file.remaining() / 4 + 1)));
 
   // ---- the data
   for(std::size_t e = 0; e < elements.size(); ++e)
