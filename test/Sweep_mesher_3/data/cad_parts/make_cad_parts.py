@@ -201,10 +201,26 @@ def filleted_knob():
                 sweepable=False, reason_words=["three heights", "many-to-one"])
 
 
+def bent_handle():
+    occ = gmsh.model.occ
+    # A U-shaped handle: a disc of radius 0.12 swept along two legs of 1.2 joined by a half
+    # turn of radius 0.6 (OCC pipe along a wire of lines and an arc).
+    P = occ.addPoint
+    a, b = P(-0.6, 0, 0), P(-0.6, 0, 1.2)
+    c, d = P(0.6, 0, 1.2), P(0.6, 0, 0)
+    centre, top = P(0, 0, 1.2), P(0, 0, 1.8)
+    wire = occ.addWire([occ.addLine(a, b), occ.addCircleArc(b, centre, top), occ.addCircleArc(top, centre, c),
+                        occ.addLine(c, d)])
+    disc = occ.addDisk(-0.6, 0, 0, 0.12, 0.12)
+    occ.addPipe([(2, disc)], wire)
+    return dict(description="U-shaped handle: a disc of radius 0.12 swept along two legs of 1.2 and a half turn of radius 0.6",
+                sweepable=True, hides="a thin sweep: the default size must resolve its section")
+
+
 PARTS = [("slab_filleted_top", slab_filleted_top), ("slab_rounded", slab_rounded),
          ("hex_nut_filleted", lambda: hex_nut("fillet")), ("hex_nut_chamfered", lambda: hex_nut("chamfer")),
          ("bearing_ring", bearing_ring), ("grooved_shaft", grooved_shaft),
-         ("bent_sheet_clamp", bent_sheet_clamp), ("chamfered_ring", chamfered_ring),
+         ("bent_sheet_clamp", bent_sheet_clamp), ("chamfered_ring", chamfered_ring), ("bent_handle", bent_handle),
          ("stepped_pin", stepped_pin), ("headed_bolt", headed_bolt), ("filleted_knob", filleted_knob)]
 
 
