@@ -7,6 +7,7 @@
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
 #include <CGAL/Sweep_mesher_3/IO/write_hexahedral_mesh.h>
+#include <CGAL/Sweep_mesher_3/IO/write_surface_faces.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
 #include <CGAL/Sweep_mesher_3/Solid_sweep.h>
 #if SWEEP_MESHER_3_WITH_VTK
@@ -35,7 +36,7 @@ const char* const usage_text =
   "                  [--optimize never|when-needed|always]\n"
   "                  [--source-near x,y,z] [--target-near x,y,z]\n"
   "                  [--report REPORT.json] [--picture PICTURE.png [--picture-cut] [--picture-size WxH]]\n"
-  "                  [--quiet]\n";
+  "                  [--faces FACES.vtu] [--quiet]\n";
 
 const char* const help_text =
   "Meshes a one-to-one sweepable solid with hexahedra (Roca, Sarrate and Huerta, IMR 2004).\n"
@@ -61,6 +62,10 @@ const char* const help_text =
   "  --source-near x,y,z   choose as source cap the face nearest to this point\n"
   "  --target-near x,y,z   choose as target cap the face nearest to this point\n"
   "  --report FILE.json    write the figures and the stage times as JSON\n"
+  "  --faces FILE.vtu      write the input triangles with the face found for each (FaceId, the\n"
+  "                        'face k' of the messages) and its role (Role: 1 source cap, 2 target\n"
+  "                        cap, 0 linking face; -1 for all when no sweep is found: then the faces\n"
+  "                        at sharp edges are written, and no mesh)\n"
   "  --picture FILE.png    render the mesh's boundary with its element edges (needs a build with\n"
   "                        -DSWEEP_MESHER_3_WITH_VTK=ON and an X display: xvfb-run -a)\n"
   "  --picture-cut         add a view of the middle layer colored by scaled Jacobian\n"
@@ -99,7 +104,7 @@ Point_3 parse_point(const std::string& option, const std::string& text)
 
 struct Options
 {
-  std::string input, output, report, picture;
+  std::string input, output, report, picture, faces;
   bool quiet = false, picture_cut = false;
   int picture_width = 1200, picture_height = 900;
   SW::Solid_sweep_options<Point_3> sweep;
@@ -169,6 +174,7 @@ Options parse_arguments(int argc, char** argv)
     else if(arg == "--source-near") options.sweep.source_near = parse_point(arg, value());
     else if(arg == "--target-near") options.sweep.target_near = parse_point(arg, value());
     else if(arg == "--report") options.report = value();
+    else if(arg == "--faces") options.faces = value();
     else if(arg == "--picture") options.picture = value();
     else if(arg == "--picture-cut") options.picture_cut = true;
     else if(arg == "--picture-size")
@@ -322,8 +328,27 @@ int main(int argc, char** argv)
 
     SW::Solid_sweep_report sweep;
     sweep.input_reoriented = input.reoriented;
-    const SW::Hexahedral_mesh_3<Point_3> mesh = SW::sweep_solid(solid, options.sweep, sweep,
-      [&](const std::string& stage, const std::string& what) { stage_done(stage, what); });
+    const SW::Hexahedral_mesh_3<Point_3> mesh = [&] {
+      try
+      {
+        return SW::sweep_solid(solid, options.sweep, sweep,
+                               [&](const std::string& stage, const std::string& what) { stage_done(stage, what); });
+      }
+      catch(const SW::Sweep_error& e)
+      {
+        // What the recognition saw is most wanted when it found no sweep: the faces at sharp edges.
+        if(!options.faces.empty() && e.code() == SW::Error_code::NOT_SWEEPABLE)
+          SW::IO::write_surface_faces_VTU(options.faces, solid,
+                                          SW::make_surface_patches(solid, options.sweep.sharp_edge_angle).face_patch);
+        throw;
+      }
+    }();
+    if(!options.faces.empty())
+    {
+      SW::IO::write_surface_faces_VTU(options.faces, solid, sweep.face_of_triangle,
+                                      std::make_pair(sweep.source_face, sweep.target_face));
+      stage_done("write faces", options.faces);
+    }
 
     const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
     stage_done("quality", "");

@@ -88,6 +88,10 @@ struct Solid_sweep_report
   double source_cap_mean_scaled_jacobian = 0; ///< mean of the same
   Target_smoothing_report target_smoothing;   ///< whether the target cap was smoothed, and why
   Hexahedral_optimization_report optimization; ///< whether the hexahedra were optimized, quality before and after
+  /// the face (patch) of each input triangle, by its index, in the segmentation that gave the sweep
+  std::vector<std::size_t> face_of_triangle;
+  std::size_t source_face = 0; ///< the source cap's face id in `face_of_triangle`
+  std::size_t target_face = 0; ///< the target cap's face id
 };
 
 /// \ingroup PkgSweepMesher3Ref
@@ -318,6 +322,9 @@ sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_options<Point_
   topology_options.target_near = options.target_near;
   const Topology topology = find_sweep_topology(solid, topology_options);
   report.description = topology.description;
+  report.face_of_triangle = topology.patches.face_patch;
+  report.source_face = topology.source_patch;
+  report.target_face = topology.target_patch;
   progress("find sweep", topology.description);
 
   // Parameterizations of the caps and of every linking face.

@@ -102,4 +102,27 @@ for name in ("box.msh", "disc.mesh", "graded.vtu"):
     assert report["inverted"] == 0, name
     print(f"{name}: {hexes} hexahedra, {len(mesh.points)} points, as the report says")
 PY
+# --faces: the input triangles with their face and role, read back by meshio. A chamfered nut:
+# 9 faces (6 walls, one composite bore, the two caps), each role present; a stepped pin (refused):
+# the faces at sharp edges, every role -1, and no mesh.
+parts="$data/../cad_parts"
+"$sweep_mesh" "$parts/hex_nut_chamfered.off" -o "$scratch/nut.vtu" --faces "$scratch/nut_faces.vtu" --quiet
+[[ $? -eq 0 ]] || fail "hex_nut_chamfered.off --faces: exit status not 0"
+"$sweep_mesh" "$parts/stepped_pin.off" -o "$scratch/pin.vtu" --faces "$scratch/pin_faces.vtu" --quiet 2> "$scratch/stderr"
+[[ $? -eq 1 ]] || fail "stepped_pin.off --faces: exit status not 1"
+[[ -e "$scratch/pin.vtu" ]] && fail "stepped_pin.off --faces: a mesh was written"
+"$python" - "$scratch" <<'PY' || fail "--faces read back"
+import sys, meshio, numpy as np
+scratch = sys.argv[1]
+nut = meshio.read(f"{scratch}/nut_faces.vtu")
+face, role = nut.cell_data["FaceId"][0], nut.cell_data["Role"][0]
+assert nut.cells[0].type == "triangle" and len(nut.cells[0].data) == 5362, len(nut.cells[0].data)
+assert len(set(face.tolist())) == 9, sorted(set(face.tolist()))
+assert sorted(set(role.tolist())) == [0, 1, 2], sorted(set(role.tolist()))
+assert len(set(face[role == 1].tolist())) == 1 and len(set(face[role == 2].tolist())) == 1
+pin = meshio.read(f"{scratch}/pin_faces.vtu")
+assert len(set(pin.cell_data["FaceId"][0].tolist())) == 5 and set(pin.cell_data["Role"][0].tolist()) == {-1}
+print("--faces: nut 9 faces with roles 0, 1, 2; refused pin 5 faces, roles -1")
+PY
+
 if [[ $failures -eq 0 ]]; then echo "sweep_mesh_cli: all checks passed"; else echo "sweep_mesh_cli: $failures check(s) failed"; exit 1; fi
