@@ -36,7 +36,7 @@ const char* const usage_text =
   "                  [--optimize never|when-needed|always]\n"
   "                  [--source-near x,y,z] [--target-near x,y,z]\n"
   "                  [--report REPORT.json] [--picture PICTURE.png [--picture-cut] [--picture-size WxH]]\n"
-  "                  [--faces FACES.vtu] [--quiet]\n";
+  "                  [--faces FACES.vtu] [--ascii] [--quiet]\n";
 
 const char* const help_text =
   "Meshes a one-to-one sweepable solid with hexahedra (Roca, Sarrate and Huerta, IMR 2004).\n"
@@ -62,6 +62,7 @@ const char* const help_text =
   "  --source-near x,y,z   choose as source cap the face nearest to this point\n"
   "  --target-near x,y,z   choose as target cap the face nearest to this point\n"
   "  --report FILE.json    write the figures and the stage times as JSON\n"
+  "  --ascii               write .vtu and .msh as text (default: binary, a third of the size)\n"
   "  --faces FILE.vtu      write the input triangles with the face found for each (FaceId, the\n"
   "                        'face k' of the messages) and its role (Role: 1 source cap, 2 target\n"
   "                        cap, 0 linking face; -1 for all when no sweep is found: then the faces\n"
@@ -105,6 +106,7 @@ Point_3 parse_point(const std::string& option, const std::string& text)
 struct Options
 {
   std::string input, output, report, picture, faces;
+  SW::IO::File_encoding encoding = SW::IO::File_encoding::BINARY;
   bool quiet = false, picture_cut = false;
   int picture_width = 1200, picture_height = 900;
   SW::Solid_sweep_options<Point_3> sweep;
@@ -189,6 +191,7 @@ Options parse_arguments(int argc, char** argv)
       options.picture_height = int(h);
     }
     else if(arg == "--quiet") options.quiet = true;
+    else if(arg == "--ascii") options.encoding = SW::IO::File_encoding::ASCII;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option " + arg);
     else if(options.input.empty()) options.input = arg;
     else throw Usage_error("more than one input: '" + options.input + "' and '" + arg + "'");
@@ -353,7 +356,7 @@ int main(int argc, char** argv)
     const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
     stage_done("quality", "");
     const std::vector<double> scaled_jacobians = SW::scaled_jacobians(mesh);
-    SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}});
+    SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}}, options.encoding);
     stage_done("write", options.output);
     std::string picture_failure; // the mesh and the report stay even if the picture fails
 #if SWEEP_MESHER_3_WITH_VTK

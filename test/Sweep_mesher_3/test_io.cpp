@@ -197,17 +197,29 @@ void test_writers(const Mesh& mesh)
   for(std::size_t h = 0; h < mesh.number_of_hexahedra(); ++h)
     jacobian.values.push_back(1. - std::sqrt(2.) * 1e-3 * static_cast<double>(h));
 
-  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_box.vtu", mesh, { jacobian });
-  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_box.msh", mesh);
+  const auto ascii = CGAL::Sweep_3::IO::File_encoding::ASCII;
+  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_box.vtu", mesh, { jacobian }, ascii);
+  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_box.msh", mesh, {}, ascii);
   CGAL::Sweep_3::IO::write_hexahedral_mesh("io_box.mesh", mesh);
   write_expected_content("io_box_expected.txt", mesh, jacobian);
+  // The binary forms (the default), read back by io_readback_binary against the same content.
+  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_box_binary.vtu", mesh, { jacobian });
+  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_box_binary.msh", mesh);
+  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_box_binary.mesh", mesh);
+  write_expected_content("io_box_binary_expected.txt", mesh, jacobian);
+  SWEEP_CHECK(file_content("io_box_binary.vtu").find("<AppendedData encoding=\"raw\">") != std::string::npos);
+  SWEEP_CHECK(file_content("io_box_binary.vtu").find("format=\"ascii\"") == std::string::npos);
+  SWEEP_CHECK(file_content("io_box_binary.msh").rfind("$MeshFormat\n4.1 1 8\n", 0) == 0);
+  SWEEP_CHECK(file_content("io_box_binary.vtu").size() < file_content("io_box.vtu").size());
+  // (The binary MSH of this 36-node box is larger than its text: small tags take 1-2 characters
+  // as text and 8 bytes as size_t; coordinates take 8 bytes against up to 24 characters.)
   SWEEP_CHECK(exists("io_box.vtu") && exists("io_box.msh") && exists("io_box.mesh"));
   SWEEP_CHECK(file_content("io_box.vtu").find("Name=\"scaled_jacobian\"") != std::string::npos);
   SWEEP_CHECK(file_content("io_box.msh").rfind("$MeshFormat\n4.1 0 8\n", 0) == 0);
   SWEEP_CHECK(file_content("io_box.mesh").rfind("MeshVersionFormatted 2\n", 0) == 0);
 
   // The extension is matched case-insensitively.
-  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_case.MSH", mesh);
+  CGAL::Sweep_3::IO::write_hexahedral_mesh("io_case.MSH", mesh, {}, ascii);
   CGAL::Sweep_3::IO::write_hexahedral_mesh("io_case.Mesh", mesh);
   SWEEP_CHECK(file_content("io_case.MSH") == file_content("io_box.msh"));
   SWEEP_CHECK(file_content("io_case.Mesh") == file_content("io_box.mesh"));

@@ -25,7 +25,14 @@ add_test(NAME io_readback
 # DEPENDS orders the tests; the fixtures also pull test_io in when only io_readback is
 # selected, skip io_readback when test_io fails, and keep CGAL's cleanup of __exec_test_dir
 # (fixture ${PROJECT_NAME}) until io_readback has run.
+add_test(NAME io_readback_binary
+  COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/io_readback.py io_box_binary
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
 set_property(TEST execution___of__test_io APPEND PROPERTY FIXTURES_SETUP sweep_io_files)
+set_tests_properties(io_readback_binary PROPERTIES
+  DEPENDS execution___of__test_io
+  FIXTURES_REQUIRED "sweep_io_files;${PROJECT_NAME}"
+  LABELS "${PROJECT_NAME}")
 set_tests_properties(io_readback PROPERTIES
   DEPENDS execution___of__test_io
   FIXTURES_REQUIRED "sweep_io_files;${PROJECT_NAME}"

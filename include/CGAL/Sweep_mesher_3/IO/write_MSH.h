@@ -4,7 +4,9 @@
 #define CGAL_SWEEP_MESHER_3_IO_WRITE_MSH_H
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
+#include <CGAL/Sweep_mesher_3/IO/File_encoding.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Binary_blocks.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Number_text.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
@@ -13,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <ostream>
 #include <string>
@@ -44,18 +47,41 @@ struct Msh_bounding_box
   bool is_empty() const { return min[0] > max[0]; }
 };
 
-inline std::ostream& operator<<(std::ostream& os, const Msh_bounding_box& box)
+
+// The numbers of the $Entities, $Nodes and $Elements sections, as text (separated by spaces and
+// newlines) or as binary (size_t counts and tags, int entity tags and types, doubles: MSH 4.1
+// binary with data size 8, no separators).
+class Msh_fields
 {
-  if(box.is_empty()) // an entity without nodes: any finite box will do
-    return os << "0 0 0 0 0 0";
-  return os << box.min[0] << ' ' << box.min[1] << ' ' << box.min[2] << ' '
-            << box.max[0] << ' ' << box.max[1] << ' ' << box.max[2];
-}
+public:
+  Msh_fields(std::ostream& os, bool binary) : os_(os), binary_(binary), sink_(os) {}
+  void count(std::size_t v) { if(binary_) sink_.put(std::uint64_t(v)); else { space(); write_number(os_, v); } }
+  void tag(int v) { if(binary_) sink_.put(std::int32_t(v)); else { space(); os_ << v; } }
+  void real(double v) { if(binary_) sink_.put(v); else { space(); write_number(os_, v); } }
+  void box(const Msh_bounding_box& b)
+  {
+    const bool empty = b.is_empty(); // an entity without nodes: any finite box will do
+    for(int i = 0; i < 3; ++i) real(empty ? 0. : b.min[i]);
+    for(int i = 0; i < 3; ++i) real(empty ? 0. : b.max[i]);
+  }
+  void end_line() { if(!binary_) os_.put('\n'); first_ = true; }
+  // Before "$End...": the binary data ends with a newline.
+  void end_section() { sink_.flush(); if(binary_) os_.put('\n'); first_ = true; }
+
+private:
+  void space() { if(!first_) os_.put(' '); first_ = false; }
+  std::ostream& os_;
+  bool binary_;
+  Binary_sink sink_;
+  bool first_ = true;
+};
 
 } // namespace internal
 
 /// \ingroup PkgSweepMesher3Ref
-/// Writes `mesh` in the Gmsh MSH 4.1 ASCII format.
+/// Writes `mesh` in the Gmsh MSH 4.1 format, binary (the default: counts and tags as 8-byte
+/// size_t, entity tags and element types as 4-byte int, coordinates as doubles, in the machine's
+/// byte order, which the format's header records) or ASCII.
 ///
 /// - One discrete volume entity (tag 1, physical group 3D tag 1 "volume") holds all nodes and
 ///   the hexahedra (element type 5, node order of `Hexahedral_mesh_3`, which is Gmsh's).
@@ -73,8 +99,10 @@ inline std::ostream& operator<<(std::ostream& os, const Msh_bounding_box& box)
 /// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, or if the
 ///         mesh has an out-of-range vertex index or a non-finite coordinate.
 template <class Point_3>
-void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh)
+void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh,
+               File_encoding encoding = File_encoding::BINARY)
 {
+  const bool binary = encoding == File_encoding::BINARY;
   internal::check_mesh_for_output(mesh, filename);
 
   const std::size_t number_of_vertices = mesh.number_of_vertices();
@@ -112,81 +140,85 @@ void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& me
   internal::Atomic_output_file file(filename);
   std::ostream& os = file.stream();
 
-  os << "$MeshFormat\n4.1 0 " << sizeof(double) << "\n$EndMeshFormat\n";
+  os << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << ' ' << sizeof(double) << '\n';
+  if(binary)
+  {
+    const std::int32_t one = 1; // tells the reader the byte order
+    os.write(reinterpret_cast<const char*>(&one), sizeof(one));
+    os.put('\n');
+  }
+  os << "$EndMeshFormat\n";
 
   // Only groups that have elements get a name: Gmsh would otherwise report empty groups.
+  // (Always text, in both encodings.)
   os << "$PhysicalNames\n" << present_surfaces.size() + 1 << '\n';
   for(int t : present_surfaces)
     os << "2 " << static_cast<int>(tags[t]) << " \"" << physical_names[t] << "\"\n";
   os << "3 1 \"volume\"\n$EndPhysicalNames\n";
 
+  internal::Msh_fields out(os, binary);
   // numPoints numCurves numSurfaces numVolumes, then per entity:
   // tag box numPhysicalTags physicalTags... numBoundingEntities boundingTags...
-  os << "$Entities\n0 0 " << present_surfaces.size() << " 1\n";
+  os << "$Entities\n";
+  out.count(0); out.count(0); out.count(present_surfaces.size()); out.count(1); out.end_line();
   for(int t : present_surfaces)
-    os << static_cast<int>(tags[t]) << ' ' << surface_box[t] << " 1 " << static_cast<int>(tags[t])
-       << " 0\n";
-  os << "1 " << volume_box << " 1 1 " << present_surfaces.size();
-  for(int t : present_surfaces)
-    os << ' ' << static_cast<int>(tags[t]);
-  os << "\n$EndEntities\n";
+  {
+    out.tag(static_cast<int>(tags[t])); out.box(surface_box[t]);
+    out.count(1); out.tag(static_cast<int>(tags[t])); out.count(0); out.end_line();
+  }
+  out.tag(1); out.box(volume_box); out.count(1); out.tag(1); out.count(present_surfaces.size());
+  for(int t : present_surfaces) out.tag(static_cast<int>(tags[t]));
+  out.end_line();
+  out.end_section();
+  os << "$EndEntities\n";
 
   // All nodes are classified on the volume entity; surface elements may refer to them.
   os << "$Nodes\n";
   if(number_of_vertices == 0)
-    os << "0 0 0 0\n";
+  {
+    out.count(0); out.count(0); out.count(0); out.count(0); out.end_line();
+  }
   else
   {
-    os << "1 " << number_of_vertices << " 1 " << number_of_vertices << '\n'
-       << "3 1 0 " << number_of_vertices << '\n';
-    for(std::size_t v = 0; v < number_of_vertices; ++v)
-      os << v + 1 << '\n';
-    for(const auto& c : coordinates)
-    {
-      internal::write_number(os, double(c[0]));
-      os.put(' ');
-      internal::write_number(os, double(c[1]));
-      os.put(' ');
-      internal::write_number(os, double(c[2]));
-      os.put('\n');
-    }
+    out.count(1); out.count(number_of_vertices); out.count(1); out.count(number_of_vertices); out.end_line();
+    out.tag(3); out.tag(1); out.tag(0); out.count(number_of_vertices); out.end_line();
+    for(std::size_t v = 0; v < number_of_vertices; ++v) { out.count(v + 1); out.end_line(); }
+    for(const auto& c : coordinates) { out.real(c[0]); out.real(c[1]); out.real(c[2]); out.end_line(); }
   }
+  out.end_section();
   os << "$EndNodes\n";
 
   const std::size_t number_of_hexahedra = mesh.number_of_hexahedra();
   const std::size_t number_of_elements = number_of_hexahedra + mesh.boundary_quads().size();
   const std::size_t number_of_blocks = (number_of_hexahedra > 0 ? 1 : 0) + present_surfaces.size();
-  os << "$Elements\n" << number_of_blocks << ' ' << number_of_elements << ' '
-     << (number_of_elements > 0 ? 1 : 0) << ' ' << number_of_elements << '\n';
+  os << "$Elements\n";
+  out.count(number_of_blocks); out.count(number_of_elements); out.count(number_of_elements > 0 ? 1 : 0);
+  out.count(number_of_elements); out.end_line();
   const int msh_hexahedron = 5;
   const int msh_quadrangle = 3;
   if(number_of_hexahedra > 0)
   {
-    os << "3 1 " << msh_hexahedron << ' ' << number_of_hexahedra << '\n';
+    out.tag(3); out.tag(1); out.tag(msh_hexahedron); out.count(number_of_hexahedra); out.end_line();
     for(std::size_t h = 0; h < number_of_hexahedra; ++h)
     {
-      internal::write_number(os, h + 1);
-      for(std::size_t v : mesh.hexahedra()[h])
-      {
-        os.put(' ');
-        internal::write_number(os, v + 1);
-      }
-      os.put('\n');
+      out.count(h + 1);
+      for(std::size_t v : mesh.hexahedra()[h]) out.count(v + 1);
+      out.end_line();
     }
   }
   std::size_t element_tag = number_of_hexahedra + 1;
   for(int t : present_surfaces)
   {
-    os << "2 " << static_cast<int>(tags[t]) << ' ' << msh_quadrangle << ' ' << quads_of_tag[t].size()
-       << '\n';
+    out.tag(2); out.tag(static_cast<int>(tags[t])); out.tag(msh_quadrangle); out.count(quads_of_tag[t].size());
+    out.end_line();
     for(std::size_t q : quads_of_tag[t])
     {
-      os << element_tag++;
-      for(std::size_t v : mesh.boundary_quads()[q].vertices)
-        os << ' ' << v + 1;
-      os << '\n';
+      out.count(element_tag++);
+      for(std::size_t v : mesh.boundary_quads()[q].vertices) out.count(v + 1);
+      out.end_line();
     }
   }
+  out.end_section();
   os << "$EndElements\n";
 
   file.commit();

@@ -4,7 +4,9 @@
 #define CGAL_SWEEP_MESHER_3_IO_WRITE_VTU_H
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
+#include <CGAL/Sweep_mesher_3/IO/File_encoding.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
+#include <CGAL/Sweep_mesher_3/IO/internal/Binary_blocks.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Number_text.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
@@ -12,6 +14,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -72,9 +75,11 @@ inline std::string xml_escaped(const std::string& text)
 } // namespace internal
 
 /// \ingroup PkgSweepMesher3Ref
-/// Writes `mesh` as an ASCII VTK XML UnstructuredGrid (`.vtu`): the hexahedra as
-/// VTK_HEXAHEDRON cells (type 12, the node order of `Hexahedral_mesh_3`), the points in full
-/// double precision, and one Float64 cell-data array per entry of `cell_fields`.
+/// Writes `mesh` as a VTK XML UnstructuredGrid (`.vtu`): the hexahedra as VTK_HEXAHEDRON cells
+/// (type 12, the node order of `Hexahedral_mesh_3`), the points as doubles, and one Float64
+/// cell-data array per entry of `cell_fields`. `File_encoding::BINARY` (the default) puts the
+/// arrays in one raw appended block (UInt64 sizes, the machine's byte order, as VTK, ParaView and
+/// meshio read it); `File_encoding::ASCII` writes them as text in full double precision.
 /// Boundary quadrilaterals are not written (use `write_MSH()` or `write_MEDIT()` for them).
 ///
 /// The file is replaced atomically: on failure an existing file of that name is untouched.
@@ -86,80 +91,139 @@ inline std::string xml_escaped(const std::string& text)
 template <class Point_3>
 void write_VTU(const std::string& filename,
                const Hexahedral_mesh_3<Point_3>& mesh,
-               const std::vector<Cell_scalar_field>& cell_fields = {})
+               const std::vector<Cell_scalar_field>& cell_fields = {},
+               File_encoding encoding = File_encoding::BINARY)
 {
   internal::check_mesh_for_output(mesh, filename);
   internal::check_cell_fields(cell_fields, mesh.number_of_hexahedra(), filename);
 
   internal::Atomic_output_file file(filename);
   std::ostream& os = file.stream();
+  const bool binary = encoding == File_encoding::BINARY;
+  const std::size_t n = mesh.number_of_vertices(), h = mesh.number_of_hexahedra();
+
+  // Appended blocks, in order: each a UInt64 byte count, then the bytes.
+  std::size_t next_offset = 0;
+  const auto array = [&](const char* type, const std::string& name, int components, std::size_t bytes) {
+    os << "<DataArray type=\"" << type << "\" Name=\"" << internal::xml_escaped(name) << "\"";
+    if(components > 1) os << " NumberOfComponents=\"" << components << "\"";
+    if(binary)
+    {
+      os << " format=\"appended\" offset=\"" << next_offset << "\"/>\n";
+      next_offset += sizeof(std::uint64_t) + bytes;
+    }
+    else
+      os << " format=\"ascii\">\n";
+  };
+  const char* const end_ascii_array = "        </DataArray>\n";
 
   os << "<?xml version=\"1.0\"?>\n"
-     << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
-        " header_type=\"UInt64\">\n"
+     << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
+     << (binary && !internal::is_little_endian() ? "BigEndian" : "LittleEndian") << "\" header_type=\"UInt64\">\n"
      << "  <UnstructuredGrid>\n"
-     << "    <Piece NumberOfPoints=\"" << mesh.number_of_vertices() << "\" NumberOfCells=\""
-     << mesh.number_of_hexahedra() << "\">\n";
+     << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << h << "\">\n";
 
-  os << "      <Points>\n"
-     << "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for(const Point_3& p : mesh.points())
+  os << "      <Points>\n        ";
+  array("Float64", "Points", 3, 24 * n);
+  if(!binary)
   {
-    os << "          ";
-    internal::write_point(os, p);
-    os.put('\n');
-  }
-  os << "        </DataArray>\n"
-     << "      </Points>\n";
-
-  os << "      <Cells>\n"
-     << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for(const auto& hexahedron : mesh.hexahedra())
-  {
-    os << "         ";
-    for(std::size_t v : hexahedron)
+    for(const Point_3& p : mesh.points())
     {
-      os.put(' ');
-      internal::write_number(os, v);
+      os << "          ";
+      internal::write_point(os, p);
+      os.put('\n');
     }
-    os.put('\n');
+    os << end_ascii_array;
   }
-  os << "        </DataArray>\n"
-     << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for(std::size_t h = 0; h < mesh.number_of_hexahedra(); ++h)
+  os << "      </Points>\n";
+
+  os << "      <Cells>\n        ";
+  array("Int64", "connectivity", 1, 64 * h);
+  if(!binary)
   {
-    os << "          ";
-    internal::write_number(os, 8 * (h + 1));
-    os.put('\n');
+    for(const auto& hexahedron : mesh.hexahedra())
+    {
+      os << "         ";
+      for(std::size_t v : hexahedron)
+      {
+        os.put(' ');
+        internal::write_number(os, v);
+      }
+      os.put('\n');
+    }
+    os << end_ascii_array;
   }
-  os << "        </DataArray>\n"
-     << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for(std::size_t h = 0; h < mesh.number_of_hexahedra(); ++h)
-    os << "          12\n"; // VTK_HEXAHEDRON
-  os << "        </DataArray>\n"
-     << "      </Cells>\n";
+  os << "        ";
+  array("Int64", "offsets", 1, 8 * h);
+  if(!binary)
+  {
+    for(std::size_t k = 0; k < h; ++k)
+    {
+      os << "          ";
+      internal::write_number(os, 8 * (k + 1));
+      os.put('\n');
+    }
+    os << end_ascii_array;
+  }
+  os << "        ";
+  array("UInt8", "types", 1, h);
+  if(!binary)
+  {
+    for(std::size_t k = 0; k < h; ++k)
+      os << "          12\n"; // VTK_HEXAHEDRON
+    os << end_ascii_array;
+  }
+  os << "      </Cells>\n";
 
   if(!cell_fields.empty())
   {
     os << "      <CellData Scalars=\"" << internal::xml_escaped(cell_fields.front().name) << "\">\n";
     for(const Cell_scalar_field& field : cell_fields)
     {
-      os << "        <DataArray type=\"Float64\" Name=\"" << internal::xml_escaped(field.name)
-         << "\" format=\"ascii\">\n";
+      os << "        ";
+      array("Float64", field.name, 1, 8 * h);
+      if(binary) continue;
       for(double value : field.values)
       {
         os << "          ";
         internal::write_number(os, value);
         os.put('\n');
       }
-      os << "        </DataArray>\n";
+      os << end_ascii_array;
     }
     os << "      </CellData>\n";
   }
 
   os << "    </Piece>\n"
-     << "  </UnstructuredGrid>\n"
-     << "</VTKFile>\n";
+     << "  </UnstructuredGrid>\n";
+  if(binary)
+  {
+    os << "  <AppendedData encoding=\"raw\">\n   _";
+    {
+      internal::Binary_sink sink(os);
+      sink.put(std::uint64_t(24 * n));
+      for(const Point_3& p : mesh.points())
+      {
+        sink.put(double(CGAL::to_double(p.x())));
+        sink.put(double(CGAL::to_double(p.y())));
+        sink.put(double(CGAL::to_double(p.z())));
+      }
+      sink.put(std::uint64_t(64 * h));
+      for(const auto& hexahedron : mesh.hexahedra())
+        for(std::size_t v : hexahedron) sink.put(std::int64_t(v));
+      sink.put(std::uint64_t(8 * h));
+      for(std::size_t k = 0; k < h; ++k) sink.put(std::int64_t(8 * (k + 1)));
+      sink.put(std::uint64_t(h));
+      for(std::size_t k = 0; k < h; ++k) sink.put(std::uint8_t(12)); // VTK_HEXAHEDRON
+      for(const Cell_scalar_field& field : cell_fields)
+      {
+        sink.put(std::uint64_t(8 * h));
+        for(double value : field.values) sink.put(value);
+      }
+    }
+    os << "\n  </AppendedData>\n";
+  }
+  os << "</VTKFile>\n";
 
   file.commit();
 }

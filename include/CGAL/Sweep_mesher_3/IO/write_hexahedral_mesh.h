@@ -24,25 +24,27 @@ namespace IO {
 /// `.vtu` (`write_VTU()`), `.msh` (`write_MSH()`, Gmsh 4.1) or `.mesh` (`write_MEDIT()`).
 ///
 /// `cell_fields` are checked in every case (one finite value per hexahedron) but only the
-/// `.vtu` format stores them; `.msh` and `.mesh` files are written without them.
+/// `.vtu` format stores them; `.msh` and `.mesh` files are written without them. `encoding`
+/// applies to `.vtu` and `.msh` (binary by default); `.mesh` is always text.
 ///
 /// \throws Sweep_error with `Error_code::IO_ERROR` for an unknown extension and for any failure
 ///         of the chosen writer; an existing file of that name is then left untouched.
 template <class Point_3>
 void write_hexahedral_mesh(const std::string& filename,
                            const Hexahedral_mesh_3<Point_3>& mesh,
-                           const std::vector<Cell_scalar_field>& cell_fields = {})
+                           const std::vector<Cell_scalar_field>& cell_fields = {},
+                           File_encoding encoding = File_encoding::BINARY)
 {
   std::string extension = std::filesystem::path(filename).extension().string();
   for(char& c : extension)
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
 
   if(extension == ".vtu")
-    write_VTU(filename, mesh, cell_fields);
+    write_VTU(filename, mesh, cell_fields, encoding);
   else if(extension == ".msh")
   {
     internal::check_cell_fields(cell_fields, mesh.number_of_hexahedra(), filename);
-    write_MSH(filename, mesh);
+    write_MSH(filename, mesh, encoding);
   }
   else if(extension == ".mesh")
   {

@@ -57,7 +57,7 @@ public:
 
     temporary_ = unused_temporary_path(destination_path);
     errno = 0;
-    stream_.open(temporary_, std::ios::out | std::ios::trunc);
+    stream_.open(temporary_, std::ios::out | std::ios::trunc | std::ios::binary); // binary: no newline translation
     if(!stream_.is_open())
       throw output_error(destination, "cannot create the temporary file '" + temporary_.string() +
                                       "'" + errno_suffix(errno));
