@@ -5,7 +5,9 @@
 #     (60 by default) with every single allocation above 64 MB counted as a finding;
 #  2. sweep_mesh built with the same sanitizers, meshing examples/Sweep_mesher_3/data/toothed_prism.off
 #     (exit 0) and refusing two hostile files (exit 1, one line).
-# Any sanitizer report, crash, timeout or unexpected exit status fails the script.
+# Any sanitizer report, crash, timeout or unexpected exit status fails the script. Measured on the
+# 2-core machine: the fuzzer builds in 68 s alone (201 s beside other builds), sweep_mesh in 561 s
+# beside them; the whole script took 13.8 min so, with 60 s of fuzzing.
 # Longer fuzzing (not in CI):  SWEEP_FUZZ_SECONDS=1800 bash scripts/run_sanitizers.sh --fuzz-only
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +22,8 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
 start=$SECONDS
 "$cxx" "${common[@]}" -fsanitize=fuzzer,address,undefined -DSWEEP_MESHER_3_LIBFUZZER \
-  test/Sweep_mesher_3/fuzz/read_solid_fuzzer.cpp -o "$out/read_solid_fuzzer" -lgmp -lmpfr
+  test/Sweep_mesher_3/fuzz/read_solid_fuzzer.cpp -o "$out/read_solid_fuzzer" -lgmp -lmpfr > "$out/build_fuzzer.log" 2>&1 \
+  || { cat "$out/build_fuzzer.log"; echo "sanitizers: FAILED to build read_solid_fuzzer"; exit 1; }
 echo "sanitizers: read_solid_fuzzer built in $((SECONDS - start)) s"
 
 # Each seed once (libFuzzer runs the files it is given as arguments).
@@ -39,7 +42,8 @@ echo "sanitizers: libFuzzer ran $((SECONDS - start)) s, $(grep -o 'stat::number_
 
 start=$SECONDS
 "$cxx" "${common[@]}" -fsanitize=address,undefined examples/Sweep_mesher_3/sweep_mesh.cpp -o "$out/sweep_mesh" \
-  -lgmp -lmpfr
+  -lgmp -lmpfr > "$out/build_sweep_mesh.log" 2>&1 \
+  || { cat "$out/build_sweep_mesh.log"; echo "sanitizers: FAILED to build sweep_mesh"; exit 1; }
 echo "sanitizers: sweep_mesh built in $((SECONDS - start)) s"
 start=$SECONDS
 "$out/sweep_mesh" examples/Sweep_mesher_3/data/toothed_prism.off -o "$out/toothed_prism.vtu" --quiet > "$out/sweep.log" 2>&1 \

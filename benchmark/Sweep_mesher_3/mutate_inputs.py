@@ -15,9 +15,10 @@ Outcomes counted:
   refused, bad message  exit 1 with several lines, or without the file name
   accepted malformed    exit 0 or 3 on a mutant that is malformed by construction (every kind but
                     byte flips), or on a byte flip that is not known to leave the file well formed
-  accepted well formed  exit 0 or 3 on a byte flip that leaves the file well formed (a digit for a
-                    digit, a blank for a blank, a byte of a binary float, of a comment or of the
-                    80-byte STL header)
+  accepted well formed  exit 0 or 3 on a byte flip that leaves the file well formed: the line keeps
+                    its tokens but a coordinate that is still a finite decimal or a face index
+                    that is still a vertex's, or the flip is in a comment, a name, a binary float
+                    or the 80-byte STL header
 Every "accepted malformed", crash, hang and bad message is kept in --keep for inspection.
 
   python3 benchmark/Sweep_mesher_3/mutate_inputs.py --sweep-mesh build/sanitizers/sweep_mesh --count 10000
@@ -155,6 +156,49 @@ def index_spans(name, data):
     return spans
 
 
+SPANS = {}  # file name -> (coordinate spans, index spans)
+DECIMAL = re.compile(rb"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
+
+
+def text_flip_well_formed(name, data, out, p):
+    """Whether a byte flip at p leaves a text file well formed: the line keeps its tokens but
+    one, which was a coordinate and is still a finite decimal, or was a face index and is still an
+    index of a vertex, or the flip is inside a comment or a name."""
+    ext = ext_of(name)
+    start = data.rfind(b"\n", 0, p) + 1
+    end = data.find(b"\n", p)
+    end = len(data) if end < 0 else end
+    line, new_line = data[start:end], out[start:end + (1 if out[p:p + 1] == b"\n" else 0)]
+    if b"\n" in new_line:
+        return False  # the line is split in two
+    if ext in ("off", "obj") and b"#" in line[:p - start] and b"#" in new_line[:p - start + 1]:
+        return True  # inside a comment
+    if ext == "ply" and line.startswith(b"comment ") and p - start >= 8:
+        return True
+    if ext == "stl" and (line.startswith(b"solid ") or line.startswith(b"endsolid ")) and p - start > line.index(b" ") \
+            and len(new_line.split()) >= 2:
+        return True  # the solid's name
+    old_words, new_words = line.split(), new_line.split()
+    if len(old_words) != len(new_words):
+        return False
+    changed = [k for k in range(len(old_words)) if old_words[k] != new_words[k]]
+    if len(changed) != 1:
+        return len(changed) == 0  # only blanks changed
+    k = changed[0]
+    word_start = start + [m.start() for m in re.finditer(rb"\S+", line)][k]
+    if name not in SPANS:
+        SPANS[name] = (coordinate_spans(name, data), index_spans(name, data))
+    in_spans = lambda spans: any(a <= word_start < b for a, b in spans)
+    normal = ext == "stl" and old_words[0] == b"facet" and k >= 2  # normals are read and ignored
+    if in_spans(SPANS[name][0]) or normal:
+        return bool(DECIMAL.match(new_words[k])) and abs(float(new_words[k])) < 1e300
+    if in_spans(SPANS[name][1]) and new_words[k].isdigit():
+        nv = 8 if name.startswith("box") else 608
+        i = int(new_words[k])
+        return (1 <= i <= nv) if ext == "obj" else (0 <= i < nv)
+    return False
+
+
 def mutate(name, data, kind, rng):
     """One mutant: (bytes, mutation kind, well_formed_by_construction)."""
     ext = ext_of(name)
@@ -176,18 +220,10 @@ def mutate(name, data, kind, rng):
             new = (new + 1) % 256
         old = data[p]
         out = data[:p] + bytes([new]) + data[p + 1:]
-        digits = b"0123456789"
-        well = (old in digits and new in digits) or (old in b" \t" and new in b" \t")
         if kind == "binary":
-            well = well or any(a <= p < b for a, b in binary_float_ranges(name, data))
+            well = any(a <= p < b for a, b in binary_float_ranges(name, data))
         else:
-            line_start = data.rfind(b"\n", 0, p) + 1
-            line = data[line_start:data.find(b"\n", p) if data.find(b"\n", p) >= 0 else len(data)]
-            comment = data.find(b"#", line_start, p) >= 0 and ext in ("off", "obj")
-            ply_comment = ext == "ply" and line.startswith(b"comment ") and p - line_start >= 8 and new != ord("\n")
-            stl_name = ext == "stl" and (line.startswith(b"solid ") or line.startswith(b"endsolid ")) and \
-                p - line_start > line.index(b" ") and new not in b" \t\n\r"
-            well = well or (comment and new != ord("\n")) or ply_comment or stl_name
+            well = text_flip_well_formed(name, data, out, p)
         # a digit flip in a binary STL facet count or a PLY header count is not well formed
         if kind == "binary" and ext == "stl" and 80 <= p < 84:
             well = False
@@ -207,7 +243,9 @@ def mutate(name, data, kind, rng):
         word = data[a:b]
         k = rng.randrange(len(word))
         typo = rng.choice([word[:k] + word[k + 1:], word[:k] + b"x" + word[k:], word[:k] + bytes([word[k] ^ 0x04]) + word[k + 1:]])
-        if typo.lower() == word.lower() or not typo:
+        ply_types = {b"char", b"uchar", b"short", b"ushort", b"int", b"uint", b"float", b"double", b"int8", b"uint8",
+                     b"int16", b"uint16", b"int32", b"uint32", b"float32", b"float64"}
+        if typo.lower() == word.lower() or not typo or typo in ply_types:  # "uchar" less its u is a type too
             typo = word + b"q"
         return data[:a] + typo + data[b:], "keyword typo", False
     if what == "nan":

@@ -364,7 +364,10 @@ int main(int argc, char** argv)
   }
   catch(const SW::Sweep_error& e)
   {
-    std::cerr << "sweep_mesh: " << e.what() << std::endl;
+    // read_solid() names the file; the later stages do not, and a refusal always does.
+    const std::string what = e.what();
+    std::cerr << "sweep_mesh: " << (what.compare(0, options.input.size() + 1, options.input + ":") == 0 ? "" : options.input + ": ")
+              << what << std::endl;
     return EXIT_FAILURE;
   }
   catch(const std::bad_alloc&) // read_solid() checks the file's counts: only a mesh too large for the memory gets here
