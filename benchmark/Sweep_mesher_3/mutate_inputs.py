@@ -171,14 +171,19 @@ def text_flip_well_formed(name, data, out, p):
     line, new_line = data[start:end], out[start:end + (1 if out[p:p + 1] == b"\n" else 0)]
     if b"\n" in new_line:
         return False  # the line is split in two
-    if ext in ("off", "obj") and b"#" in line[:p - start] and b"#" in new_line[:p - start + 1]:
-        return True  # inside a comment
+    if ext in ("off", "obj"):  # a comment runs from '#' to the end of the line, wherever it starts
+        line, new_line = line.split(b"#")[0], new_line.split(b"#")[0]
+        if not line.strip():
+            return True  # inside a comment line
     if ext == "ply" and line.startswith(b"comment ") and p - start >= 8:
         return True
     if ext == "stl" and (line.startswith(b"solid ") or line.startswith(b"endsolid ")) and p - start > line.index(b" ") \
             and len(new_line.split()) >= 2:
         return True  # the solid's name
     old_words, new_words = line.split(), new_line.split()
+    if ext == "obj" and old_words[:1] == [b"v"] and new_words[:1] == [b"v"] and len(new_words) in (4, 5, 7, 8):
+        # v x y z [w | r g b [a]]: a number split in two is a weight
+        return all(DECIMAL.match(w) and abs(float(w)) < 1e300 for w in new_words[1:])
     if len(old_words) != len(new_words):
         return False
     changed = [k for k in range(len(old_words)) if old_words[k] != new_words[k]]
@@ -222,6 +227,9 @@ def mutate(name, data, kind, rng):
         out = data[:p] + bytes([new]) + data[p + 1:]
         if kind == "binary":
             well = any(a <= p < b for a, b in binary_float_ranges(name, data))
+            if ext == "ply":  # a header comment is free text
+                line_start = data.rfind(b"\n", 0, p) + 1
+                well = well or (data.startswith(b"comment ", line_start) and p - line_start >= 8 and new != ord("\n"))
         else:
             well = text_flip_well_formed(name, data, out, p)
         # a digit flip in a binary STL facet count or a PLY header count is not well formed

@@ -735,6 +735,8 @@ void test_hostile_input()
                  "line 8: '0x3' is not a number");
   EXPECT_REFUSAL(write("enloop.stl", replaced(stl, "endloop", "enloop")), Error_code::UNREADABLE_FILE,
                  "line 7: expected 'endloop' after the three vertices of facet 0 (a facet is a triangle), found 'enloop'");
+  EXPECT_REFUSAL(write("mixed_case.stl", replaced(stl, "vertex", "verteX")), Error_code::UNREADABLE_FILE,
+                 "line 4: expected 'vertex' as corner 0 of facet 0, found 'verteX'");
   EXPECT_REFUSAL(write("four_vertices.stl", replaced(stl, "    endloop", "      vertex 0 0 0\n    endloop")),
                  Error_code::UNREADABLE_FILE, "found 'vertex'");
   EXPECT_REFUSAL(write("format.ply", replaced(ply, "format ascii 1.0", "fromat ascii 1.0")), Error_code::UNREADABLE_FILE,

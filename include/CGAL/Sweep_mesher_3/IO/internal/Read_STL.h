@@ -4,10 +4,11 @@
 #define CGAL_SWEEP_MESHER_3_IO_INTERNAL_READ_STL_H
 
 // The STL readers, ASCII and binary. A file is binary when its size is 84 + 50 n, n being the
-// facet count at byte 80, or when it does not start with "solid" in any letter case (CGAL's
-// rule, but for the letter case); otherwise it is ASCII.
+// facet count at byte 80, or when it does not start with "solid" or "SOLID" (CGAL's rule, but
+// for the upper case); otherwise it is ASCII.
 //
-// ASCII: one keyword line at a time, keywords in any letter case:
+// ASCII: one keyword line at a time, keywords in lower or upper case (some exporters write
+// "SOLID", "FACET NORMAL"; a mixed-case "verteX" is refused as a typo):
 //   solid [name] / facet normal nx ny nz / outer loop / vertex x y z (three times) / endloop /
 //   endfacet / ... / endsolid [name], and nothing but blanks after it.
 // Binary: an 80-byte header, a little-endian 32-bit facet count, and 50 bytes a facet (normal,
@@ -43,7 +44,7 @@ inline bool is_binary_STL(const std::string& filename, std::uintmax_t size)
   }
   std::size_t i = 0;
   while(i < got && i < 80 && (is_blank(header[i]) || header[i] == '\n')) ++i;
-  return !(i + 5 <= got && lowercase(std::string_view(header + i, 5)) == "solid");
+  return !(i + 5 <= got && (std::strncmp(header + i, "solid", 5) == 0 || std::strncmp(header + i, "SOLID", 5) == 0));
 }
 
 /// Merges equal points as they come: the index of `p`, new or not.
@@ -111,6 +112,15 @@ inline void read_binary_STL(Input_file& file, Polygon_soup_data& soup)
   }
 }
 
+/// Whether `t` is `keyword` (lower case) in lower or in upper case.
+inline bool is_STL_keyword(std::string_view t, const char* keyword)
+{
+  if(t == keyword) return true;
+  std::string upper(keyword);
+  for(char& c : upper) c = char(c - 'a' + 'A');
+  return t == upper;
+}
+
 inline void read_ASCII_STL(Input_file& file, Polygon_soup_data& soup)
 {
   soup.format = "STL (ASCII)";
@@ -121,7 +131,7 @@ inline void read_ASCII_STL(Input_file& file, Polygon_soup_data& soup)
     if(!in.next_line())
       in.fail("the file ends " + where + ", where '" + keyword + "' should be (no 'endsolid')");
     in.next_token(t);
-    if(lowercase(t) != keyword)
+    if(!is_STL_keyword(t, keyword))
       in.fail("expected '" + std::string(keyword) + "' " + where + ", found " + quote_token(t));
   };
   expect_line("solid", "at the start");
@@ -132,17 +142,16 @@ inline void read_ASCII_STL(Input_file& file, Polygon_soup_data& soup)
     if(!in.next_line())
       in.fail("the file ends " + after + " without 'endsolid'");
     in.next_token(t);
-    const std::string word = lowercase(t);
-    if(word == "endsolid") break;
-    if(word != "facet") in.fail("expected 'facet' or 'endsolid' " + after + ", found " + quote_token(t));
+    if(is_STL_keyword(t, "endsolid")) break;
+    if(!is_STL_keyword(t, "facet")) in.fail("expected 'facet' or 'endsolid' " + after + ", found " + quote_token(t));
     const std::string facet = "facet " + std::to_string(soup.polygons.size());
     t = in.expect_token("'normal'");
-    if(lowercase(t) != "normal") in.fail("expected 'normal' after 'facet', found " + quote_token(t));
+    if(!is_STL_keyword(t, "normal")) in.fail("expected 'normal' after 'facet', found " + quote_token(t));
     for(int k = 0; k < 3; ++k) in.any_number(in.expect_token("the normal of " + facet));
     in.expect_end_of_line("the normal of " + facet);
     expect_line("outer", "in " + facet);
     t = in.expect_token("'loop'");
-    if(lowercase(t) != "loop") in.fail("expected 'loop' after 'outer', found " + quote_token(t));
+    if(!is_STL_keyword(t, "loop")) in.fail("expected 'loop' after 'outer', found " + quote_token(t));
     in.expect_end_of_line("'outer loop'");
     std::vector<std::size_t> polygon(3);
     for(int c = 0; c < 3; ++c)
