@@ -61,6 +61,43 @@ def vtu_hex_quality(path):
     return float(q.min()), float(q.mean()), int((q <= 0).sum()), len(q)
 
 
+# The 6 faces of a VTK hexahedron (0-3 bottom, 4-7 top), each oriented outward for a positive cell.
+HEX_FACES = ((0, 3, 2, 1), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7))
+
+
+def read_vtu_hexahedra(path):
+    """(points, hexahedra as an n x 8 index array) of a VTU file, read by VTK's own reader."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    types = vtk_to_numpy(grid.GetCellTypesArray())
+    if not np.all(types == 12):
+        raise ValueError("%s: cells other than hexahedra" % path)
+    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 8)
+    return points, cells
+
+
+def hexahedra_volume(points, cells):
+    """The sum of the hexahedra's signed volumes, each split into 24 tetrahedra joining its centre
+    to the 4 triangles of each face around the face's centre (exact for trilinear hexahedra)."""
+    import numpy as np
+    X = points[cells]                                   # n x 8 x 3
+    centre = X.mean(axis=1)
+    total = 0.0
+    for face in HEX_FACES:
+        Q = X[:, list(face)]                            # n x 4 x 3
+        c = Q.mean(axis=1)
+        for k in range(4):
+            a, b = Q[:, k] - centre, Q[:, (k + 1) % 4] - centre
+            total += float(np.sum(np.einsum("ij,ij->i", np.cross(a, b), c - centre))) / 6.0
+    return total
+
+
 def replace_results_section(results, marker, lines):
     """Writes `lines` (starting with `marker`) in place of that section of `results`: from the
     marker to the next "<!-- section: " marker or the end; appended when it is not there."""

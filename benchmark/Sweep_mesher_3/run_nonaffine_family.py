@@ -35,13 +35,12 @@ import time
 
 import numpy as np
 import vtk  # imported here, once: importing VTK's modules from two threads at a time breaks them
-from vtk.util.numpy_support import vtk_to_numpy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(ROOT, "test", "Sweep_mesher_3", "checks"))
-from benchmark_common import machine_line, replace_results_section, vtu_hex_quality  # noqa: E402
+from benchmark_common import hexahedra_volume, machine_line, read_vtu_hexahedra, replace_results_section, vtu_hex_quality  # noqa: E402
 import nonaffine_family as family  # noqa: E402
 
 MARKER = "<!-- section: nonaffine family -->"
@@ -76,39 +75,6 @@ def cause_of(message):
             return name
     prefix = "not sweepable: " if re.search(r"no pair of opposite faces|not sweepable", text, re.IGNORECASE) else "other: "
     return prefix + re.sub(r"-?\d+(\.\d+)?", "#", text)[:80]
-
-
-def read_vtu_hexahedra(path):
-    """(points, hexahedra as an n x 8 index array) of a VTU file, read by VTK."""
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    grid = reader.GetOutput()
-    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
-    types = vtk_to_numpy(grid.GetCellTypesArray())
-    if not np.all(types == 12):
-        raise ValueError("%s: cells other than hexahedra" % path)
-    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 8)
-    return points, cells
-
-
-# The 6 faces of a VTK hexahedron (0-3 bottom, 4-7 top), each oriented outward for a positive cell.
-HEX_FACES = np.array([[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]])
-
-
-def hexahedra_volume(points, cells):
-    """The sum of the hexahedra's signed volumes, each split into 24 tetrahedra joining its centre
-    to the 4 triangles of each face around the face's centre (exact for trilinear hexahedra)."""
-    X = points[cells]                                   # n x 8 x 3
-    centre = X.mean(axis=1)
-    total = 0.0
-    for face in HEX_FACES:
-        Q = X[:, face]                                  # n x 4 x 3
-        c = Q.mean(axis=1)
-        for k in range(4):
-            a, b = Q[:, k] - centre, Q[:, (k + 1) % 4] - centre
-            total += float(np.sum(np.einsum("ij,ij->i", np.cross(a, b), c - centre))) / 6.0
-    return total
 
 
 def run_case(sweep_mesh, case, folder, timeout):

@@ -29,9 +29,8 @@ MIN_SCALED_JACOBIAN = 0.2
 VOLUME_TOLERANCE = 0.03
 ON_SURFACE = 1e-6
 
-# The 6 faces of a VTK hexahedron, each oriented outward for a positive cell.
-HEX_FACES = np.array([[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]])
-
+sys.path.insert(0, os.path.normpath(os.path.join(HERE, "..", "..", "..", "benchmark", "Sweep_mesher_3")))
+from benchmark_common import HEX_FACES, hexahedra_volume  # noqa: E402
 
 def read_vtu(path):
     reader = vtk.vtkXMLUnstructuredGridReader()
@@ -48,31 +47,16 @@ def read_vtu(path):
     return points, cells, q
 
 
-def hexahedra_volume(points, cells):
-    """Signed volume, each hexahedron split into 24 tetrahedra around its centre and face centres."""
-    X = points[cells]
-    centre = X.mean(axis=1)
-    total = 0.0
-    for face in HEX_FACES:
-        Q = X[:, face]
-        c = Q.mean(axis=1)
-        for k in range(4):
-            a, b = Q[:, k] - centre, Q[:, (k + 1) % 4] - centre
-            total += float(np.sum(np.einsum("ij,ij->i", np.cross(a, b), c - centre))) / 6.0
-    return total
-
-
 def boundary_nodes(cells):
     count = {}
     for c in cells:
         for f in HEX_FACES:
-            key = tuple(sorted(c[f]))
+            key = tuple(sorted(c[list(f)]))
             count[key] = count.get(key, 0) + 1
     return sorted({v for key, n in count.items() if n == 1 for v in key})
 
 
 def distance_to_input(path, points):
-    reader = vtk.vtkOFFReader() if hasattr(vtk, "vtkOFFReader") else None
     # VTK 9.1 of Debian 12 has no OFF reader: read the ASCII OFF (our own make_cad_parts output) here.
     lines = [l for l in open(path) if l.strip() and not l.startswith("#")]
     nv, nf = map(int, lines[1].split()[:2])
