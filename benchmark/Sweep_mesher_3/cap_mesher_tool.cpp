@@ -13,7 +13,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
-#include <CGAL/Sweep_mesher_3/Solid_sweep.h>
+#include <CGAL/make_sweep_mesh_3.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -53,9 +53,9 @@ int export_cap(const std::string& solid_file, const std::string& out_file)
 {
   Mesh solid;
   SW::read_solid(solid_file, solid);
-  SW::Solid_sweep_options<Point_3> options;
   SW::Solid_sweep_report report;
-  const SW::Hexahedral_mesh_3<Point_3> hexahedra = SW::sweep_solid(solid, options, report);
+  const SW::Hexahedral_mesh_3<Point_3> hexahedra =
+    CGAL::make_sweep_mesh_3(solid, CGAL::parameters::validate_input(false).sweep_report(report));
   // Border edges of the source cap's quads: directed edges without their reverse.
   std::map<std::pair<std::size_t, std::size_t>, int> edges;
   for(const auto& q : hexahedra.boundary_quads())

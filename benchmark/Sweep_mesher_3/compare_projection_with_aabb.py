@@ -117,8 +117,8 @@ def main():
          "Load average (1, 5, 15 min) before / after: %s / %s. %s" %
          (command, machine_line(), " ".join(load_before), " ".join(load_after), source), "",
          "`projection_tool` (`benchmark/Sweep_mesher_3/projection_tool.cpp`, -O3 -DNDEBUG) sweeps each solid with "
-         "`sweep_solid()` and takes its source cap nodes and quads and its target boundary nodes; the target cap "
-         "is parameterized as `sweep_solid()` does it, and the source and boundary parameters are recovered by "
+         "`make_sweep_mesh_3()` and takes its source cap nodes and quads and its target boundary nodes; the target cap "
+         "is parameterized as `make_sweep_mesh_3()` does it, and the source and boundary parameters are recovered by "
          "inverting the piecewise-linear parameterizations. Both methods then place the interior nodes of the "
          "target cap (boundary nodes are the same in both):", "",
          "- **paper** (section 2.2): psi_0 fitted on the boundary parameters (eq. 4-14), then phi_T(psi_0(u)) for "

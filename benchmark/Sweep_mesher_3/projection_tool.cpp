@@ -10,9 +10,9 @@
 //                         [--sharp-angle a] [--source-near x,y,z] [--target-near x,y,z]
 //                         [--min-time s] [--samples k]
 //
-// The solid is swept by sweep_solid() with these options; its source cap nodes (layer 0), cap
+// The solid is swept by make_sweep_mesh_3() with these options; its source cap nodes (layer 0), cap
 // quads and target boundary nodes (layer m) are the input of both methods. The caps are
-// parameterized again exactly as sweep_solid() does (same topology, same options), and the
+// parameterized again exactly as make_sweep_mesh_3() does (same topology, same options), and the
 // parameters of the source nodes and of the target boundary nodes are recovered by inverting
 // the piecewise-linear parameterizations (closest point in 3D, barycentric interpolation of the
 // uv corners); the paper's result recomputed from them is checked against the sweep's own
@@ -22,11 +22,11 @@
 // Prints one JSON line.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/make_sweep_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
 #include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
 #include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
-#include <CGAL/Sweep_mesher_3/Solid_sweep.h>
 #include <CGAL/Sweep_mesher_3/Sweep_topology.h>
 #include <CGAL/Sweep_mesher_3/Target_cap_projection.h>
 #include <CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h>
@@ -66,10 +66,21 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace {
 
+// The sweep's choices (0 size and layers: make_sweep_mesh_3()'s defaults).
+struct Sweep_choices
+{
+  double element_size = 0;
+  std::size_t layers = 0;
+  std::vector<SW::Local_element_size<Point_3>> local_sizes;
+  double size_grading = 0.25;
+  double sharp_edge_angle = SW::default_sharp_edge_angle;
+  std::optional<Point_3> source_near, target_near;
+};
+
 struct Options
 {
   std::string input;
-  SW::Solid_sweep_options<Point_3> sweep;
+  Sweep_choices sweep;
   double min_time = 0.2;
   int samples = 5;
 };
@@ -213,12 +224,12 @@ public:
     tree_.accelerate_distance_queries();
   }
 
-  Eigen::Vector3d point(const Eigen::Vector2d& uv) const
+  std::optional<Eigen::Vector3d> point_if_in_domain(const Eigen::Vector2d& uv) const
   {
     const Point_3 query(uv[0], uv[1], 0);
     const auto location = PMP::locate_with_AABB_tree(query, tree_, uv_mesh_);
     if(!(std::sqrt(CGAL::squared_distance(PMP::construct_point(location, uv_mesh_), query)) <= 0.02))
-      throw std::out_of_range("outside the uv domain"); // sweep_solid's tolerance for the target cap
+      return std::nullopt; // the sweep's tolerance for the target cap
     return to_eigen(PMP::construct_point(location, surface_.patch_mesh())); // same face indices
   }
 
@@ -247,7 +258,11 @@ int run(const Options& o)
   Mesh solid;
   SW::read_solid(o.input, solid);
   SW::Solid_sweep_report report;
-  const SW::Hexahedral_mesh_3<Point_3> hexahedra = SW::sweep_solid(solid, o.sweep, report);
+  const Sweep_choices& c = o.sweep;
+  const SW::Hexahedral_mesh_3<Point_3> hexahedra = CGAL::make_sweep_mesh_3(
+    solid, CGAL::parameters::element_size(c.element_size).number_of_layers(c.layers).local_element_sizes(c.local_sizes)
+             .size_grading(c.size_grading).sharp_edge_angle(c.sharp_edge_angle).source_near(c.source_near)
+             .target_near(c.target_near).validate_input(false).sweep_report(report));
   const std::size_t m = report.layers, N = hexahedra.number_of_vertices() / (m + 1);
   if(N * (m + 1) != hexahedra.number_of_vertices()) throw std::runtime_error("the hexahedral mesh is not (m + 1) layers of nodes");
 
@@ -291,7 +306,7 @@ int run(const Options& o)
     sweep_target_points[i] = to_eigen(hexahedra.point(m * N + i));
   }
 
-  // The caps as sweep_solid() parameterizes them.
+  // The caps as make_sweep_mesh_3() parameterizes them.
   SW::Sweep_topology_options<Point_3> topology_options;
   topology_options.sharp_edge_angle = o.sweep.sharp_edge_angle;
   topology_options.source_near = o.sweep.source_near;
@@ -314,8 +329,7 @@ int run(const Options& o)
   {
     const auto start = Clock::now();
     target_cap.emplace(SW::parameterize_cap_patch(solid, target_faces, target_options));
-    try { target_cap->point(Point_2(0, 0)); }
-    catch(const std::out_of_range&) {} // (0, 0) in a hole: the query was made all the same
+    target_cap->point_if_in_domain(Point_2(0, 0)); // (0, 0) may be in a hole: the query is made all the same
     paper_setup = std::min(paper_setup, seconds_since(start));
   }
 
@@ -372,8 +386,9 @@ int run(const Options& o)
     for(std::size_t k = 0; k < interior_uv.size(); ++k)
     {
       const Eigen::Vector2d uv = psi(interior_uv[k]);
-      try { paper_interior[k] = to_eigen(target_cap->point(Point_2(uv[0], uv[1]))); }
-      catch(const std::out_of_range&) { paper_interior[k] = sweep_target_points[interior[k]]; ++outside_nodes; }
+      const std::optional<Point_3> p = target_cap->point_if_in_domain(Point_2(uv[0], uv[1]));
+      if(p) paper_interior[k] = to_eigen(*p);
+      else { paper_interior[k] = sweep_target_points[interior[k]]; ++outside_nodes; }
     }
   };
   // The same with the former uv locator (its AABB tree is that variant's extra one-off cost).
@@ -390,8 +405,8 @@ int run(const Options& o)
     const SW::Parametric_affine_map_2 psi = SW::fit_parametric_affine_map(source_boundary_uv, target_boundary_uv);
     for(std::size_t k = 0; k < interior_uv.size(); ++k)
     {
-      try { uv_tree_interior[k] = uv_tree->point(psi(interior_uv[k])); }
-      catch(const std::out_of_range&) { uv_tree_interior[k] = sweep_target_points[interior[k]]; }
+      const std::optional<Eigen::Vector3d> p = uv_tree->point_if_in_domain(psi(interior_uv[k]));
+      uv_tree_interior[k] = p ? *p : sweep_target_points[interior[k]];
     }
   };
   // The same as the package ships it: project_onto_target_cap() also lifts the boundary

@@ -4,12 +4,12 @@
 // 3 a mesh was produced but has inverted elements (it is written and the report says so).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/make_sweep_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
 #include <CGAL/Sweep_mesher_3/IO/write_hexahedral_mesh.h>
 #include <CGAL/Sweep_mesher_3/IO/write_surface_faces.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
-#include <CGAL/Sweep_mesher_3/Solid_sweep.h>
 #if SWEEP_MESHER_3_WITH_VTK
 #include "Hex_mesh_picture.h" // VTK stays in its own library; this side passes plain arrays
 #endif
@@ -19,6 +19,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <new>
 #include <sstream>
 #include <string>
@@ -103,13 +104,26 @@ Point_3 parse_point(const std::string& option, const std::string& text)
   return Point_3(xyz[0], xyz[1], xyz[2]);
 }
 
+// What the options choose for make_sweep_mesh_3(); 0 sizes and layers choose its defaults.
+struct Sweep_choices
+{
+  double element_size = 0;
+  std::vector<SW::Local_element_size<Point_3>> local_sizes;
+  double size_grading = 0.25;
+  std::size_t layers = 0;
+  double sharp_edge_angle = SW::default_sharp_edge_angle;
+  std::optional<Point_3> source_near, target_near;
+  SW::Target_smoothing target_smoothing = SW::Target_smoothing::WHEN_NEEDED;
+  SW::Mesh_optimization optimization = SW::Mesh_optimization::WHEN_NEEDED;
+};
+
 struct Options
 {
   std::string input, output, report, picture, faces;
   SW::IO::File_encoding encoding = SW::IO::File_encoding::BINARY;
   bool quiet = false, picture_cut = false;
   int picture_width = 1200, picture_height = 900;
-  SW::Solid_sweep_options<Point_3> sweep;
+  Sweep_choices sweep;
 };
 
 Options parse_arguments(int argc, char** argv)
@@ -168,9 +182,9 @@ Options parse_arguments(int argc, char** argv)
     else if(arg == "--optimize")
     {
       const std::string policy = value();
-      if(policy == "never") options.sweep.optimization.policy = SW::Mesh_optimization::NEVER;
-      else if(policy == "when-needed") options.sweep.optimization.policy = SW::Mesh_optimization::WHEN_NEEDED;
-      else if(policy == "always") options.sweep.optimization.policy = SW::Mesh_optimization::ALWAYS;
+      if(policy == "never") options.sweep.optimization = SW::Mesh_optimization::NEVER;
+      else if(policy == "when-needed") options.sweep.optimization = SW::Mesh_optimization::WHEN_NEEDED;
+      else if(policy == "always") options.sweep.optimization = SW::Mesh_optimization::ALWAYS;
       else throw Usage_error("--optimize expects never, when-needed or always, not '" + policy + "'");
     }
     else if(arg == "--source-near") options.sweep.source_near = parse_point(arg, value());
@@ -330,12 +344,30 @@ int main(int argc, char** argv)
     stage_done("read and validate", input.summary());
 
     SW::Solid_sweep_report sweep;
-    sweep.input_reoriented = input.reoriented;
+    // The stage lines and times as the work goes (the visitor is copied: it holds a reference).
+    struct Stage_printer : SW::Default_sweep_visitor
+    {
+      const decltype(stage_done)& print;
+      explicit Stage_printer(const decltype(stage_done)& p) : print(p) {}
+      void after_stage(const std::string& stage, const std::string& summary) const { print(stage, summary); }
+    };
+    const Sweep_choices& c = options.sweep;
     const SW::Hexahedral_mesh_3<Point_3> mesh = [&] {
       try
       {
-        return SW::sweep_solid(solid, options.sweep, sweep,
-                               [&](const std::string& stage, const std::string& what) { stage_done(stage, what); });
+        // read_solid() has validated the solid.
+        return CGAL::make_sweep_mesh_3(solid, CGAL::parameters::element_size(c.element_size)
+                                                .local_element_sizes(c.local_sizes)
+                                                .size_grading(c.size_grading)
+                                                .number_of_layers(c.layers)
+                                                .sharp_edge_angle(c.sharp_edge_angle)
+                                                .source_near(c.source_near)
+                                                .target_near(c.target_near)
+                                                .target_smoothing(c.target_smoothing)
+                                                .mesh_optimization(c.optimization)
+                                                .validate_input(false)
+                                                .sweep_report(sweep)
+                                                .visitor(Stage_printer(stage_done)));
       }
       catch(const SW::Sweep_error& e)
       {
@@ -346,6 +378,8 @@ int main(int argc, char** argv)
         throw;
       }
     }();
+    sweep.input = input;
+    sweep.input_reoriented = input.reoriented;
     if(!options.faces.empty())
     {
       SW::IO::write_surface_faces_VTU(options.faces, solid, sweep.face_of_triangle,

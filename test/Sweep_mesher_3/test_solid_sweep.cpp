@@ -9,12 +9,22 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/generators.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
-#include <CGAL/Sweep_mesher_3/Solid_sweep.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/make_sweep_mesh_3.h>
 
 #include <iostream>
+#include <functional>
 #include <map>
+#include <optional>
+#include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point_3;
@@ -23,6 +33,31 @@ typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_prim
 namespace SW = CGAL::Sweep_3;
 
 namespace {
+
+// What a test chooses; 0 sizes and layers are the entry's defaults.
+struct Choices
+{
+  double element_size = 0;
+  std::vector<SW::Local_element_size<Point_3>> local_sizes;
+  double size_grading = 0.25;
+  std::optional<Point_3> source_near, target_near;
+  SW::Target_smoothing target_smoothing = SW::Target_smoothing::WHEN_NEEDED;
+  bool loop_misfit_correction = true;
+  SW::Mesh_optimization optimization = SW::Mesh_optimization::WHEN_NEEDED;
+};
+
+SW::Hexahedral_mesh_3<Point_3> sweep(const Mesh& solid, const Choices& c, SW::Solid_sweep_report& report)
+{
+  return CGAL::make_sweep_mesh_3(solid, CGAL::parameters::element_size(c.element_size)
+                                          .local_element_sizes(c.local_sizes)
+                                          .size_grading(c.size_grading)
+                                          .source_near(c.source_near)
+                                          .target_near(c.target_near)
+                                          .target_smoothing(c.target_smoothing)
+                                          .loop_misfit_correction(c.loop_misfit_correction)
+                                          .mesh_optimization(c.optimization)
+                                          .sweep_report(report));
+}
 
 // Volume enclosed by the outward boundary quads, each split into two triangles.
 double enclosed_volume(const SW::Hexahedral_mesh_3<Point_3>& mesh)
@@ -41,14 +76,14 @@ double enclosed_volume(const SW::Hexahedral_mesh_3<Point_3>& mesh)
 // Sweeps data/solids/<name> (or the file <name>, when it is a path) and checks the solid issue's properties; returns the report and,
 // with `hexahedra`, the mesh.
 SW::Solid_sweep_report check_solid(const std::string& name, double min_scaled_jacobian,
-                                   const SW::Solid_sweep_options<Point_3>& options = SW::Solid_sweep_options<Point_3>(),
+                                   const Choices& options = Choices(),
                                    SW::Hexahedral_mesh_3<Point_3>* hexahedra = nullptr)
 {
   SW::Solid_sweep_report report;
   Mesh solid;
   const SW::Solid_input_report input =
     SW::read_solid(name.find('/') == std::string::npos ? "data/solids/" + name : name, solid);
-  const SW::Hexahedral_mesh_3<Point_3> mesh = SW::sweep_solid(solid, options, report);
+  const SW::Hexahedral_mesh_3<Point_3> mesh = sweep(solid, options, report);
   const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
   std::cout << name << ": " << mesh.number_of_hexahedra() << " hexahedra, " << report.layers << " layers, min scaled Jacobian "
             << quality.min_scaled_jacobian << ", mean " << quality.mean_scaled_jacobian << ", inverted "
@@ -106,10 +141,149 @@ std::pair<double, double> source_edge_range_near(const SW::Hexahedral_mesh_3<Poi
   return {shortest, longest};
 }
 
+
+// The unit cube, its squares split into triangles.
+Mesh unit_cube()
+{
+  Mesh cube;
+  CGAL::make_hexahedron(Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(1, 1, 0), Point_3(0, 1, 0), Point_3(0, 1, 1),
+                        Point_3(0, 0, 1), Point_3(1, 0, 1), Point_3(1, 1, 1), cube);
+  CGAL::Polygon_mesh_processing::triangulate_faces(cube);
+  return cube;
+}
+
+// Records the stages it is told of; asks to stop after `stop_after`.
+struct Stage_recorder
+{
+  std::vector<std::string> stages;
+  std::string stop_after;
+  void after_stage(const std::string& stage, const std::string&) { stages.push_back(stage); }
+  bool stop_requested() const { return !stages.empty() && stages.back() == stop_after; }
+};
+
+SW::Error_code code_of_refusal(const std::function<void()>& run)
+{
+  try { run(); }
+  catch(const SW::Sweep_error& e) { return e.code(); }
+  SWEEP_CHECK(!"a Sweep_error was thrown");
+  return SW::Error_code::IO_ERROR;
+}
+
+// make_sweep_mesh_3() itself: its defaults, each named parameter, another model of FaceListGraph.
+void test_entry_parameters()
+{
+  const Mesh cube = unit_cube();
+  // Size 0.25: the structured 4 x 4 x 4 grid, perfect hexahedra.
+  SW::Solid_sweep_report report;
+  const SW::Hexahedral_mesh_3<Point_3> grid =
+    CGAL::make_sweep_mesh_3(cube, CGAL::parameters::element_size(0.25).sweep_report(report));
+  SWEEP_CHECK(grid.number_of_hexahedra() == 64 && grid.number_of_vertices() == 125);
+  SWEEP_CHECK(report.layers == 4 && report.source_quads == 16 && report.element_size == 0.25);
+  SWEEP_CHECK(report.input.number_of_faces == 12 && !report.input_reoriented);
+  SWEEP_CHECK(report.face_of_triangle.size() == 12 && report.source_face != report.target_face);
+  SWEEP_CHECK(SW::compute_quality_summary(grid).min_scaled_jacobian >= 0.999);
+
+  // No parameter at all: the default size, the bounding-box diagonal / 30 (no curved boundary).
+  SW::Solid_sweep_report default_report;
+  const SW::Hexahedral_mesh_3<Point_3> by_default =
+    CGAL::make_sweep_mesh_3(cube, CGAL::parameters::sweep_report(default_report));
+  SWEEP_CHECK(std::abs(default_report.element_size - std::sqrt(3.) / 30) <= 1e-12);
+  SWEEP_CHECK(!default_report.size_from_curvature);
+  SWEEP_CHECK(by_default.number_of_hexahedra() == default_report.source_quads * default_report.layers);
+  // CGAL's own parameters alone, and no parameters: the same mesh.
+  SWEEP_CHECK(CGAL::make_sweep_mesh_3(cube, CGAL::parameters::geom_traits(K())).number_of_hexahedra() ==
+              by_default.number_of_hexahedra());
+  SWEEP_CHECK(CGAL::make_sweep_mesh_3(cube).number_of_hexahedra() == by_default.number_of_hexahedra());
+
+  // Layers, and an inward-oriented input (reversed, the input untouched).
+  Mesh inward = cube;
+  CGAL::Polygon_mesh_processing::reverse_face_orientations(inward);
+  const Point_3 first_before = inward.point(*inward.vertices().begin());
+  SW::Solid_sweep_report layered;
+  const SW::Hexahedral_mesh_3<Point_3> three =
+    CGAL::make_sweep_mesh_3(inward, CGAL::parameters::number_of_layers(3).element_size(0.25).sweep_report(layered));
+  SWEEP_CHECK(three.number_of_hexahedra() == 48 && layered.layers == 3);
+  SWEEP_CHECK(layered.input_reoriented && layered.input.reoriented);
+  SWEEP_CHECK(SW::compute_quality_summary(three).number_of_inverted == 0);
+  SWEEP_CHECK(inward.point(*inward.vertices().begin()) == first_before);
+  SWEEP_CHECK(!CGAL::Polygon_mesh_processing::is_outward_oriented(inward));
+
+  // Another FaceListGraph model, and a vertex point map: the mesh of the points it gives.
+  CGAL::Polyhedron_3<K> polyhedron;
+  CGAL::copy_face_graph(cube, polyhedron);
+  SWEEP_CHECK(CGAL::make_sweep_mesh_3(polyhedron, CGAL::parameters::element_size(0.25)).number_of_hexahedra() == 64);
+  Mesh shifted_cube = cube;
+  auto shifted = shifted_cube.add_property_map<Mesh::Vertex_index, Point_3>("v:shifted").first;
+  for(auto v : shifted_cube.vertices()) shifted[v] = shifted_cube.point(v) + K::Vector_3(10, 0, 0);
+  const SW::Hexahedral_mesh_3<Point_3> moved =
+    CGAL::make_sweep_mesh_3(shifted_cube, CGAL::parameters::element_size(0.25).vertex_point_map(shifted));
+  SWEEP_CHECK(moved.number_of_hexahedra() == 64);
+  for(const Point_3& p : moved.points()) SWEEP_CHECK(p.x() >= 10 - 1e-12 && p.x() <= 11 + 1e-12);
+
+  // Caps by hints: the faces nearest to the points, whatever the score says.
+  SW::Solid_sweep_report across;
+  CGAL::make_sweep_mesh_3(cube, CGAL::parameters::element_size(0.25).source_near(Point_3(0, 0.5, 0.5))
+                                  .target_near(Point_3(1, 0.5, 0.5)).sweep_report(across));
+  const auto face_containing = [&](const Point_3& p) {
+    std::size_t i = 0;
+    for(auto f : cube.faces())
+    {
+      const auto h = cube.halfedge(f);
+      const Point_3 c = CGAL::centroid(cube.point(cube.source(h)), cube.point(cube.target(h)),
+                                       cube.point(cube.target(cube.next(h))));
+      if(std::abs(c.x() - p.x()) < 1e-9) return across.face_of_triangle[i];
+      ++i;
+    }
+    return std::size_t(-1);
+  };
+  SWEEP_CHECK(across.source_face == face_containing(Point_3(0, 0.5, 0.5)));
+  SWEEP_CHECK(across.target_face == face_containing(Point_3(1, 0.5, 0.5)));
+
+  // The optimization policy, alone or with its bounds.
+  SW::Solid_sweep_report optimized;
+  SW::Hexahedral_optimization_options always;
+  always.policy = SW::Mesh_optimization::ALWAYS;
+  CGAL::make_sweep_mesh_3(cube, CGAL::parameters::element_size(0.25).mesh_optimization(always).sweep_report(optimized));
+  SWEEP_CHECK(optimized.optimization.optimized);
+  CGAL::make_sweep_mesh_3(cube, CGAL::parameters::mesh_optimization(SW::Mesh_optimization::NEVER)
+                                  .element_size(0.25).sweep_report(optimized));
+  SWEEP_CHECK(!optimized.optimization.optimized);
+
+  // The visitor: every stage in order; copied unless passed by std::ref; a stop is a refusal.
+  Stage_recorder recorder;
+  CGAL::make_sweep_mesh_3(cube, CGAL::parameters::element_size(0.25).visitor(std::ref(recorder)));
+  const std::vector<std::string> expected = {"validate", "find sweep", "parameterize", "discretize",
+                                             "mesh source cap", "project and sweep"};
+  SWEEP_CHECK(recorder.stages == expected);
+  Stage_recorder copied;
+  CGAL::make_sweep_mesh_3(cube, CGAL::parameters::element_size(0.25).visitor(copied));
+  SWEEP_CHECK(copied.stages.empty());
+  Stage_recorder stopping;
+  stopping.stop_after = "parameterize";
+  SWEEP_CHECK(code_of_refusal([&] {
+                CGAL::make_sweep_mesh_3(cube, CGAL::parameters::element_size(0.25).visitor(std::ref(stopping)));
+              }) == SW::Error_code::CANCELLED);
+  SWEEP_CHECK(stopping.stages.size() == 3 && stopping.stages.back() == "parameterize");
+
+  // The sharp-edge angle: above 90 degrees no edge of the cube is sharp, and its six faces are
+  // found as planar regions instead.
+  SW::Solid_sweep_report blunt;
+  CGAL::make_sweep_mesh_3(cube, CGAL::parameters::sharp_edge_angle(100.).element_size(0.25).sweep_report(blunt));
+  SWEEP_CHECK(blunt.description.find("planar faces separated") != std::string::npos);
+  SWEEP_CHECK(report.description.find("planar faces separated") == std::string::npos);
+  // Input that is not a solid: refused by the validation, with its code.
+  Mesh open = cube;
+  CGAL::Euler::remove_face(open.halfedge(*open.faces().begin()), open);
+  open.collect_garbage();
+  SWEEP_CHECK(code_of_refusal([&] { CGAL::make_sweep_mesh_3(open); }) == SW::Error_code::OPEN_BOUNDARY);
+  std::cout << "make_sweep_mesh_3: parameters checked" << std::endl;
+}
+
 } // namespace
 
 int main()
 {
+  test_entry_parameters();
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse
   // fails here (measured: 0.807, 0.706, 1, 0.734, 0.729, 0.724, 0.687). The tilted tube and the
@@ -127,7 +301,7 @@ int main()
   // Size control: the unit cube (the inward box, reoriented) with small elements at one corner of
   // its source cap, as in the paper's example 7. Uniform size 0.125: a structured 8 x 8 x 8 grid.
   {
-    SW::Solid_sweep_options<Point_3> options;
+    Choices options;
     options.element_size = 0.125;
     options.source_near = Point_3(0.5, 0.5, 0);
     options.target_near = Point_3(0.5, 0.5, 1);
@@ -154,7 +328,7 @@ int main()
   // without it the solid is refused.
   {
     const std::string paper = SWEEP_MESHER_3_PAPER_DATA;
-    SW::Solid_sweep_options<Point_3> options;
+    Choices options;
     options.element_size = 0.044;
     check_solid(paper + "spring.off", 0.77, options);
     options.element_size = 0.105;
@@ -166,20 +340,20 @@ int main()
     Mesh lobed;
     SW::read_solid(paper + "convex_to_concave.off", lobed);
     SW::Solid_sweep_report refused;
-    SWEEP_CHECK_THROWS_WITH(SW::sweep_solid(lobed, options, refused), "outside the target cap");
+    SWEEP_CHECK_THROWS_WITH(sweep(lobed, options, refused), "outside the target cap");
 
     // Example 4 finer than the paper's size: the levels (ellipses turning into a circle) are not
     // affine images of the caps, and without the loop misfit correction the layers cross the wall
     // (measured: 5 inverted hexahedra); with it none (measured min 0.598).
-    SW::Solid_sweep_options<Point_3> fine;
+    Choices fine;
     fine.element_size = 0.111;
     check_solid(paper + "rotating_ellipses.off", 0.57, fine);
     fine.loop_misfit_correction = false;
-    fine.optimization.policy = SW::Mesh_optimization::NEVER; // the layers as eq. (28) makes them
+    fine.optimization = SW::Mesh_optimization::NEVER; // the layers as eq. (28) makes them
     Mesh ellipses;
     SW::read_solid(paper + "rotating_ellipses.off", ellipses);
     SW::Solid_sweep_report plain_report;
-    const SW::Quality_summary plain = SW::compute_quality_summary(SW::sweep_solid(ellipses, fine, plain_report));
+    const SW::Quality_summary plain = SW::compute_quality_summary(sweep(ellipses, fine, plain_report));
     std::cout << "  without the loop misfit correction: " << plain.number_of_inverted << " inverted" << std::endl;
     SWEEP_CHECK(plain.number_of_inverted > 0);
   }
@@ -187,8 +361,8 @@ int main()
   // A solid that is not sweepable is refused with the reason.
   Mesh sphere;
   SW::read_solid("data/solids/sphere.off", sphere);
-  SW::Solid_sweep_options<Point_3> options;
+  Choices options;
   SW::Solid_sweep_report report;
-  SWEEP_CHECK_THROWS_WITH(SW::sweep_solid(sphere, options, report), "no pair of opposite faces is joined by mappable linking sides");
+  SWEEP_CHECK_THROWS_WITH(sweep(sphere, options, report), "no pair of opposite faces is joined by mappable linking sides");
   return sweep_test::finish("test_solid_sweep");
 }

@@ -21,6 +21,13 @@ parameters, so it needs no model. `point()` is evaluated at
 It must return finite points there; a non-finite point makes the mesher throw
 `CGAL::Sweep_3::Sweep_error` with `CGAL::Sweep_3::Error_code::NON_FINITE_RESULT`.
 
+A surface defined on a bounded domain (a triangulated cap, whose parameters cover a disc)
+says where it is defined with the optional operation `point_if_in_domain()`: the projected
+target nodes whose parameter falls outside are then smoothed back in (or refused with
+`CGAL::Sweep_3::Error_code::PROJECTION_OUTSIDE_TARGET`), and `point()` is only called inside.
+A model without it is taken to be defined on the whole plane. No exception is used to say
+that a parameter is outside the domain.
+
 A model must be copy constructible: the mesher and `CGAL::Sweep_3::Linking_side` store copies.
 `Point_2` must be the `Point_2` type of the traits class (a model of `SweepMesherTraits_3`)
 and `Point_3` its `Point_3` type.
@@ -57,6 +64,12 @@ public:
   returns \f$ \varphi(uv) \f$, the point of the surface with parameter `uv`.
   */
   Point_3 point(const Point_2& uv) const;
+
+  /*!
+  optional: returns \f$ \varphi(uv) \f$ when `uv` is in the domain, and an empty optional
+  otherwise. Only models on a bounded domain provide it.
+  */
+  std::optional<Point_3> point_if_in_domain(const Point_2& uv) const;
 
   /// @}
 };

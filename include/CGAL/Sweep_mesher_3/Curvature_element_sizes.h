@@ -22,6 +22,12 @@ namespace CGAL {
 namespace Sweep_3 {
 
 /// \ingroup PkgSweepMesher3Ref
+/// The volume the default element size may lose to the chords of curved cap boundaries, as a
+/// fraction (predicted, `curvature_element_size()`): 0.4 %, so that the mesh's volume is within
+/// 1 % of the solid's with room for the other approximations (curved caps, bent sweeps).
+constexpr double default_volume_budget = 0.004;
+
+/// \ingroup PkgSweepMesher3Ref
 /// A boundary curve of a cap, as a polyline of the solid's vertices, and whether it is closed
 /// (its last vertex then repeats the first).
 struct Cap_curve

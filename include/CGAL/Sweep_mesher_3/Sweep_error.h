@@ -39,7 +39,9 @@ enum class Error_code
   PARAMETERIZATION_FAILED,  ///< a face of the solid is not a disc (with holes) or annulus as its role needs, or no parameterizer mapped it one to one
   ODD_NUMBER_OF_BOUNDARY_NODES, ///< the boundary loops of a domain to mesh with quads have an odd total number of nodes
   PROJECTION_OUTSIDE_TARGET,    ///< a projected source node falls outside a target cap defined on a bounded domain
-  FOLDED_TARGET_CAP             ///< the projected target cap mesh folds and the target smoothing could not unfold it
+  FOLDED_TARGET_CAP,            ///< the projected target cap mesh folds and the target smoothing could not unfold it
+  PARAMETER_OUTSIDE_DOMAIN,     ///< a surface was evaluated at a parameter outside its bounded domain
+  CANCELLED                     ///< the visitor asked to stop (`SweepMesherVisitor_3::stop_requested()`)
 };
 
 /// \ingroup PkgSweepMesher3Ref

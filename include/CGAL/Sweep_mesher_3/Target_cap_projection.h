@@ -10,9 +10,9 @@
 #include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
+#include <CGAL/Sweep_mesher_3/internal/Point_in_domain.h>
 
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,9 +51,9 @@ inline std::vector<Eigen::Vector2d> target_cap_parameters(const Cap_quad_mesh& s
 
 /// \ingroup PkgSweepMesher3Ref
 /// Lifts target parameters onto the target cap (eq.\ 15): `target.points[i]` is
-/// \f$ \phi_T(\) `target.uv[i]` \f$. A surface defined on a bounded domain throws
-/// `std::out_of_range` outside it: such nodes are flagged in the result (their point is left
-/// unchanged), so that the caller can smooth them back in; see `smooth_target_cap_parameters()`.
+/// \f$ \phi_T(\) `target.uv[i]` \f$. Outside the domain of a surface defined on a bounded
+/// domain (its `point_if_in_domain()` is empty) a node is flagged in the result (its point is
+/// left unchanged), so that the caller can smooth it back in; see `smooth_target_cap_parameters()`.
 ///
 /// \tparam ParametricSurface a model of `ParametricSurface_3`
 /// \throws Sweep_error with `NON_FINITE_RESULT` when phi returns a non-finite point.
@@ -65,8 +65,9 @@ std::vector<bool> lift_target_cap_nodes(Target_cap_nodes& target, const Parametr
   target.points.resize(target.uv.size(), Eigen::Vector3d::Zero());
   for(std::size_t i = 0; i < target.uv.size(); ++i) // eq. (15)
   {
-    try { target.points[i] = internal::to_eigen(target_surface.point(internal::to_point_2(target.uv[i], traits)), traits); }
-    catch(const std::out_of_range&) { outside[i] = true; continue; }
+    const auto point = internal::point_if_in_domain(target_surface, internal::to_point_2(target.uv[i], traits));
+    if(!point) { outside[i] = true; continue; }
+    target.points[i] = internal::to_eigen(*point, traits);
     if(!internal::is_finite(target.points[i]))
     {
       std::ostringstream msg;
@@ -80,17 +81,15 @@ std::vector<bool> lift_target_cap_nodes(Target_cap_nodes& target, const Parametr
 
 /// \ingroup PkgSweepMesher3Ref
 /// The error for node `i` of `target`, flagged outside the target cap by
-/// `lift_target_cap_nodes()`: the surface's own reason and `advice`.
+/// `lift_target_cap_nodes()`, with its target parameter and `advice`.
 template <class ParametricSurface, class Traits>
 Sweep_error projection_outside_target_error(std::size_t i, const Target_cap_nodes& target,
-                                            const ParametricSurface& target_surface, const Traits& traits,
+                                            const ParametricSurface& /*target_surface*/, const Traits& /*traits*/,
                                             const std::string& advice)
 {
   std::ostringstream msg;
   msg << "source node " << i << " maps to the target parameter (" << target.uv[i][0] << ", " << target.uv[i][1]
       << "), outside the target cap";
-  try { target_surface.point(internal::to_point_2(target.uv[i], traits)); }
-  catch(const std::out_of_range& e) { msg << " (" << e.what() << ")"; }
   msg << ": " << advice;
   return Sweep_error(Error_code::PROJECTION_OUTSIDE_TARGET, msg.str());
 }

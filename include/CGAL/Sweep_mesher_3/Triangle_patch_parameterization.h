@@ -47,6 +47,7 @@
 #include <limits>
 #include <memory>
 #include <queue>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -231,52 +232,40 @@ public:
 
   /// \f$ \phi(uv) \f$: the point of the patch with parameter `uv`, interpolated in the uv
   /// triangle that contains `uv` (or the closest one, for a uv at most
-  /// `Triangle_patch_parameterization_options::outside_tolerance` outside the domain).
+  /// `Triangle_patch_parameterization_options::outside_tolerance` outside the domain), or
+  /// nothing when `uv` is farther outside the domain than that.
   /// \param uv the parameter
-  /// \throws std::out_of_range when `uv` is farther outside the domain than the tolerance
+  std::optional<Point_3> point_if_in_domain(const Point_2& uv) const
+  {
+    std::optional<Point_3> point;
+    locate(uv, point);
+    return point;
+  }
+
+  /// \f$ \phi(uv) \f$, as `point_if_in_domain()`.
+  /// \param uv the parameter
+  /// \throws Sweep_error with `Error_code::PARAMETER_OUTSIDE_DOMAIN`, naming the patch, when
+  ///         `uv` is farther outside the domain than the tolerance
   Point_3 point(const Point_2& uv) const
   {
-    const Data& d = *data_;
-    // Inside the triangles: the bucket grid finds the triangle in constant time.
-    if(const auto hit = d.grid.locate(CGAL::to_double(uv.x()), CGAL::to_double(uv.y())))
-    {
-      const auto& t = d.grid_triangles[hit->triangle];
-      const Point_3 &a = d.mesh.point(t[0]), &b = d.mesh.point(t[1]), &c = d.mesh.point(t[2]);
-      const auto& w = hit->weights;
-      return Point_3(w[0] * a.x() + w[1] * b.x() + w[2] * c.x(), w[0] * a.y() + w[1] * b.y() + w[2] * c.y(),
-                     w[0] * a.z() + w[1] * b.z() + w[2] * c.z());
-    }
-    // Outside (within the tolerance, or not): the closest point of the AABB tree.
-    const Point_3 query(uv.x(), uv.y(), 0);
-    const auto location = Polygon_mesh_processing::locate_with_AABB_tree(
-      query, d.tree, d.mesh, parameters::vertex_point_map(d.uv_as_point_3));
-    const Point_3 closest = Polygon_mesh_processing::construct_point(
-      location, d.mesh, parameters::vertex_point_map(d.uv_as_point_3));
-    const double off = std::sqrt(CGAL::to_double(CGAL::squared_distance(closest, query)));
-    if(!(off <= d.outside_tolerance))
-    {
-      std::ostringstream msg;
-      msg << d.patch_name << ": parameter (" << uv.x() << ", " << uv.y() << ") is " << off
-          << " outside the uv domain (tolerance " << d.outside_tolerance << ")";
-      throw std::out_of_range(msg.str());
-    }
-    return Polygon_mesh_processing::construct_point(location, d.mesh);
+    std::optional<Point_3> point;
+    const double off = locate(uv, point);
+    if(point) return *point;
+    std::ostringstream msg;
+    msg << data_->patch_name << ": parameter (" << uv.x() << ", " << uv.y() << ") is " << off
+        << " outside the uv domain (tolerance " << data_->outside_tolerance << ")";
+    throw Sweep_error(Error_code::PARAMETER_OUTSIDE_DOMAIN, msg.str());
   }
 
   /// The parameter of the vertex `v` of the original mesh.
   /// \param v a vertex of the original mesh on this patch
   /// \param copy for a vertex of the seam of a band, which of its two parameters (s = 0 or
   ///        s = 1) to return; ignored for the other vertices
-  /// \throws std::invalid_argument when `v` is not a vertex of the patch
+  /// \pre `contains(v)`
   Point_2 uv_of(vertex_descriptor v, Seam_copy copy = Seam_copy::AT_S_0) const
   {
     const auto it = data_->copies.find(std::size_t(v));
-    if(it == data_->copies.end())
-    {
-      std::ostringstream msg;
-      msg << data_->patch_name << ": vertex " << std::size_t(v) << " is not on the patch";
-      throw std::invalid_argument(msg.str());
-    }
+    CGAL_precondition_msg(it != data_->copies.end(), "uv_of(): the vertex is not on the patch");
     return data_->uv[it->second[copy == Seam_copy::AT_S_1 ? 1 : 0]];
   }
 
@@ -328,6 +317,32 @@ public:
   const std::string& patch_name() const { return data_->patch_name; }
 
 private:
+  // Sets `point` to phi(uv) when `uv` is in the domain or within the tolerance outside it;
+  // returns the distance outside the domain (0 inside).
+  double locate(const Point_2& uv, std::optional<Point_3>& point) const
+  {
+    const Data& d = *data_;
+    // Inside the triangles: the bucket grid finds the triangle in constant time.
+    if(const auto hit = d.grid.locate(CGAL::to_double(uv.x()), CGAL::to_double(uv.y())))
+    {
+      const auto& t = d.grid_triangles[hit->triangle];
+      const Point_3 &a = d.mesh.point(t[0]), &b = d.mesh.point(t[1]), &c = d.mesh.point(t[2]);
+      const auto& w = hit->weights;
+      point = Point_3(w[0] * a.x() + w[1] * b.x() + w[2] * c.x(), w[0] * a.y() + w[1] * b.y() + w[2] * c.y(),
+                      w[0] * a.z() + w[1] * b.z() + w[2] * c.z());
+      return 0;
+    }
+    // Outside (within the tolerance, or not): the closest point of the AABB tree.
+    const Point_3 query(uv.x(), uv.y(), 0);
+    const auto location = Polygon_mesh_processing::locate_with_AABB_tree(
+      query, d.tree, d.mesh, parameters::vertex_point_map(d.uv_as_point_3));
+    const Point_3 closest = Polygon_mesh_processing::construct_point(
+      location, d.mesh, parameters::vertex_point_map(d.uv_as_point_3));
+    const double off = std::sqrt(CGAL::to_double(CGAL::squared_distance(closest, query)));
+    if(off <= d.outside_tolerance) point = Polygon_mesh_processing::construct_point(location, d.mesh);
+    return off;
+  }
+
   typedef internal::Uv_as_point_3_map<Mesh, Point_2, Point_3> Uv_map_3;
   typedef AABB_face_graph_triangle_primitive<Mesh, Uv_map_3> Primitive;
   typedef AABB_tree<AABB_traits<Kernel, Primitive>> Tree;
@@ -533,6 +548,10 @@ struct Triangle_patch_builder
         break;
       case Patch_parameterizer::DISCRETE_CONFORMAL:
         status = SMP::Discrete_conformal_map_parameterizer_3<Mesh, Border>(border).parameterize(m, bhd, uv, vimap, parameterized);
+        break;
+      case Patch_parameterizer::PLANE_PROJECTION: // not a harmonic map: computed elsewhere, never run here
+        CGAL_assertion(false);
+        status = SMP::ERROR_WRONG_PARAMETER; // refused rather than an unset uv map
         break;
     }
     m.remove_property_map(parameterized);
@@ -859,7 +878,7 @@ struct Triangle_patch_builder
       for(halfedge_descriptor h : cycles[outer])
         found = found || d->original[std::size_t(target(h, d->mesh))] == outer_loop_vertex;
       if(!found)
-        throw std::invalid_argument(options.patch_name + ": the vertex given for the outer loop is on no border loop of the patch");
+        throw Sweep_error(Error_code::PARAMETERIZATION_FAILED, options.patch_name + ": the vertex given for the outer loop is on no border loop of the patch");
     }
     std::vector<std::vector<halfedge_descriptor>> holes;
     for(std::size_t i = 0; i < cycles.size(); ++i)
@@ -899,7 +918,7 @@ struct Triangle_patch_builder
       for(int k = 0; k < 4; ++k)
         if(source(h, d.mesh) == c[k]) met.push_back(k);
     if(met != std::vector<int>{0, 3, 2, 1})
-      throw std::invalid_argument(options.patch_name +
+      throw Sweep_error(Error_code::PARAMETERIZATION_FAILED, options.patch_name +
         ": the four corners must be distinct vertices of the border loop, listed counterclockwise around the patch seen from outside (its face orientation)");
   }
 
@@ -907,7 +926,7 @@ struct Triangle_patch_builder
   {
     for(halfedge_descriptor h : halfedges_around_source(v, m))
       if(is_border(h, m)) return h;
-    throw std::invalid_argument(options.patch_name + ": a corner is not on the border of the patch");
+    throw Sweep_error(Error_code::PARAMETERIZATION_FAILED, options.patch_name + ": a corner is not on the border of the patch");
   }
 
   void parameterize_square(Data& data, const std::array<vertex_descriptor, 4>& copy_corners) const
@@ -936,7 +955,7 @@ struct Triangle_patch_builder
     {
       const auto it = d->copies.find(std::size_t(corners[k]));
       if(it == d->copies.end())
-        throw std::invalid_argument(options.patch_name + ": a corner is not a vertex of the patch");
+        throw Sweep_error(Error_code::PARAMETERIZATION_FAILED, options.patch_name + ": a corner is not a vertex of the patch");
       copy_corners[k] = it->second[0];
     }
     parameterize_square(*d, copy_corners);
@@ -1139,7 +1158,7 @@ faces_of_patch(const CGAL::Surface_mesh<Point_3>& mesh, const FacePatchMap& face
 /// \throws Sweep_error with `Error_code::PARAMETERIZATION_FAILED` when the faces are not a
 ///         disc with holes, or when no parameterizer gave a bijective map (the message names
 ///         the patch and gives the flipped triangles of every attempt)
-/// \throws std::invalid_argument when `outer_loop_vertex` is on no border loop of the patch
+/// \throws Sweep_error with `Error_code::PARAMETERIZATION_FAILED` also when `outer_loop_vertex` is on no border loop of the patch
 template <class Point_3>
 Triangle_patch_surface_3<Point_3>
 parameterize_cap_patch(const CGAL::Surface_mesh<Point_3>& mesh,
@@ -1164,7 +1183,7 @@ parameterize_cap_patch(const CGAL::Surface_mesh<Point_3>& mesh,
 /// \param options the parameterizers to try, the tolerances and the name used in messages
 /// \throws Sweep_error with `Error_code::PARAMETERIZATION_FAILED` when the faces are not a
 ///         disc or when no parameterizer gave a bijective map
-/// \throws std::invalid_argument when the corners are not on the border loop in that order
+/// \throws Sweep_error with `Error_code::PARAMETERIZATION_FAILED` also when the corners are not on the border loop in that order
 template <class Point_3>
 Triangle_patch_surface_3<Point_3>
 parameterize_linking_patch(const CGAL::Surface_mesh<Point_3>& mesh,

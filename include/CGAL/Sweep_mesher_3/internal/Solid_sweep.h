@@ -1,0 +1,503 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_H
+
+// A validated triangulated solid swept end to end: find the caps and the linking faces,
+// parameterize them, discretize the loops, mesh the source cap with quadrilaterals, then run the
+// paper's projection and layers (CGAL::Sweep_mesher_3) on the parameterized patches. Each step is
+// a stage of its own header; this one only connects them, one member function per stage.
+
+#include <CGAL/Sweep_mesher_3.h>
+#include <CGAL/Sweep_mesher_3/Curvature_element_sizes.h>
+#include <CGAL/Sweep_mesher_3/Element_size_field.h>
+#include <CGAL/Sweep_mesher_3/Hexahedral_mesh_optimization.h>
+#include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
+#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
+#include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
+#include <CGAL/Sweep_mesher_3/Solid_sweep_report.h>
+#include <CGAL/Sweep_mesher_3/Sweep_topology.h>
+#include <CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h>
+#include <CGAL/Sweep_mesher_3/internal/Annular_correspondence.h>
+#include <CGAL/Sweep_mesher_3/internal/Discretized_curve.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+namespace internal {
+
+// What `make_sweep_mesh_3()` reads from its named parameters.
+template <class Point_3>
+struct Solid_sweep_settings
+{
+  double element_size = 0; // 0: the bounding-box diagonal / 30, lowered for curved cap boundaries
+  std::size_t layers = 0;  // 0: the mean length of the linking edges / size
+  double sharp_edge_angle = default_sharp_edge_angle;
+  std::optional<Point_3> source_near, target_near;
+  std::vector<Local_element_size<Point_3>> local_sizes;
+  double size_grading = 0.25;
+  Target_smoothing target_smoothing = Target_smoothing::WHEN_NEEDED;
+  bool loop_misfit_correction = true;
+  Hexahedral_optimization_options optimization;
+};
+
+// A linking face's surface as the sides of a sweep query it: for a band cut along a seam,
+// u is periodic (u and u + 1 are the same point), so that a side may cross the seam.
+// Model of `ParametricSurface_3`.
+template <class PatchSurface>
+class Linking_face_surface_3
+{
+public:
+  typedef typename PatchSurface::Point_2 Point_2;
+  typedef typename PatchSurface::Point_3 Point_3;
+
+  Linking_face_surface_3(const PatchSurface& surface, bool periodic_u) : surface_(surface), periodic_u_(periodic_u) {}
+
+  Point_3 point(const Point_2& uv) const
+  {
+    if(!periodic_u_) return surface_.point(uv);
+    const double u = CGAL::to_double(uv.x());
+    return surface_.point(Point_2(u - std::floor(u), uv.y()));
+  }
+
+private:
+  PatchSurface surface_;
+  bool periodic_u_;
+};
+
+// The sweep of one solid; `run()` calls the stages in order, and the visitor after each.
+template <class Point_3, class Visitor>
+class Solid_sweep
+{
+  typedef Surface_mesh<Point_3> Mesh;
+  typedef typename Mesh::Vertex_index Vertex_index;
+  typedef typename Mesh::Face_index Face_index;
+  typedef Triangle_patch_surface_3<Point_3> Patch_surface;
+  typedef typename Patch_surface::Point_2 Point_2;
+  typedef Sweep_topology<Mesh> Topology;
+  typedef Linking_face_surface_3<Patch_surface> Side_surface;
+  typedef CGAL::Sweep_mesher_3<Patch_surface, Side_surface> Mesher;
+
+  // The curves of one linking face: bottom, top (source to target direction of the loops) and
+  // the linking edges, as vertex lists of the solid.
+  struct Face_curves
+  {
+    std::vector<Vertex_index> bottom, top, left, right;
+    bool annular = false;
+  };
+
+public:
+  Solid_sweep(const Mesh& solid, const Solid_sweep_settings<Point_3>& settings, Solid_sweep_report& report,
+              Visitor& visitor)
+    : solid_(solid), settings_(settings), report_(report), visitor_(visitor),
+      size_field_(1., {}, settings.size_grading)
+  {}
+
+  Hexahedral_mesh_3<Point_3> run()
+  {
+    find_sweep();
+    stage_done("find sweep", topology_->description);
+    parameterize_faces();
+    stage_done("parameterize", std::to_string(2 + topology_->number_of_linking_faces()) + " faces");
+    collect_face_curves();
+    choose_element_size();
+    choose_interval_counts();
+    add_linking_bands();
+    stage_done("discretize", "element size " + std::to_string(h_) +
+                               (report_.size_from_curvature ? " (lowered for the caps' curved boundaries)" : "") +
+                               ", " + std::to_string(m_) + " layers");
+    mesh_source_cap();
+    std::ostringstream cap_line;
+    cap_line << report_.source_quads << " quadrilaterals, scaled Jacobian min " << std::fixed << std::setprecision(4)
+             << report_.source_cap_min_scaled_jacobian << " mean " << report_.source_cap_mean_scaled_jacobian;
+    stage_done("mesh source cap", cap_line.str());
+    return project_and_sweep();
+  }
+
+private:
+  void stage_done(const std::string& stage, const std::string& summary)
+  {
+    visitor_.after_stage(stage, summary);
+    if(visitor_.stop_requested())
+      throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage '" + stage + "'");
+  }
+
+  std::vector<Face_index> faces_of(std::size_t patch) const
+  {
+    const auto& faces = topology_->patches.patches[patch].faces;
+    return std::vector<Face_index>(faces.begin(), faces.end());
+  }
+
+  static Triangle_patch_parameterization_options named(const std::string& what, std::size_t patch)
+  {
+    Triangle_patch_parameterization_options o;
+    o.patch_name = what + " (face " + std::to_string(patch) + ")";
+    return o;
+  }
+
+  void find_sweep()
+  {
+    Sweep_topology_options<Point_3> options;
+    options.sharp_edge_angle = settings_.sharp_edge_angle;
+    options.source_near = settings_.source_near;
+    options.target_near = settings_.target_near;
+    topology_.emplace(find_sweep_topology(solid_, options));
+    report_.description = topology_->description;
+    report_.face_of_triangle = topology_->patches.face_patch;
+    report_.source_face = topology_->source_patch;
+    report_.target_face = topology_->target_patch;
+  }
+
+  // Parameterizations of the caps and of every linking face.
+  void parameterize_faces()
+  {
+    const Topology& topology = *topology_;
+    // Each cap's loop longest in 3D goes on the unit circle: the outer loop of an ordinary cap.
+    // Projected target nodes next to the border may fall just outside the triangulated cap (its
+    // border is a polygon): up to 2% of the cap's size they take the closest point of the cap,
+    // and the quality check shows any fold that this makes.
+    Triangle_patch_parameterization_options target_options = named("target cap", topology.target_patch);
+    target_options.outside_tolerance = 0.02;
+    source_cap_.emplace(parameterize_cap_patch(solid_, faces_of(topology.source_patch),
+                                               named("source cap", topology.source_patch)));
+    target_cap_.emplace(parameterize_cap_patch(solid_, faces_of(topology.target_patch), target_options));
+    face_surfaces_.assign(topology.bands.size(), {});
+    for(std::size_t b = 0; b < topology.bands.size(); ++b)
+    {
+      const auto& band = topology.bands[b];
+      if(band.is_annular())
+      {
+        const Vertex_index on_source = solid_.target(band.annular_face->source_boundary.front());
+        face_surfaces_[b].push_back(parameterize_band_patch(solid_, faces_of(band.annular_face->patch),
+                                                            named("linking face", band.annular_face->patch), on_source));
+        continue;
+      }
+      for(const auto& face : band.mappable_faces)
+      {
+        // Counterclockwise seen from outside, from the source corner of its left side.
+        const std::array<Vertex_index, 4> corners = {solid_.source(face.left.front()), solid_.target(face.left.back()),
+                                                     solid_.target(face.top.back()), solid_.source(face.right.front())};
+        face_surfaces_[b].push_back(parameterize_linking_patch(solid_, faces_of(face.patch), corners,
+                                                               named("linking face", face.patch)));
+      }
+    }
+  }
+
+  void collect_face_curves()
+  {
+    const Topology& topology = *topology_;
+    curves_.assign(topology.bands.size(), {});
+    for(std::size_t b = 0; b < topology.bands.size(); ++b)
+    {
+      const auto& band = topology.bands[b];
+      if(band.is_annular())
+      {
+        // The band's own border loops in s order (seam vertex first and last), and its seam.
+        const Patch_surface& surface = face_surfaces_[b].front();
+        Face_curves c;
+        c.annular = true;
+        c.bottom = surface.border_loops()[0].vertices;
+        c.top = surface.border_loops()[1].vertices;
+        std::vector<std::pair<double, Vertex_index>> seam;
+        for(auto v : surface.patch_mesh().vertices())
+          if(surface.uv_of_copy(v).x() == 0.)
+            seam.emplace_back(CGAL::to_double(surface.uv_of_copy(v).y()), surface.original_vertex(v));
+        std::sort(seam.begin(), seam.end());
+        for(const auto& s : seam) c.left.push_back(s.second);
+        c.right = c.left;
+        curves_[b].push_back(c);
+        continue;
+      }
+      for(const auto& face : band.mappable_faces)
+      {
+        Face_curves c;
+        c.bottom = vertices_of_chain(solid_, face.bottom);
+        c.top = vertices_of_chain(solid_, face.top);
+        c.left = vertices_of_chain(solid_, face.left);
+        c.right = vertices_of_chain(solid_, face.right);
+        curves_[b].push_back(c);
+      }
+    }
+  }
+
+  // The size given, or the bounding-box diagonal / 30 lowered so that the chords of the caps'
+  // curved boundaries lose at most `default_volume_budget` of the volume.
+  void choose_element_size()
+  {
+    Bbox_3 box;
+    for(Vertex_index v : solid_.vertices()) box += solid_.point(v).bbox();
+    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                      CGAL::square(box.zmax() - box.zmin()));
+    h_ = settings_.element_size > 0 ? settings_.element_size : diagonal / 30;
+    if(!(settings_.element_size > 0))
+    {
+      std::vector<std::pair<std::vector<Cap_curve>, double>> caps(2);
+      for(const auto& band_curves : curves_)
+        for(const Face_curves& c : band_curves)
+        {
+          caps[0].first.push_back({polyline_of(solid_, c.bottom), c.annular});
+          caps[1].first.push_back({polyline_of(solid_, c.top), c.annular});
+        }
+      caps[0].second = topology_->patches.patches[topology_->source_patch].area;
+      caps[1].second = topology_->patches.patches[topology_->target_patch].area;
+      h_ = curvature_element_size(caps, h_, default_volume_budget);
+      report_.size_from_curvature = h_ < diagonal / 30;
+    }
+    report_.element_size = h_;
+    size_field_ = Element_size_field_3<Point_3>(h_, settings_.local_sizes, settings_.size_grading);
+  }
+
+  double local_size(const Eigen::Vector3d& x) const { return size_field_(Point_3(x[0], x[1], x[2])); }
+
+  // Interval counts of the cap sides (source and target sides of a face alike) and the layers.
+  void choose_interval_counts()
+  {
+    const auto size_at = [this](const Eigen::Vector3d& x) { return local_size(x); };
+    double linking_length = 0;
+    std::size_t linking_edges = 0;
+    counts_.clear();
+    for(const auto& band_curves : curves_)
+    {
+      // In elements of the local size: the counts below are then for a unit size. The finer
+      // of the two caps decides (a target with lobes needs more nodes than a round source).
+      std::vector<double> lengths;
+      for(const Face_curves& c : band_curves)
+      {
+        lengths.push_back(std::max(element_count_along(polyline_of(solid_, c.bottom), size_at),
+                                   element_count_along(polyline_of(solid_, c.top), size_at)));
+        linking_length += polyline_length(polyline_of(solid_, c.left));
+        ++linking_edges;
+      }
+      // Each side of a linking face gets an even number of boundary edges, so every loop is even
+      // too: an odd side forces the cap's quadrilateral mesher into a parity path across the cap
+      // (measured: the toothed prism at size 0.2 goes from min 0.54 / mean 0.77 to 0.82 / 0.91).
+      const std::vector<std::size_t> band_counts = even_interval_counts(lengths, 1.);
+      counts_.push_back(band_counts);
+    }
+    m_ = settings_.layers > 0
+           ? settings_.layers
+           : std::max<std::size_t>(1, std::size_t(std::llround(linking_length / double(linking_edges) / h_)));
+    report_.layers = m_;
+  }
+
+  // The nodes of one mappable linking face with their parameters in the face and in the caps.
+  typename Mesher::Linking_side mappable_side(const Face_curves& c, const Patch_surface& face, std::size_t n,
+                                               std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv) const
+  {
+    const auto size_at = [this](const Eigen::Vector3d& x) { return local_size(x); };
+    // Harmonic parameterizations distort lengths: levels are respaced by arc length.
+    typename Mesher::Linking_side side{Side_surface(face, false), {}, {}, {}, {}, Level_spacing::ARC_LENGTH};
+    const auto bottom = size_field_.is_uniform() ? discretize(solid_, c.bottom, n) : discretize(solid_, c.bottom, n, size_at);
+    // With local sizes the target side copies the source side's grading: the sweep carries
+    // the source cap's mesh to every level, so straight columns need the same fractions.
+    const auto top = size_field_.is_uniform() ? discretize(solid_, c.top, n) : discretize_like(solid_, c.top, bottom);
+    const auto in_face = [&face](Vertex_index v, std::size_t) { return face.uv_of(v); };
+    source_uv = bottom.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return source_cap_->uv_of(v); });
+    target_uv = top.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return target_cap_->uv_of(v); });
+    side.bottom = bottom.template parameters<Point_2>(in_face);
+    side.top = top.template parameters<Point_2>(in_face);
+    side.left = discretize(solid_, c.left, m_).template parameters<Point_2>(in_face);
+    side.right = discretize(solid_, c.right, m_).template parameters<Point_2>(in_face);
+    return side;
+  }
+
+  // The same for an annular band. Its uv: s along the loops (the arc-length fraction), t across;
+  // the seam is s = 0 and s = 1. Source nodes start at the seam; target nodes at the seam shifted
+  // by `lean` (annular_correspondence_shift()). Annular bands keep arc-length nodes: their
+  // correspondence is searched by fractions.
+  typename Mesher::Linking_side annular_side(const Face_curves& c, const Patch_surface& face, std::size_t n,
+                                              std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv) const
+  {
+    typename Mesher::Linking_side side{Side_surface(face, true), {}, {}, {}, {}, Level_spacing::ARC_LENGTH_CLOSED_BAND};
+    const auto bottom = discretize(solid_, c.bottom, n);
+    source_uv = bottom.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return source_cap_->uv_of(v); });
+    const auto bottom_uv = bottom.template parameters<Point_2>([&](Vertex_index v, std::size_t index) {
+      return face.uv_of(v, index + 1 == c.bottom.size() ? Seam_copy::AT_S_1 : Seam_copy::AT_S_0);
+    });
+    std::vector<Eigen::Vector3d> bottom_points;
+    const std::vector<Eigen::Vector3d> bottom_polyline = polyline_of(solid_, c.bottom);
+    for(std::size_t k = 0; k < n; ++k) bottom_points.push_back(point_on_polyline(bottom_polyline, bottom.nodes[k]));
+    const std::vector<Eigen::Vector3d> top_polyline = polyline_of(solid_, c.top);
+    const std::vector<double> top_length = cumulative_arc_lengths(top_polyline);
+    const auto target_uv_at = [&](double f) {
+      const Polyline_position at = position_at_arc_length_fraction(top_length, f - std::floor(f));
+      const Point_2 a = target_cap_->uv_of(c.top[at.segment]), z = target_cap_->uv_of(c.top[at.segment + 1]);
+      return Point_2((1 - at.t) * a.x() + at.t * z.x(), (1 - at.t) * a.y() + at.t * z.y());
+    };
+    std::vector<Eigen::Vector2d> source_nodes_uv;
+    for(std::size_t k = 0; k < n; ++k)
+      source_nodes_uv.emplace_back(CGAL::to_double(source_uv[k].x()), CGAL::to_double(source_uv[k].y()));
+    const double lean = annular_correspondence_shift(
+      source_nodes_uv,
+      [&](double f) {
+        const Point_2 p = target_uv_at(f);
+        return Eigen::Vector2d(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+      },
+      closest_correspondence_shift(bottom_points, top_polyline));
+    target_uv.clear();
+    for(std::size_t k = 0; k <= n; ++k)
+    {
+      const double f = double(k) / double(n) + lean;
+      target_uv.push_back(target_uv_at(f));
+      side.top.emplace_back(f, 1.);
+      side.bottom.push_back(bottom_uv[k]);
+    }
+    const auto seam = discretize(solid_, c.left, m_).template parameters<Point_2>(
+      [&face](Vertex_index v, std::size_t) { return face.uv_of(v); });
+    for(const Point_2& p : seam)
+    {
+      const double t = CGAL::to_double(p.y());
+      side.left.emplace_back(t * lean, t);
+      side.right.emplace_back(1 + t * lean, t);
+    }
+    return side;
+  }
+
+  // Every band's sides to the mesher, and the caps' boundary nodes in the caps' parameters.
+  void add_linking_bands()
+  {
+    source_loops_uv_.clear();
+    target_loops_uv_.clear();
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+    {
+      std::vector<typename Mesher::Linking_side> sides;
+      source_loops_uv_.emplace_back();
+      target_loops_uv_.emplace_back();
+      for(std::size_t q = 0; q < curves_[b].size(); ++q)
+      {
+        const Face_curves& c = curves_[b][q];
+        std::vector<Point_2> source_uv, target_uv;
+        sides.push_back(c.annular ? annular_side(c, face_surfaces_[b][q], counts_[b][q], source_uv, target_uv)
+                                  : mappable_side(c, face_surfaces_[b][q], counts_[b][q], source_uv, target_uv));
+        // Each side's bottom (top) but its last node, which starts the next side.
+        source_loops_uv_.back().insert(source_loops_uv_.back().end(), source_uv.begin(), source_uv.end() - 1);
+        target_loops_uv_.back().insert(target_loops_uv_.back().end(), target_uv.begin(), target_uv.end() - 1);
+      }
+      mesher_.add_linking_band(sides);
+    }
+  }
+
+  // Sizes are wanted in 3D. In uv they are scaled by the local length ratio of the cap's
+  // parameterization, 1 / sqrt(|phi_u x phi_v|) by finite differences (isotropic: the ratio of
+  // areas), kept within 1/4 and 4 times `mean_ratio`, the ratio of the loops' lengths; where phi
+  // is not defined (outside the domain) that mean ratio is used.
+  double size_in_uv(const Point_2& p, double mean_ratio, double step) const
+  {
+    const Patch_surface& cap = *source_cap_;
+    const std::optional<Point_3> x = cap.point_if_in_domain(p);
+    if(!x) return h_ * mean_ratio;
+    double ratio = mean_ratio;
+    for(double sign : {1., -1.})
+    {
+      const std::optional<Point_3> xu = cap.point_if_in_domain(Point_2(p.x() + sign * step, p.y()));
+      const std::optional<Point_3> xv = cap.point_if_in_domain(Point_2(p.x(), p.y() + sign * step));
+      if(!xu || !xv) continue;
+      const double area = std::sqrt(CGAL::to_double(CGAL::cross_product(*xu - *x, *xv - *x).squared_length())) / (step * step);
+      if(area > 0) ratio = std::min(4 * mean_ratio, std::max(0.25 * mean_ratio, 1 / std::sqrt(area)));
+      break;
+    }
+    return size_field_(*x) * ratio;
+  }
+
+  // Step 1: the source cap's quadrilaterals in its parameter space, and their quality.
+  void mesh_source_cap()
+  {
+    double uv_length = 0, length_3 = 0;
+    for(const auto& loop : source_cap_->border_loops())
+      for(std::size_t i = 0; i < loop.vertices.size(); ++i)
+      {
+        const std::size_t j = (i + 1) % loop.vertices.size();
+        uv_length += std::sqrt(CGAL::to_double(CGAL::squared_distance(loop.uv[i], loop.uv[j])));
+        length_3 += std::sqrt(CGAL::to_double(CGAL::squared_distance(solid_.point(loop.vertices[i]), solid_.point(loop.vertices[j]))));
+      }
+    const double mean_ratio = uv_length / length_3;
+    double uv_extent = 0;
+    const Point_2 first = source_loops_uv_[0][0];
+    for(const auto& loop : source_loops_uv_)
+      for(const Point_2& p : loop)
+        uv_extent = std::max(uv_extent, std::max(std::abs(CGAL::to_double(p.x() - first.x())),
+                                                 std::abs(CGAL::to_double(p.y() - first.y()))));
+    const double step = 1e-5 * uv_extent;
+    make_quad_mesh_of_uv_domain(source_mesh_, source_loops_uv_,
+                                [&](const Point_2& p) { return size_in_uv(p, mean_ratio, step); }, *source_cap_);
+    report_.source_quads = source_mesh_.number_of_faces();
+    double worst = 1, sum = 0;
+    for(auto f : source_mesh_.faces())
+    {
+      std::array<Point_3, 4> corners;
+      std::size_t i = 0;
+      for(auto v : vertices_around_face(source_mesh_.halfedge(f), source_mesh_)) corners[i++ % 4] = source_mesh_.point(v);
+      const double j = quadrilateral_scaled_jacobian(corners);
+      worst = std::min(worst, j);
+      sum += j;
+    }
+    report_.source_cap_min_scaled_jacobian = worst;
+    report_.source_cap_mean_scaled_jacobian = report_.source_quads > 0 ? sum / double(report_.source_quads) : 0.;
+  }
+
+  // Steps 2 and 4: the paper's projection and inner layers, then the optimization.
+  Hexahedral_mesh_3<Point_3> project_and_sweep()
+  {
+    mesher_.set_source_cap(source_mesh_);
+    mesher_.set_target_cap(*target_cap_, target_loops_uv_);
+    mesher_.set_target_smoothing(settings_.target_smoothing);
+    mesher_.set_loop_misfit_correction(settings_.loop_misfit_correction);
+    mesher_.set_mesh_optimization(settings_.optimization);
+    Hexahedral_mesh_3<Point_3> hexahedra = mesher_.mesh();
+    report_.target_smoothing = mesher_.target_smoothing_report();
+    report_.optimization = mesher_.optimization_report();
+    std::ostringstream sweep_line;
+    sweep_line << hexahedra.number_of_hexahedra() << " hexahedra";
+    const Target_smoothing_report& smoothing = report_.target_smoothing;
+    if(smoothing.smoothed)
+      sweep_line << "; target cap smoothed (" << smoothing.folded_before << " folded quadrilaterals, "
+                 << smoothing.outside_before << " nodes outside after the projection)";
+    stage_done("project and sweep", sweep_line.str());
+    const Hexahedral_optimization_report& o = report_.optimization;
+    if(o.optimized)
+    {
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(4) << "scaled Jacobian min " << o.min_before << " -> " << o.min_after
+           << ", inverted " << o.inverted_before << " -> " << o.inverted_after << " (" << o.moved_nodes
+           << " node moves, " << o.passes << " passes, " << std::setprecision(3) << o.seconds << " s"
+           << (o.reverted ? "; not kept: worse" : "") << ")";
+      stage_done("optimize", line.str());
+    }
+    return hexahedra;
+  }
+
+  const Mesh& solid_;
+  const Solid_sweep_settings<Point_3>& settings_;
+  Solid_sweep_report& report_;
+  Visitor& visitor_;
+  std::optional<Topology> topology_;
+  std::optional<Patch_surface> source_cap_, target_cap_;
+  std::vector<std::vector<Patch_surface>> face_surfaces_;
+  std::vector<std::vector<Face_curves>> curves_;
+  double h_ = 0;
+  Element_size_field_3<Point_3> size_field_;
+  std::vector<std::vector<std::size_t>> counts_; // intervals of each face's cap sides, by band
+  std::size_t m_ = 0;
+  Mesher mesher_;
+  std::vector<std::vector<Point_2>> source_loops_uv_, target_loops_uv_;
+  Mesh source_mesh_;
+};
+
+} // namespace internal
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_H
