@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_BOUNDARY_RESIDUAL_CORRECTION_H
 #define CGAL_SWEEP_MESHER_3_BOUNDARY_RESIDUAL_CORRECTION_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The blended affine map of a level (eq. 27) fits the level's loop nodes only in the least-squares
 // sense, while the layer takes those loop nodes exactly: where the level is not an affine image of
 // the caps (sections that change shape along a loft), the layer's inner nodes next to the wall

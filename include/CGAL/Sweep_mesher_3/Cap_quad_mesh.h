@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_CAP_QUAD_MESH_H
 #define CGAL_SWEEP_MESHER_3_CAP_QUAD_MESH_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Step 1 output, as the later stages read it: the source cap's quadrilaterals with the
 // parametric and physical coordinates of every node, and its boundary loops in order.
 

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
 #define CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // A default element size that resolves the part: where the caps' boundary curves bend, a chord of
 // length h cuts off about h^2 kappa / 12 of area per unit length of curve (a circular segment of
 // sagitta h^2 kappa / 8), and the swept mesh loses that much volume per unit of area. This stage

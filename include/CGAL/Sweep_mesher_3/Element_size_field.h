@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_ELEMENT_SIZE_FIELD_H
 #define CGAL_SWEEP_MESHER_3_ELEMENT_SIZE_FIELD_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The wanted element size at a point of space: a uniform size, refined around given points with
 // a bounded growth rate, so that the size varies smoothly (it is Lipschitz with constant equal
 // to the grading).

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_HEXAHEDRA_FROM_LAYERS_H
 #define CGAL_SWEEP_MESHER_3_HEXAHEDRA_FROM_LAYERS_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The last step of section 2.4: hexahedra join corresponding quadrilaterals of consecutive
 // layers, oriented so that every valid element has a positive Jacobian.
 

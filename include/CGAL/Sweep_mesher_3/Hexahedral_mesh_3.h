@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_HEXAHEDRAL_MESH_3_H
 #define CGAL_SWEEP_MESHER_3_HEXAHEDRAL_MESH_3_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <array>
 #include <cstddef>
 #include <vector>

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_HEXAHEDRAL_MESH_OPTIMIZATION_H
 #define CGAL_SWEEP_MESHER_3_HEXAHEDRAL_MESH_OPTIMIZATION_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The paper's second smoothing (section 3, example 7), as a guarded local optimization: where
 // the layers of a non-affine sweep leave poor or inverted hexahedra, each inner node around them
 // moves to raise the worst scaled Jacobian of its own hexahedra (the max-min problem of

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_HEXAHEDRON_QUALITY_H
 #define CGAL_SWEEP_MESHER_3_HEXAHEDRON_QUALITY_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Quality of hexahedra with the definitions of Sandia's Verdict library as shipped in VTK 9.1
 // (vtkMeshQuality::HexScaledJacobian, vtkMeshQuality::HexCondition), so that the numbers we
 // print are the numbers ParaView shows. The metrics are computed in double precision whatever

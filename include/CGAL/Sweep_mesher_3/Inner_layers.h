@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_INNER_LAYERS_H
 #define CGAL_SWEEP_MESHER_3_INNER_LAYERS_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Section 2.4, eq. (27)-(28): the nodes of layer k are the source mesh mapped to level k from
 // the source side and the target mesh mapped from the target side, blended by k/m.
 

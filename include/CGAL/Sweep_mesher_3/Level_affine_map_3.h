@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_LEVEL_AFFINE_MAP_3_H
 #define CGAL_SWEEP_MESHER_3_LEVEL_AFFINE_MAP_3_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Section 2.4 of Roca, Sarrate and Huerta (IMR 2004): the least-squares affine map in R^3 from
 // the loops of a cap to the loops of level k, in Knupp's shifted coordinates.
 

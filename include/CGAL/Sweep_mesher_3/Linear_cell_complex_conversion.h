@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_LINEAR_CELL_COMPLEX_CONVERSION_H
 #define CGAL_SWEEP_MESHER_3_LINEAR_CELL_COMPLEX_CONVERSION_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 
 #include <CGAL/Cartesian_converter.h>

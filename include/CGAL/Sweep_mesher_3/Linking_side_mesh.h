@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_LINKING_SIDE_MESH_H
 #define CGAL_SWEEP_MESHER_3_LINKING_SIDE_MESH_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Section 2.3: a linking side is mappable (four logical sides) and is meshed with a structured
 // grid by transfinite interpolation (TFI) in its parameter space, then lifted by its phi.
 

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_LOOP_DISCRETIZATION_H
 #define CGAL_SWEEP_MESHER_3_LOOP_DISCRETIZATION_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Discretization of the curves that bound the linking faces: how many intervals each logical
 // side gets for an element size h (opposite sides alike, an even total on each cap), and where
 // the nodes fall along a polyline, spaced by arc length.

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_PARAMETRIC_AFFINE_MAP_2_H
 #define CGAL_SWEEP_MESHER_3_PARAMETRIC_AFFINE_MAP_2_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Section 2.2 of Roca, Sarrate and Huerta (IMR 2004): the least-squares affine map between
 // the parameter spaces of the source and target caps, fitted on the boundary-loop nodes.
 

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_PARAMETRIC_SURFACES_3_H
 #define CGAL_SWEEP_MESHER_3_PARAMETRIC_SURFACES_3_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Models of the ParametricSurface_3 concept: the map phi from a parameter space to R^3 that
 // the projection of section 2.2 and the linking-side meshing of section 2.3 query.
 

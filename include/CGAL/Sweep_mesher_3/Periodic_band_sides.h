@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_PERIODIC_BAND_SIDES_H
 #define CGAL_SWEEP_MESHER_3_PERIODIC_BAND_SIDES_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Analytic linking bands: a surface phi(s, t), periodic in s with period 1 (s runs along the cap
 // loop, t from 0 on the source cap to 1 on the target cap), cut into mappable linking sides.
 

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_QUAD_MESH_OF_UV_DOMAIN_H
 #define CGAL_SWEEP_MESHER_3_QUAD_MESH_OF_UV_DOMAIN_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Step 1 for general caps: an unstructured all-quadrilateral mesh of a planar (uv) domain with
 // holes whose boundary nodes are imposed. Method (details at make_quad_mesh_of_uv_domain()):
 // coarsen each loop to every second node, triangulate the coarse domain with an offset layer

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_QUAD_MESH_SMOOTHING_H
 #define CGAL_SWEEP_MESHER_3_QUAD_MESH_SMOOTHING_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The one smoother of quadrilateral meshes in a parameter (uv) plane: the source cap mesher
 // uses it, and the projection stage can apply it to a target cap in the target's uv domain.
 // Every move is accepted only if it does not lower the worst quad around the moved vertex, so a

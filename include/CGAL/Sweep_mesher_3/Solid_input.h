@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_SOLID_INPUT_H
 #define CGAL_SWEEP_MESHER_3_SOLID_INPUT_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The first stage of meshing a solid given by its boundary: read a closed triangulated surface
 // from an OFF, OBJ, STL (ASCII or binary) or PLY file, repair what can be repaired without
 // guessing (merge equal points, drop repeated faces and unused points, triangulate polygons,

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_STRUCTURED_CAP_MESHES_H
 #define CGAL_SWEEP_MESHER_3_STRUCTURED_CAP_MESHES_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Step 1 for analytic caps: structured quadrilateral meshes of the unit disc (an O-grid) and of
 // an annulus (a polar grid) in parameter space, lifted by the cap's phi. Unstructured meshing of
 // general caps is a separate stage.

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_SWEEP_ERROR_H
 #define CGAL_SWEEP_MESHER_3_SWEEP_ERROR_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <stdexcept>
 #include <string>
 

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_SWEEP_LEVELS_ASSEMBLY_H
 #define CGAL_SWEEP_MESHER_3_SWEEP_LEVELS_ASSEMBLY_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // From the structured meshes of the linking sides to the level loops of section 2.4: sides are
 // chained into one band per cap loop, and each band is matched node by node to a loop of the
 // source cap mesh and to a loop of the target cap.

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_SWEEP_TOPOLOGY_H
 #define CGAL_SWEEP_MESHER_3_SWEEP_TOPOLOGY_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Finding the sweep of a closed triangulated solid: the boundary is split into faces (patches)
 // along sharp edges, each patch gets its boundary loops and logical sides, and a pair of caps
 // is chosen such that every other patch is a linking face of one band per cap loop.

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_TARGET_CAP_SMOOTHING_H
 #define CGAL_SWEEP_MESHER_3_TARGET_CAP_SMOOTHING_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // When the caps are not affine images of each other (a convex source, a target with
 // concavities: the paper's example 5), the projected target mesh of eq. (14) folds near the
 // concavities or leaves the target. The paper then smooths the target surface mesh; this stage

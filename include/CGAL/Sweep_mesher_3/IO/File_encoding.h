@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_IO_FILE_ENCODING_H
 #define CGAL_SWEEP_MESHER_3_IO_FILE_ENCODING_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 namespace CGAL {
 namespace Sweep_3 {
 namespace IO {

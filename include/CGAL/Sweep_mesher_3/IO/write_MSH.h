@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_IO_WRITE_MSH_H
 #define CGAL_SWEEP_MESHER_3_IO_WRITE_MSH_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/IO/File_encoding.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_IO_WRITE_HEXAHEDRAL_MESH_H
 #define CGAL_SWEEP_MESHER_3_IO_WRITE_HEXAHEDRAL_MESH_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
 #include <CGAL/Sweep_mesher_3/IO/write_MEDIT.h>

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_IO_WRITE_SURFACE_FACES_H
 #define CGAL_SWEEP_MESHER_3_IO_WRITE_SURFACE_FACES_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The faces a triangulated solid was split into, for a user to see what the recognition saw:
 // the input triangles in a VTU file with the face of each triangle and its role in the sweep.
 // Input: the solid and the face of each triangle (Surface_patches::face_patch). Output: an ASCII
