@@ -22,15 +22,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
-/// A mappable linking side: its surface and the nodes of its four logical sides in the
-/// surface's parameter space.
-///
-/// `bottom` runs along the source cap and `top` along the target cap, in the same direction;
-/// `left` and `right` run from the source (level 0) to the target (level m). Corners are
-/// shared: `bottom.front() == left.front()`, `bottom.back() == right.front()`,
-/// `top.front() == left.back()`, `top.back() == right.back()`.
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// How the nodes of the inner levels of a linking side are placed along their level.
 enum class Level_spacing
 {
@@ -48,17 +40,33 @@ enum class Level_spacing
   ARC_LENGTH_CLOSED_BAND
 };
 
+/// \ingroup PkgSweepMesher3Sweep
+/// A mappable linking side: its surface and the nodes of its four logical sides in the
+/// surface's parameter space.
+///
+/// `bottom` runs along the source cap and `top` along the target cap, in the same direction;
+/// `left` and `right` run from the source (level 0) to the target (level m). Corners are
+/// shared: `bottom.front() == left.front()`, `bottom.back() == right.front()`,
+/// `top.front() == left.back()`, `top.back() == right.back()`.
+/// Opposite sides must have as many nodes; `mesh_linking_side()` checks it and the corners.
+///
+/// \tparam ParametricSurface a model of `ParametricSurface_3`
+///
+/// \sa `mesh_linking_side()`, `make_periodic_band_sides()`
 template <class ParametricSurface>
 struct Linking_side
 {
-  typedef typename ParametricSurface::Point_2 Point_2;
+  typedef typename ParametricSurface::Point_2 Point_2; ///< a parameter of the surface
 
-  ParametricSurface surface;
-  std::vector<Point_2> bottom, right, top, left;
-  Level_spacing level_spacing = Level_spacing::TRANSFINITE;
+  ParametricSurface surface;                     ///< the side's surface
+  std::vector<Point_2> bottom;                   ///< the nodes along the source cap
+  std::vector<Point_2> right;                    ///< the right linking edge, source to target
+  std::vector<Point_2> top;                      ///< the nodes along the target cap
+  std::vector<Point_2> left;                     ///< the left linking edge, source to target
+  Level_spacing level_spacing = Level_spacing::TRANSFINITE; ///< how the inner levels are placed
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// A structured quadrilateral grid of `columns x levels` nodes; node `(i, k)` is column `i`
 /// (along the bottom side) of level `k` (0 on the source cap, `levels - 1` on the target).
 struct Structured_side_grid
@@ -89,7 +97,7 @@ inline std::vector<double> normalized_chord_lengths(const std::vector<Eigen::Vec
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Transfinite interpolation of four discrete logical sides (section 2.3), in the plane.
 ///
 /// The interpolation parameters (xi, eta) of node (i, k) solve
@@ -98,6 +106,8 @@ inline std::vector<double> normalized_chord_lengths(const std::vector<Eigen::Vec
 /// four sides exactly even when opposite sides are spaced differently.
 ///
 /// \throws Sweep_error with `UNEQUAL_OPPOSITE_SIDES`, `TOO_FEW_LEVELS` or `INVALID_LINKING_SIDE`.
+///
+/// \sa `mesh_linking_side()`
 inline std::vector<Eigen::Vector2d>
 transfinite_interpolation(const std::vector<Eigen::Vector2d>& bottom,
                           const std::vector<Eigen::Vector2d>& right,
@@ -340,9 +350,11 @@ void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const Parame
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Meshes a linking side: TFI in its parameter space, then lifting by its surface's phi, and
 /// with `Level_spacing::ARC_LENGTH` the inner levels respaced along themselves.
+///
+/// \sa `transfinite_interpolation()`, `Linking_side`
 template <class ParametricSurface, class Traits>
 Structured_side_grid mesh_linking_side(const Linking_side<ParametricSurface>& side, const Traits& traits)
 {

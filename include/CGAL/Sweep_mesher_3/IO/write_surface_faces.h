@@ -24,7 +24,7 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace IO {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// The role of a face of the solid's boundary in its sweep, as `write_surface_faces_VTU()` writes it.
 enum class Surface_face_role : int
 {
@@ -34,7 +34,7 @@ enum class Surface_face_role : int
   TARGET_CAP = 2    ///< the target cap
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// Writes the triangles of `mesh` as a VTU file (ASCII, readable by ParaView, VTK and meshio) with
 /// two integer cell arrays: `FaceId`, the face of each triangle ("face k" in the messages of
 /// `find_sweep_topology()`), and `Role`, its `Surface_face_role`. Without `caps`
@@ -46,7 +46,10 @@ enum class Surface_face_role : int
 /// \param face_of_triangle the face of each triangle, indexed by its index in `mesh`
 ///        (`Surface_patches::face_patch`, or `Solid_sweep_report::face_of_triangle`)
 /// \param caps the source and target patches of the sweep, if one was found
-/// \throws Sweep_error with code `OUTPUT_FAILED` when the file cannot be written
+/// \throws Sweep_error with code `Error_code::IO_ERROR` when the file cannot be written
+/// \pre `mesh` has no removed elements and `face_of_triangle.size() == mesh.number_of_faces()`
+///
+/// \sa `write_VTU()`, `CGAL::Sweep_3::find_sweep_topology()`, `CGAL::Sweep_3::make_surface_patches()`
 template <class Point_3>
 void write_surface_faces_VTU(const std::string& filename, const Surface_mesh<Point_3>& mesh,
                              const std::vector<std::size_t>& face_of_triangle,
