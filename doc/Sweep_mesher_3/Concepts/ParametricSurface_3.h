@@ -28,6 +28,8 @@ and `Point_3` its `Point_3` type.
 \cgalHasModelsBegin
 \cgalHasModels{`CGAL::Sweep_3::Function_surface_3`}
 \cgalHasModels{`CGAL::Sweep_3::Plane_surface_3`}
+\cgalHasModels{`CGAL::Sweep_3::Triangle_patch_surface_3`}
+\cgalHasModels{`CGAL::Sweep_3::Linking_face_surface_3`}
 \cgalHasModelsEnd
 
 \sa `SweepMesherTraits_3`

@@ -15,8 +15,12 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
-/// A surface given by any callable `uv -> Point_3`. Model of `ParametricSurface_3`.
+/// \ingroup PkgSweepMesher3Surfaces
+/// A surface given by any callable `uv -> Point_3`.
+///
+/// \cgalModels `ParametricSurface_3`
+///
+/// \sa `make_function_surface()`
 template <class Traits_, class Function>
 class Function_surface_3
 {
@@ -34,17 +38,20 @@ private:
   Function phi_;
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// Wraps a callable `Point_2 -> Point_3` as a `Function_surface_3`.
+/// \sa `Function_surface_3`
 template <class Traits, class Function>
 Function_surface_3<Traits, Function> make_function_surface(Function phi)
 {
   return Function_surface_3<Traits, Function>(std::move(phi));
 }
 
-/// \ingroup PkgSweepMesher3Ref
-/// The plane \f$ \phi(u,v) = o + u\,e_u + v\,e_v \f$. Model of `ParametricSurface_3`.
+/// \ingroup PkgSweepMesher3Surfaces
+/// The plane \f$ \phi(u,v) = o + u\,e_u + v\,e_v \f$.
 /// The axes need be neither unit nor orthogonal, only independent.
+///
+/// \cgalModels `ParametricSurface_3`
 template <class Traits_>
 class Plane_surface_3
 {
