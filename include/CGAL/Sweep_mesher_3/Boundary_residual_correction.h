@@ -26,7 +26,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The harmonic extension, on the edge graph of a cap mesh, of values given at its loop nodes:
 /// the inner nodes get the solution of the graph Laplace equation (each one the mean of its edge
 /// neighbours) with the loop nodes' values fixed. Factorized once, applied to every level.

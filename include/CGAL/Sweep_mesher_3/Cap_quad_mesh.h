@@ -25,7 +25,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// A quadrilateral cap mesh in flat arrays: node `i` has parameter `uv[i]` and point
 /// `points[i]`; each boundary loop lists node indices in the order of the mesh's border
 /// halfedges (outer loop and one loop per hole).
@@ -45,7 +45,7 @@ struct Cap_quad_mesh
   }
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Reads an all-quadrilateral `FaceGraph` (for instance a `CGAL::Surface_mesh`) with a vertex
 /// point map and a vertex uv map (`Point_2` values) into a `Cap_quad_mesh`.
 ///

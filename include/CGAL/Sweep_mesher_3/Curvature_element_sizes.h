@@ -23,7 +23,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// A boundary curve of a cap, as a polyline of the solid's vertices, and whether it is closed
 /// (its last vertex then repeats the first).
 struct Cap_curve
@@ -73,7 +73,7 @@ inline double total_turn(const Cap_curve& curve)
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The largest uniform element size at most `uniform_size` whose chords along the caps'
 /// boundary curves cut off at most `volume_budget` (a fraction) of each cap's area, predicted as
 /// h^2 / 12 times the curves' total turn (the integral of kappa ds) over the cap's area. One size

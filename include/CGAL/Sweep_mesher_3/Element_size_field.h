@@ -21,7 +21,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// A wanted element size at a point (the `--size-at x,y,z,h` option of `sweep_mesh`).
 template <class Point_3>
 struct Local_element_size
@@ -30,7 +30,7 @@ struct Local_element_size
   double size;   ///< the element size there, positive
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The element size `h(x) = min(H, min_i(h_i + g |x - p_i|))` for a uniform size `H`, local
 /// sizes `h_i` at points `p_i` and a grading `g`: around each point the size grows linearly
 /// with the distance, by `g` per unit length (0.25 by default: a neighbouring element is at

@@ -45,7 +45,7 @@ double sweep_orientation_of_quads(const Cap_quad_mesh& cap, const std::vector<Po
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Builds the hexahedra and the tagged boundary quadrilaterals of a swept mesh whose points are
 /// already in `mesh.points()`, layer by layer (node `i` of layer `k` at `k * N + i`).
 ///
@@ -56,6 +56,9 @@ double sweep_orientation_of_quads(const Cap_quad_mesh& cap, const std::vector<Po
 /// that a reversed source mesh still gives positive Jacobians while a genuinely folded element
 /// stays visible as inverted.
 /// \returns `true` when the source quads had to be reversed.
+/// \pre `mesh.points().size() == (intervals + 1) * cap.number_of_nodes()`
+///
+/// \sa `compute_layers()`
 template <class Point_3, class Traits>
 bool assemble_hexahedra(const Cap_quad_mesh& cap, std::size_t intervals,
                         const std::vector<std::vector<std::size_t>>& side_patch_of_edge,

@@ -12,7 +12,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// Where a boundary quadrilateral of a swept mesh lies.
 enum class Boundary_tag : unsigned char
 {
@@ -21,7 +21,7 @@ enum class Boundary_tag : unsigned char
   LINKING_SIDE = 3  ///< on a linking side
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// An all-hexahedral mesh: points, 8-node cells and tagged boundary quadrilaterals.
 ///
 /// Cells use the VTK_HEXAHEDRON node order: nodes 0-3 are the bottom face, ordered so that

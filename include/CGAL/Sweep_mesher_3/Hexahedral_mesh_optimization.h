@@ -34,7 +34,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// When the hexahedral mesh is optimized after the sweep.
 enum class Mesh_optimization
 {
@@ -43,7 +43,7 @@ enum class Mesh_optimization
   ALWAYS       ///< always optimize the nodes of the hexahedra below the threshold
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Options of `optimize_hexahedral_mesh()`.
 struct Hexahedral_optimization_options
 {
@@ -56,7 +56,7 @@ struct Hexahedral_optimization_options
   std::size_t max_passes = 40;
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// What `optimize_hexahedral_mesh()` found and did (scaled Jacobians as
 /// `hexahedron_scaled_jacobian()`; degenerate hexahedra count as inverted).
 struct Hexahedral_optimization_report
@@ -72,7 +72,7 @@ struct Hexahedral_optimization_report
   double seconds = 0;                     ///< time spent, measuring included
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// A boundary node that `optimize_hexahedral_mesh()` may move on its surface, in the surface's
 /// parameter space, so that it never leaves the surface (a node inside a linking side).
 struct Surface_sliding_node
@@ -465,7 +465,7 @@ inline bool optimize_sliding_node(Optimized_mesh& mesh, Surface_sliding_node& no
 } // namespace hex_optimization
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Raises the worst hexahedra of a mesh by moving its inner nodes (those on no boundary
 /// quadrilateral), the volume smoothing a non-affine sweep needs (the paper's example 7 smooths
 /// its hexahedra too). Only the nodes of hexahedra whose scaled Jacobian is below

@@ -28,7 +28,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// The value Verdict returns where a metric is undefined (`VERDICT_DBL_MAX`, 1e30).
 /// `hexahedron_scaled_jacobian()` returns it for a hexahedron with a zero-length edge (or a
 /// zero principal axis); `hexahedron_condition_number()` returns one third of it (as
@@ -150,7 +150,7 @@ Hex_quality_values hex_quality_values(const Hexahedral_mesh_3<Point_3>& mesh, st
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// The scaled Jacobian of a hexahedron, as Verdict (VTK 9.1 `vtkMeshQuality`,
 /// `HexScaledJacobian`) defines it.
 ///
@@ -170,19 +170,23 @@ Hex_quality_values hex_quality_values(const Hexahedral_mesh_3<Point_3>& mesh, st
 ///         `Compute_z_3` functors for it (every CGAL kernel does).
 /// \param p the nodes in VTK_HEXAHEDRON order (see `Hexahedral_mesh_3`).
 /// \param traits the traits object providing the coordinate functors.
+///
+/// \sa `hexahedron_condition_number()`, `scaled_jacobians()`, `compute_quality_summary()`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 double hexahedron_scaled_jacobian(const std::array<Point_3, 8>& p, const Traits& traits = Traits())
 {
   return internal::hex_quality_values(p, traits).scaled_jacobian;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// The scaled Jacobian of a quadrilateral (p0, p1, p2, p3) of space: the minimum over its
 /// corners of the triple product of the two edges leaving the corner (to the next corner, then
 /// to the previous one) with the unit normal n, divided by the two edge lengths, where n is the
 /// direction of the cross product of the diagonals (p2 - p0) and (p3 - p1). For a planar quad
 /// this is the sine of the smallest corner angle, negative at a re-entrant corner, as in
 /// `quad_scaled_jacobian_in_uv()`; a quad with a zero-length edge or parallel diagonals gets -1.
+///
+/// \sa `quad_scaled_jacobian_in_uv()`, `hexahedron_scaled_jacobian()`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 double quadrilateral_scaled_jacobian(const std::array<Point_3, 4>& p, const Traits& traits = Traits())
 {
@@ -215,7 +219,7 @@ double quadrilateral_scaled_jacobian(const std::array<Point_3, 4>& p, const Trai
   return worst;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// The condition number of a hexahedron, as Verdict (VTK 9.1 `vtkMeshQuality`,
 /// `HexCondition`, a.k.a. maximum aspect Frobenius) defines it: the maximum over the
 /// 8 corner matrices `A` of `hexahedron_scaled_jacobian()` (the centre matrix is *not* used)
@@ -224,13 +228,15 @@ double quadrilateral_scaled_jacobian(const std::array<Point_3, 4>& p, const Trai
 /// If the determinant of a corner matrix is not above 1e-30 (inverted or flat corner; note
 /// the absolute threshold) that corner contributes 1e30, so the result is
 /// `verdict_huge_value / 3` (3.33e29), exactly as VTK 9.1 reports it.
+///
+/// \sa `hexahedron_scaled_jacobian()`, `condition_numbers()`, `compute_quality_summary()`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 double hexahedron_condition_number(const std::array<Point_3, 8>& p, const Traits& traits = Traits())
 {
   return internal::hex_quality_values(p, traits).condition_number;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// Aggregated quality of a hexahedral mesh, filled by `compute_quality_summary()`.
 ///
 /// Conventions:
@@ -270,9 +276,10 @@ struct Quality_summary
   bool has_inverted() const { return number_of_inverted > 0; }
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// The scaled Jacobian of every hexahedron of `mesh`, in the order of `mesh.hexahedra()`,
 /// with the raw values of `hexahedron_scaled_jacobian()` (degenerate cells give 1e30).
+/// \sa `hexahedron_scaled_jacobian()`, `condition_numbers()`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 std::vector<double> scaled_jacobians(const Hexahedral_mesh_3<Point_3>& mesh,
                                      const Traits& traits = Traits())
@@ -283,8 +290,9 @@ std::vector<double> scaled_jacobians(const Hexahedral_mesh_3<Point_3>& mesh,
   return out;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// The condition number of every hexahedron of `mesh` (`hexahedron_condition_number()`).
+/// \sa `hexahedron_condition_number()`, `scaled_jacobians()`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 std::vector<double> condition_numbers(const Hexahedral_mesh_3<Point_3>& mesh,
                                       const Traits& traits = Traits())
@@ -295,9 +303,10 @@ std::vector<double> condition_numbers(const Hexahedral_mesh_3<Point_3>& mesh,
   return out;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// Scaled Jacobian and condition number statistics of `mesh`, with the conventions of
 /// `Quality_summary`. One pass, no allocation.
+/// \sa `print_quality_summary()`, `scaled_jacobians()`, `condition_numbers()`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 Quality_summary compute_quality_summary(const Hexahedral_mesh_3<Point_3>& mesh,
                                         const Traits& traits = Traits())
@@ -355,9 +364,10 @@ Quality_summary compute_quality_summary(const Hexahedral_mesh_3<Point_3>& mesh,
   return s;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// Writes a short human-readable block: number of hexahedra, scaled Jacobian min/mean/max,
 /// inverted and degenerate counts, condition number min/mean/max and the histogram.
+/// \sa `compute_quality_summary()`
 inline void print_quality_summary(std::ostream& os, const Quality_summary& s)
 {
   const std::ios_base::fmtflags flags = os.flags();

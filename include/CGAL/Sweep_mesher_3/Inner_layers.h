@@ -25,7 +25,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The loops of every level: node `j` of all loops (outer and holes, concatenated in a fixed
 /// order) at level `k`, for `k = 0` (source cap) to `m` (target cap). Level-major storage.
 struct Sweep_levels
@@ -42,7 +42,7 @@ struct Sweep_levels
   }
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// How each inner level was computed.
 struct Level_fit_report
 {
@@ -107,7 +107,7 @@ inline Blended_level_map blend_level_maps(const Level_affine_map_3& from_source,
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Computes the layers \f$ M_k = \phi_k(M_S) \f$ (eq. 28), k = 0..m, into `layer_points`
 /// (node `i` of layer `k` at index `k * N + i`, N the number of cap nodes).
 ///
@@ -125,6 +125,11 @@ inline Blended_level_map blend_level_maps(const Level_affine_map_3& from_source,
 ///
 /// \throws Sweep_error with `DEGENERATE_LOOPS_3` when both fits of a level are singular,
 /// `TOO_FEW_LEVELS` when m < 1, `NON_FINITE_RESULT` on a non-finite node.
+///
+/// \pre `target_nodes.size() == source_nodes.size()`, `loop_node_to_cap_node.size() == levels.loop_nodes`
+///      and `levels.nodes.size() == (levels.intervals + 1) * levels.loop_nodes`
+///
+/// \sa `fit_level_affine_map()`, `assemble_hexahedra()`
 template <class Traits>
 std::vector<Level_fit_report>
 compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_node_to_cap_node,

@@ -22,7 +22,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The affine map from the loops of a cap (level 0 or m) to the loops of level k,
 /// \f$ \phi(x) = A (x - 2 x^c_{cap} + x^c_k) + x^c_{cap} \f$: eq.\ (25) from the source,
 /// eq.\ (26) from the target.
@@ -46,7 +46,7 @@ struct Level_affine_map_3
   }
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// A map \f$ x \mapsto A x + b \f$ from the loops of a cap to those of a level.
 struct Level_linear_map_3
 {
@@ -55,12 +55,14 @@ struct Level_linear_map_3
   bool valid = false; ///< false when the loops do not determine the map (collinear nodes)
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The least-squares similarity (rotation, uniform scale and translation; Umeyama's method)
 /// that maps the cap loop nodes `cap_loops` onto the level loop nodes `level_loops`. It is the
 /// fallback of the inner layers when the affine maps of eq. (25)-(26) are singular from both
 /// caps (planar loops whose centroid lies in both cap planes, as half way along a full turn of a
 /// helix whose caps contain its axis): three or more non-collinear nodes always determine it.
+///
+/// \sa `fit_level_affine_map()`
 inline Level_linear_map_3 fit_level_similarity_map(const std::vector<Eigen::Vector3d>& cap_loops,
                                                    const std::vector<Eigen::Vector3d>& level_loops)
 {
@@ -130,7 +132,7 @@ inline Level_affine_map_3 fit_level_affine_map_unchecked(const std::vector<Eigen
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Fits the map from the cap loop nodes `cap_nodes` (level 0 or level m) to the level-k loop
 /// nodes `level_nodes` (same order) in Knupp's coordinates (eq.\ 24), which keep the system
 /// regular when the cap loops are planar.
@@ -142,6 +144,8 @@ inline Level_affine_map_3 fit_level_affine_map_unchecked(const std::vector<Eigen
 /// `DEGENERATE_LOOPS_3` when the reciprocal condition number of the 9x9 system is below
 /// `min_reciprocal_condition` (collinear loops, or planar loops whose level centroid lies
 /// in the cap plane).
+///
+/// \sa `fit_level_similarity_map()`, `compute_layers()`
 inline Level_affine_map_3
 fit_level_affine_map(const std::vector<Eigen::Vector3d>& cap_nodes,
                      const std::vector<Eigen::Vector3d>& level_nodes,

@@ -38,7 +38,7 @@ Target_point convert_point_for_lcc(const Source_point& p)
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// Adds the hexahedra of `mesh` to the 3D linear cell complex `lcc` (for example a
 /// `CGAL::Linear_cell_complex_for_combinatorial_map<3,3>`), one 3-cell per hexahedron, and
 /// 3-sews every face shared by two hexahedra, so that the boundary quadrilaterals of the

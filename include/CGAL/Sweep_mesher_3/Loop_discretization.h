@@ -22,7 +22,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// A point of a polyline: `t` in [0, 1] along the segment from vertex `segment` to `segment + 1`.
 /// Points of a triangulated surface's edges carry over to any piecewise-linear parameterization
 /// of that surface by the same interpolation.
@@ -32,7 +32,7 @@ struct Polyline_position
   double t = 0;
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The arc length from the first vertex of `polyline` to each vertex.
 /// \param polyline the polyline's vertices
 inline std::vector<double> cumulative_arc_lengths(const std::vector<Eigen::Vector3d>& polyline)
@@ -42,7 +42,7 @@ inline std::vector<double> cumulative_arc_lengths(const std::vector<Eigen::Vecto
   return length;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The position at arc-length fraction `fraction` (in [0, 1]) of a polyline whose cumulative
 /// arc lengths are `length` (see `cumulative_arc_lengths()`).
 /// \param length the cumulative arc lengths, at least two
@@ -60,7 +60,7 @@ inline Polyline_position position_at_arc_length_fraction(const std::vector<doubl
   return p;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The `intervals + 1` positions that split the open polyline `polyline` into `intervals` pieces
 /// of equal arc length; the first and last are its end vertices exactly.
 ///
@@ -68,6 +68,8 @@ inline Polyline_position position_at_arc_length_fraction(const std::vector<doubl
 /// \param intervals the number of pieces, at least one
 /// \throws Sweep_error with `TOO_FEW_BOUNDARY_NODES` for fewer than two vertices or no interval,
 /// `DEGENERATE_LOOPS_3` for a polyline of zero length.
+///
+/// \sa `split_polyline_by_element_size()`, `point_on_polyline()`
 inline std::vector<Polyline_position>
 split_polyline_by_arc_length(const std::vector<Eigen::Vector3d>& polyline, std::size_t intervals)
 {
@@ -87,12 +89,14 @@ split_polyline_by_arc_length(const std::vector<Eigen::Vector3d>& polyline, std::
   return nodes;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Samples of the number of elements of size `size` along a polyline, the integral of
 /// ds / size(s) from its first vertex: (position, count) pairs in order, each segment sampled
 /// finely enough (pieces of at most a quarter of the local size, at most 64 per segment) for a
 /// graded size to be followed inside a long segment.
 /// \tparam SizeField a callable `double(const Eigen::Vector3d&)` returning a positive size
+///
+/// \sa `element_count_along()`
 template <class SizeField>
 std::vector<std::pair<Polyline_position, double>>
 element_count_samples(const std::vector<Eigen::Vector3d>& polyline, const SizeField& size)
@@ -115,7 +119,7 @@ element_count_samples(const std::vector<Eigen::Vector3d>& polyline, const SizeFi
   return samples;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The number of elements of size `size` that fit along `polyline`, not rounded: the integral
 /// of ds / size(s) (see `element_count_samples()`).
 template <class SizeField>
@@ -124,13 +128,15 @@ double element_count_along(const std::vector<Eigen::Vector3d>& polyline, const S
   return element_count_samples(polyline, size).back().second;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The `intervals + 1` positions that split the open polyline `polyline` into `intervals` pieces
 /// holding equal numbers of elements of size `size`: where the size is small the nodes are
 /// close. With a constant size this is `split_polyline_by_arc_length()`. The first and last
 /// positions are the end vertices exactly.
 /// \tparam SizeField a callable `double(const Eigen::Vector3d&)` returning a positive size
 /// \throws Sweep_error as `split_polyline_by_arc_length()` does.
+///
+/// \sa `split_polyline_by_arc_length()`, `element_count_samples()`
 template <class SizeField>
 std::vector<Polyline_position> split_polyline_by_element_size(const std::vector<Eigen::Vector3d>& polyline,
                                                               std::size_t intervals, const SizeField& size)
@@ -154,14 +160,14 @@ std::vector<Polyline_position> split_polyline_by_element_size(const std::vector<
   return nodes;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The point of `polyline` at `position`.
 inline Eigen::Vector3d point_on_polyline(const std::vector<Eigen::Vector3d>& polyline, const Polyline_position& position)
 {
   return (1 - position.t) * polyline[position.segment] + position.t * polyline[position.segment + 1];
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Interval counts for curves of the given lengths and element size `h`: each count is the
 /// nearest integer to length / h, at least 1. With `even_total`, when the sum is odd, the one
 /// count whose change by one (up or down, never below 1) moves its element size least away
@@ -172,6 +178,8 @@ inline Eigen::Vector3d point_on_polyline(const std::vector<Eigen::Vector3d>& pol
 /// \param h the target element size, positive
 /// \param even_total whether the sum of the counts must be even
 /// \throws Sweep_error with `TOO_FEW_BOUNDARY_NODES` for a non-positive or non-finite `h`.
+///
+/// \sa `even_interval_counts()`
 inline std::vector<std::size_t> interval_counts(const std::vector<double>& lengths, double h, bool even_total)
 {
   if(!(h > 0) || !std::isfinite(h))
@@ -207,7 +215,7 @@ inline std::vector<std::size_t> interval_counts(const std::vector<double>& lengt
   return counts;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Interval counts that are each even: the even number (at least 2) nearest to length / h.
 /// Even sides between the corners of a cap let its quadrilateral mesher keep every corner as a
 /// coarse node with every coarse edge spanning two fine edges; an odd side forces a coarse edge
@@ -215,6 +223,8 @@ inline std::vector<std::size_t> interval_counts(const std::vector<double>& lengt
 /// \param lengths the length of each curve
 /// \param h the target element size, positive
 /// \throws Sweep_error with `TOO_FEW_BOUNDARY_NODES` for a non-positive or non-finite `h`.
+///
+/// \sa `interval_counts()`
 inline std::vector<std::size_t> even_interval_counts(const std::vector<double>& lengths, double h)
 {
   std::vector<std::size_t> counts = interval_counts(lengths, h, false); // checks h

@@ -20,11 +20,11 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Below this reciprocal condition number a normal matrix is treated as singular.
 constexpr double default_min_reciprocal_condition = 1e-10;
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The affine map \f$ \psi_0(u) = A_0 (u - u^c_S) + u^c_T \f$ of eq.\ (14).
 struct Parametric_affine_map_2
 {
@@ -97,7 +97,7 @@ double reciprocal_condition_number(const SymmetricMatrix& N)
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Fits the map \f$ \psi_0 \f$ of eq.\ (14) such that `source_uv[i]` maps to `target_uv[i]`
 /// in the least-squares sense (eq.\ 5-13). The nodes are those of all boundary loops of the
 /// caps, outer loop and holes, in corresponding order.

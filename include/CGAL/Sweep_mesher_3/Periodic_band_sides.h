@@ -38,7 +38,7 @@ inline std::vector<double> unwrap_periodic_parameters(const std::vector<double>&
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Cuts a periodic band into `number_of_sides` linking sides with corners at loop nodes
 /// `q * n / number_of_sides`. Node `i` of the cap loop has band parameter `(bottom_s[i], 0)` on
 /// the source cap and `(top_s[i], 1)` on the target cap; level `k` of the linking edges lies at
@@ -93,7 +93,7 @@ make_periodic_band_sides(const BandSurface& band, const std::vector<double>& bot
   return sides;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// `m + 1` uniformly spaced levels `k / m`.
 inline std::vector<double> uniform_levels(std::size_t m)
 {

@@ -42,7 +42,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// What `make_quad_mesh_of_uv_domain()` built. Mesh vertex `loop_first_vertex[k] + i` is node
 /// `i` of input loop `k`, in the input order; interior vertices follow the boundary vertices.
 struct Quad_mesh_of_uv_domain_report
@@ -823,7 +823,7 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
 } // namespace uv_quad
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Quality
 /// Quality of the quadrilateral `(p0, p1, p2, p3)` of the uv plane: the minimum over its four
 /// corners of the cross product of the two edges leaving the corner, divided by their lengths
 /// (the sine of the corner angle). It is positive if and only if the quad is strictly convex and
@@ -833,6 +833,7 @@ Quad_builder build_uv_quads(const std::vector<std::vector<std::size_t>>& oriente
 /// \param p1 second corner
 /// \param p2 third corner
 /// \param p3 fourth corner
+/// \sa `quadrilateral_scaled_jacobian()`
 template <class Point_2>
 double quad_scaled_jacobian_in_uv(const Point_2& p0, const Point_2& p1, const Point_2& p2, const Point_2& p3)
 {
@@ -840,7 +841,7 @@ double quad_scaled_jacobian_in_uv(const Point_2& p0, const Point_2& p1, const Po
   return internal::uv_quad::scaled_jacobian(to_uv(p0), to_uv(p1), to_uv(p2), to_uv(p3));
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Fills `mesh` with an all-quadrilateral mesh of the planar domain bounded by
 /// `boundary_loops` in uv, lifted by `cap.point()`. The loops (the outer loop and one per hole,
 /// any orientation) give the boundary nodes: each one is a mesh vertex with exactly its input
@@ -889,6 +890,8 @@ double quad_scaled_jacobian_in_uv(const Point_2& p0, const Point_2& p1, const Po
 ///   `TOO_FEW_BOUNDARY_NODES` for a loop of fewer than 3 nodes, `INVALID_SOURCE_MESH` for
 ///   non-finite or repeated nodes, loops of zero area, crossing or nested loops, a sizing field
 ///   that is not positive, or when no valid quad mesh was obtained (the message names the quad).
+///
+/// \sa `smooth_quad_mesh_in_uv()`, `make_cap_quad_mesh()`
 template <class Point_3, class Point_2, class SizingField, class CapSurface>
 typename std::enable_if<!std::is_arithmetic<SizingField>::value, Quad_mesh_of_uv_domain_report>::type
 make_quad_mesh_of_uv_domain(Surface_mesh<Point_3>& mesh, const std::vector<std::vector<Point_2>>& boundary_loops,
@@ -1051,7 +1054,7 @@ make_quad_mesh_of_uv_domain(Surface_mesh<Point_3>& mesh, const std::vector<std::
   return report;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// `make_quad_mesh_of_uv_domain()` with the same target edge length everywhere.
 /// \tparam Point_3 the point type of the mesh
 /// \tparam Point_2 a point type of a CGAL kernel

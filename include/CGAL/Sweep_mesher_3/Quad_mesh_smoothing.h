@@ -25,7 +25,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Options of `smooth_quad_mesh_in_uv()`.
 struct Quad_smoothing_options
 {
@@ -37,7 +37,7 @@ struct Quad_smoothing_options
   double optimize_below = 0.8;
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// What `smooth_quad_mesh_in_uv()` did: quality (`quad_scaled_jacobian_in_uv()` semantics)
 /// before and after.
 struct Quad_smoothing_report
@@ -292,7 +292,7 @@ inline Quad_smoothing_report smooth(std::vector<Point>& uv, const std::vector<st
 } // namespace quad_smoothing
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Smooths the interior vertices of a quadrilateral mesh in its parameter plane and lifts them
 /// back through `surface`. Border vertices do not move. The moves are averaging moves (towards
 /// the mean of the edge neighbours, or towards the parallelogram rule's point, whichever helps

@@ -60,7 +60,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// What `read_solid()` (or `solid_from_polygon_soup()`) read, repaired and measured.
 ///
 /// The repairs counted here are the only ones made; anything else that is wrong with the input
@@ -101,7 +101,7 @@ struct Solid_input_report
   }
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// At most this many pairs of intersecting faces are searched for (and counted in the message)
 /// when a surface is found to intersect itself.
 constexpr unsigned int maximum_reported_self_intersections = 1000;
@@ -257,7 +257,7 @@ void check_soup_topology(const std::vector<Point_3>& points,
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// Turns a polygon soup into a valid, closed, outward-oriented triangle mesh of one solid, or
 /// refuses it. This is the validation of `read_solid()`, for a soup already in memory.
 ///
@@ -290,6 +290,8 @@ void check_soup_topology(const std::vector<Point_3>& points,
 ///
 /// \returns the report, with `filename` and `format` empty
 /// \throws Sweep_error with one of the codes above and a message a user can act on
+///
+/// \sa `read_solid()`
 template <class Point_3>
 Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
                                            std::vector<std::vector<std::size_t>> polygons,
@@ -463,7 +465,7 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
   return report;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// Reads a solid from its boundary surface: OFF, OBJ, STL (ASCII or binary) or PLY, chosen by
 /// the extension of `filename` (letter case ignored).
 ///
@@ -502,6 +504,8 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
 /// \returns the report on what was read and repaired, with the counts, bounding box and volume
 ///          of `mesh`
 /// \throws Sweep_error with a message a user can act on
+///
+/// \sa `solid_from_polygon_soup()`, `find_sweep_topology()`
 template <class Point_3>
 Solid_input_report read_solid(const std::string& filename, Surface_mesh<Point_3>& mesh)
 {

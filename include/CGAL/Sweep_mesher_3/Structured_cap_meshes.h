@@ -66,7 +66,7 @@ ellipse_arc_by_arc_length(double A, double B, double a0, double a1, std::size_t 
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Fills `mesh` with an O-grid quadrilateral mesh of the ellipse
 /// \f$ (u/A)^2 + (v/B)^2 \le 1 \f$ of the cap's parameter space, lifted by `cap.point()`:
 /// a central `nu x nv` rectangular block inscribed in the ellipse scaled by `block_scale`, its
@@ -77,6 +77,8 @@ ellipse_arc_by_arc_length(double A, double B, double a0, double a1, std::size_t 
 ///
 /// Choose `A`, `B` so that the map from uv to the cap is close to a similarity: the O-grid is
 /// made for the parameter space, and a stretched parameterization stretches its cells.
+///
+/// \sa `make_disc_o_grid()`, `make_annulus_polar_grid()`, `make_cap_quad_mesh()`
 template <class Point_3, class CapSurface, class Traits>
 void make_ellipse_o_grid(Surface_mesh<Point_3>& mesh, const CapSurface& cap, double A, double B,
                          std::size_t nu, std::size_t nv, std::size_t radial_layers, double block_scale,
@@ -142,9 +144,11 @@ void make_ellipse_o_grid(Surface_mesh<Point_3>& mesh, const CapSurface& cap, dou
   }
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The O-grid of the unit disc: `make_ellipse_o_grid()` with `A = B = 1`, an `n x n` block of
 /// half side 0.45 and `4n` boundary nodes at angles \f$ -\pi/4 + 2\pi p / (4n) \f$.
+///
+/// \sa `make_ellipse_o_grid()`
 template <class Point_3, class CapSurface, class Traits>
 void make_disc_o_grid(Surface_mesh<Point_3>& mesh, const CapSurface& cap, std::size_t n,
                       std::size_t radial_layers, const Traits& traits, const std::string& uv_property = "v:uv")
@@ -152,10 +156,12 @@ void make_disc_o_grid(Surface_mesh<Point_3>& mesh, const CapSurface& cap, std::s
   make_ellipse_o_grid(mesh, cap, 1., 1., n, n, radial_layers, 0.45 * std::sqrt(2.), traits, uv_property);
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// Fills `mesh` with a polar grid of the annulus `inner_radius <= |uv| <= outer_radius` of the
 /// cap's parameter space: `angular` nodes per circle, starting at angle 0, and `radial` layers.
 /// Quads are counterclockwise in uv.
+///
+/// \sa `make_ellipse_o_grid()`, `make_cap_quad_mesh()`
 template <class Point_3, class CapSurface, class Traits>
 void make_annulus_polar_grid(Surface_mesh<Point_3>& mesh, const CapSurface& cap, double inner_radius,
                              double outer_radius, std::size_t angular, std::size_t radial, const Traits& traits,

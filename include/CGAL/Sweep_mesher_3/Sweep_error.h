@@ -11,7 +11,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Errors
 /// What went wrong, for callers that branch on the kind of failure.
 enum class Error_code
 {
@@ -44,7 +44,7 @@ enum class Error_code
   FOLDED_TARGET_CAP             ///< the projected target cap mesh folds and the target smoothing could not unfold it
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Errors
 /// The exception thrown on invalid or degenerate input; `what()` is a message a user can act on.
 class Sweep_error : public std::runtime_error
 {

@@ -24,7 +24,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The boundary data of a sweep, in the order of the source cap's boundary loops.
 struct Sweep_boundary
 {
@@ -124,7 +124,7 @@ inline Band_loops chain_band(const std::vector<Structured_side_grid>& sides, std
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Assembles the sweep boundary from the linking-side grids, one band (a cyclic sequence of
 /// sides) per cap loop. Level 0 takes the source mesh's boundary points and level m the target
 /// points \f$ \phi_T(u_T) \f$, so both caps conform exactly; the side grids must agree with

@@ -38,20 +38,20 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// Default bound, in degrees, on the angle between the normals of two adjacent triangles above
 /// which their common edge is sharp and separates two faces (patches). 40 degrees keeps a
 /// coarsely tessellated smooth surface (a 10-gon cylinder turns by 36 degrees per edge) in one
 /// piece while the usual junctions between caps and sides (60 to 90 degrees) are cut.
 constexpr double default_sharp_edge_angle = 40.;
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// Default bound, in degrees, on how far the interior angle of a patch at a vertex of its
 /// boundary may differ from 180 degrees before the vertex is a corner even though the
 /// neighbouring patch is the same on both sides.
 constexpr double default_corner_angle = 30.;
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// The faces (patches) of a closed triangle mesh split along its sharp edges, with their
 /// boundary loops and logical sides.
 ///
@@ -346,7 +346,7 @@ Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh&
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// Splits a closed triangle mesh into patches along its sharp edges (with
 /// `CGAL::Polygon_mesh_processing::sharp_edges_segmentation()`) and computes the boundary
 /// loops, corners and logical sides of every patch.
@@ -362,6 +362,8 @@ Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh&
 ///        cap meeting its side through a tangent fillet or at a shallow angle) become patches of
 ///        their own (see `internal/Planar_regions.h`)
 /// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
+///
+/// \sa `find_sweep_topology()`, `nearest_patch()`
 template <class TriangleMesh>
 Surface_patches<TriangleMesh>
 make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default_sharp_edge_angle,
@@ -380,7 +382,7 @@ make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default
   return result;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// The patch whose triangles are closest to `point` (ties: the lower patch id). This is how a
 /// user names a cap by a point near it.
 ///
@@ -410,7 +412,7 @@ std::size_t nearest_patch(const TriangleMesh& mesh, const Surface_patches<Triang
   return best;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// Options of `find_sweep_topology()`.
 ///
 /// \tparam Point_3 the point type of the mesh
@@ -427,7 +429,7 @@ struct Sweep_topology_options
   std::optional<Point_3> target_near;
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// The sweep of a closed solid: its patches, the two caps and, for each source loop, the band
 /// of linking faces that joins it to a target loop. Computed by `find_sweep_topology()`.
 ///
@@ -1119,7 +1121,7 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Solid
 /// Finds the source cap, the target cap and the linking bands of a one-to-one sweepable solid.
 ///
 /// The boundary is split into patches by `make_surface_patches()`: at sharp edges, and, when no
@@ -1154,6 +1156,8 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
 /// \throws Sweep_error with code `Error_code::NOT_SWEEPABLE` when no pair qualifies, or when the
 ///         named caps do not; the message says why (for instance "face 12 has 5 logical sides")
 /// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
+///
+/// \sa `make_surface_patches()`, `read_solid()`
 template <class TriangleMesh>
 Sweep_topology<TriangleMesh>
 find_sweep_topology(const TriangleMesh& mesh,

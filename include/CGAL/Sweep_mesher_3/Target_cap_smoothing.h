@@ -30,7 +30,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// When the target cap mesh is smoothed after its projection.
 enum class Target_smoothing
 {
@@ -39,7 +39,7 @@ enum class Target_smoothing
   ALWAYS       ///< always smooth the target's interior nodes
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The method whose target cap mesh `smooth_target_cap_parameters()` kept.
 enum class Target_smoothing_method
 {
@@ -49,7 +49,7 @@ enum class Target_smoothing_method
   OPTIMIZATION_UNTANGLING ///< the fallback: the harmonic map untangled by Knupp's optimization, then the guarded smoother
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// What the target smoothing found and did; qualities are scaled Jacobians of the quads in the
 /// target's parameter space (`quad_scaled_jacobian_in_uv()` semantics, 1 for a rectangle).
 struct Target_smoothing_report
@@ -154,7 +154,7 @@ inline void untangle_from_harmonic_map(const std::vector<Point>& source_uv, std:
 } // namespace target_smoothing
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Smooths the interior nodes of the projected target cap in its parameter space (the paper's
 /// target smoothing, section 3, examples 5 and 7), boundary nodes fixed, when `policy` asks for
 /// it. First Laplacian untangling of the folded region and the guarded smoother of

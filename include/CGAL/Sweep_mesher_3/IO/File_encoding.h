@@ -9,7 +9,7 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace IO {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// How the writers encode numbers. Binary files are about a third of the size of text ones and
 /// are written without formatting a number; every reader we test (VTK, meshio, Gmsh) reads both.
 enum class File_encoding

@@ -20,7 +20,7 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace IO {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// Writes `mesh` in the ASCII MEDIT format (`.mesh`, `MeshVersionFormatted 2`, i.e.\ double
 /// precision coordinates): `Vertices` with reference 0, `Quadrilaterals` (the boundary
 /// quadrilaterals, outward oriented) with the `Boundary_tag` value as reference (1 source cap,
@@ -34,6 +34,8 @@ namespace IO {
 /// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
 /// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, or if the
 ///         mesh has an out-of-range vertex index or a non-finite coordinate.
+///
+/// \sa `write_hexahedral_mesh()`, `write_VTU()`, `write_MSH()`
 template <class Point_3>
 void write_MEDIT(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh)
 {

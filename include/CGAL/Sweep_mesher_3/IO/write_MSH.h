@@ -80,7 +80,7 @@ private:
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// Writes `mesh` in the Gmsh MSH 4.1 format, binary (the default: counts and tags as 8-byte
 /// size_t, entity tags and element types as 4-byte int, coordinates as doubles, in the machine's
 /// byte order, which the format's header records) or ASCII.
@@ -100,6 +100,8 @@ private:
 /// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
 /// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, or if the
 ///         mesh has an out-of-range vertex index or a non-finite coordinate.
+///
+/// \sa `write_hexahedral_mesh()`, `write_VTU()`, `write_MEDIT()`
 template <class Point_3>
 void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh,
                File_encoding encoding = File_encoding::BINARY)

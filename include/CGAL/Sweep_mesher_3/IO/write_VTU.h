@@ -25,7 +25,7 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace IO {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// One value per hexahedron (for example a quality measure such as "scaled_jacobian"),
 /// written as cell data by the writers that support it.
 struct Cell_scalar_field
@@ -76,7 +76,7 @@ inline std::string xml_escaped(const std::string& text)
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// Writes `mesh` as a VTK XML UnstructuredGrid (`.vtu`): the hexahedra as VTK_HEXAHEDRON cells
 /// (type 12, the node order of `Hexahedral_mesh_3`), the points as doubles, and one Float64
 /// cell-data array per entry of `cell_fields`. `File_encoding::BINARY` (the default) puts the
@@ -90,6 +90,8 @@ inline std::string xml_escaped(const std::string& text)
 /// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, if a field
 ///         does not have exactly one finite value per hexahedron, or if the mesh has an
 ///         out-of-range vertex index or a non-finite coordinate.
+///
+/// \sa `write_hexahedral_mesh()`, `write_MSH()`, `write_MEDIT()`, `Cell_scalar_field`
 template <class Point_3>
 void write_VTU(const std::string& filename,
                const Hexahedral_mesh_3<Point_3>& mesh,

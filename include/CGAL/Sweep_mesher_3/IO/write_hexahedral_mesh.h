@@ -21,7 +21,7 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace IO {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// Writes `mesh` in the format given by the extension of `filename` (case-insensitive):
 /// `.vtu` (`write_VTU()`), `.msh` (`write_MSH()`, Gmsh 4.1) or `.mesh` (`write_MEDIT()`).
 ///
@@ -31,6 +31,8 @@ namespace IO {
 ///
 /// \throws Sweep_error with `Error_code::IO_ERROR` for an unknown extension and for any failure
 ///         of the chosen writer; an existing file of that name is then left untouched.
+///
+/// \sa `write_VTU()`, `write_MSH()`, `write_MEDIT()`
 template <class Point_3>
 void write_hexahedral_mesh(const std::string& filename,
                            const Hexahedral_mesh_3<Point_3>& mesh,
