@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_H
 #define CGAL_SWEEP_MESHER_3_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The entry point: one-to-one sweeping after Roca, Sarrate and Huerta, "Surface mesh projection
 // for hexahedral mesh generation by sweeping" (IMR 2004). Each stage lives in its own header
 // under CGAL/Sweep_mesher_3/; this class runs them in order.
@@ -33,7 +35,7 @@
 
 namespace CGAL {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Main
 /// Generates an all-hexahedral mesh of a one-to-one sweepable volume.
 ///
 /// The input is

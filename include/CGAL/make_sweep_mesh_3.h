@@ -3,6 +3,8 @@
 #ifndef CGAL_MAKE_SWEEP_MESH_3_H
 #define CGAL_MAKE_SWEEP_MESH_3_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The package's main entry: a triangulated solid in, hexahedra out.
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_BOUNDARY_RESIDUAL_CORRECTION_H
 #define CGAL_SWEEP_MESHER_3_BOUNDARY_RESIDUAL_CORRECTION_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The blended affine map of a level (eq. 27) fits the level's loop nodes only in the least-squares
 // sense, while the layer takes those loop nodes exactly: where the level is not an affine image of
 // the caps (sections that change shape along a loft), the layer's inner nodes next to the wall
@@ -24,7 +26,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The harmonic extension, on the edge graph of a cap mesh, of values given at its loop nodes:
 /// the inner nodes get the solution of the graph Laplace equation (each one the mean of its edge
 /// neighbours) with the loop nodes' values fixed. Factorized once, applied to every level.

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
 #define CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // A default element size that resolves the part: where the caps' boundary curves bend, a chord of
 // length h cuts off about h^2 kappa / 12 of area per unit length of curve (a circular segment of
 // sagitta h^2 kappa / 8), and the swept mesh loses that much volume per unit of area. This stage
@@ -21,13 +23,13 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The volume the default element size may lose to the chords of curved cap boundaries, as a
 /// fraction (predicted, `curvature_element_size()`): 0.4 %, so that the mesh's volume is within
 /// 1 % of the solid's with room for the other approximations (curved caps, bent sweeps).
 constexpr double default_volume_budget = 0.004;
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// A boundary curve of a cap, as a polyline of the solid's vertices, and whether it is closed
 /// (its last vertex then repeats the first).
 struct Cap_curve
@@ -77,7 +79,7 @@ inline double total_turn(const Cap_curve& curve)
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The largest uniform element size at most `uniform_size` whose chords along the caps'
 /// boundary curves cut off at most `volume_budget` (a fraction) of each cap's area, predicted as
 /// h^2 / 12 times the curves' total turn (the integral of kappa ds) over the cap's area. One size

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_HEXAHEDRA_FROM_LAYERS_H
 #define CGAL_SWEEP_MESHER_3_HEXAHEDRA_FROM_LAYERS_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The last step of section 2.4: hexahedra join corresponding quadrilaterals of consecutive
 // layers, oriented so that every valid element has a positive Jacobian.
 
@@ -43,7 +45,7 @@ double sweep_orientation_of_quads(const Cap_quad_mesh& cap, const std::vector<Po
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Builds the hexahedra and the tagged boundary quadrilaterals of a swept mesh whose points are
 /// already in `mesh.points()`, layer by layer (node `i` of layer `k` at `k * N + i`).
 ///
@@ -54,6 +56,9 @@ double sweep_orientation_of_quads(const Cap_quad_mesh& cap, const std::vector<Po
 /// that a reversed source mesh still gives positive Jacobians while a genuinely folded element
 /// stays visible as inverted.
 /// \returns `true` when the source quads had to be reversed.
+/// \pre `mesh.points().size() == (intervals + 1) * cap.number_of_nodes()`
+///
+/// \sa `compute_layers()`
 template <class Point_3, class Traits>
 bool assemble_hexahedra(const Cap_quad_mesh& cap, std::size_t intervals,
                         const std::vector<std::vector<std::size_t>>& side_patch_of_edge,

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_LINEAR_CELL_COMPLEX_CONVERSION_H
 #define CGAL_SWEEP_MESHER_3_LINEAR_CELL_COMPLEX_CONVERSION_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 
 #include <CGAL/Cartesian_converter.h>
@@ -36,7 +38,7 @@ Target_point convert_point_for_lcc(const Source_point& p)
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// Adds the hexahedra of `mesh` to the 3D linear cell complex `lcc` (for example a
 /// `CGAL::Linear_cell_complex_for_combinatorial_map<3,3>`), one 3-cell per hexahedron, and
 /// 3-sews every face shared by two hexahedra, so that the boundary quadrilaterals of the

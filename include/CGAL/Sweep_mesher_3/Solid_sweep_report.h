@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_SOLID_SWEEP_REPORT_H
 #define CGAL_SWEEP_MESHER_3_SOLID_SWEEP_REPORT_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_optimization.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
 #include <CGAL/Sweep_mesher_3/Target_cap_smoothing.h>

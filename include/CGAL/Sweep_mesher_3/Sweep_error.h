@@ -3,13 +3,15 @@
 #ifndef CGAL_SWEEP_MESHER_3_SWEEP_ERROR_H
 #define CGAL_SWEEP_MESHER_3_SWEEP_ERROR_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <stdexcept>
 #include <string>
 
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Errors
 /// What went wrong, for callers that branch on the kind of failure.
 enum class Error_code
 {
@@ -44,7 +46,7 @@ enum class Error_code
   CANCELLED                     ///< the visitor asked to stop (`SweepMesherVisitor_3::stop_requested()`)
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Errors
 /// The exception thrown on invalid or degenerate input; `what()` is a message a user can act on.
 class Sweep_error : public std::runtime_error
 {

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_SWEEP_VISITOR_H
 #define CGAL_SWEEP_MESHER_3_SWEEP_VISITOR_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <string>
 
 namespace CGAL {

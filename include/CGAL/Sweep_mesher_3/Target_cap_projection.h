@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_TARGET_CAP_PROJECTION_H
 #define CGAL_SWEEP_MESHER_3_TARGET_CAP_PROJECTION_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // Section 2.2, eq. (15): the target cap mesh is the source mesh mapped in parameter space by
 // psi_0 and lifted by the target's phi. No root finding: nodes lie on the target by construction.
 
@@ -19,7 +21,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The target cap mesh: node `i` corresponds to node `i` of the source cap mesh
 /// (the correspondence is stored once, by order), with its target parameter and point.
 struct Target_cap_nodes
@@ -28,7 +30,7 @@ struct Target_cap_nodes
   std::vector<Eigen::Vector3d> points;
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The target parameters of the source cap nodes (eq.\ 14): interior node `i` at
 /// \f$ \psi_0(u_S) \f$; boundary node `source_cap.boundary_loops[l][j]` at the given target
 /// parameter `target_boundary_uv[l][j]`, so the target mesh conforms to the linking sides.
@@ -49,7 +51,7 @@ inline std::vector<Eigen::Vector2d> target_cap_parameters(const Cap_quad_mesh& s
   return uv;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Lifts target parameters onto the target cap (eq.\ 15): `target.points[i]` is
 /// \f$ \phi_T(\) `target.uv[i]` \f$. Outside the domain of a surface defined on a bounded
 /// domain (its `point_if_in_domain()` is empty) a node is flagged in the result (its point is
@@ -79,7 +81,7 @@ std::vector<bool> lift_target_cap_nodes(Target_cap_nodes& target, const Parametr
   return outside;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// The error for node `i` of `target`, flagged outside the target cap by
 /// `lift_target_cap_nodes()`, with its target parameter and `advice`.
 template <class ParametricSurface, class Traits>
@@ -94,7 +96,7 @@ Sweep_error projection_outside_target_error(std::size_t i, const Target_cap_node
   return Sweep_error(Error_code::PROJECTION_OUTSIDE_TARGET, msg.str());
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Sweep
 /// Projects the source cap nodes onto the target cap, eq.\ (14) then (15), without smoothing:
 /// `target_cap_parameters()` then `lift_target_cap_nodes()`.
 ///

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_TRIANGLE_PATCH_PARAMETERIZATION_H
 #define CGAL_SWEEP_MESHER_3_TRIANGLE_PATCH_PARAMETERIZATION_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The parameterization stage for triangulated solids: a face (patch) of a closed triangle mesh
 // becomes a model of ParametricSurface_3.
 // - a cap (a disc, or a disc with holes) is mapped onto the unit disc, only the outer loop fixed;
@@ -58,7 +60,7 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// A method of `CGAL::Surface_mesh_parameterization` that maps a patch onto its fixed border
 /// (unit circle or unit square); `Triangle_patch_parameterization_options::parameterizers`
 /// lists the ones to try, in order.
@@ -77,7 +79,7 @@ enum class Patch_parameterizer
   TUTTE_BARYCENTRIC_HOLES_FILLED ///< Tutte's weights on a copy whose holes are closed by a fan
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// The name of a parameterizer in messages ("mean value", "Tutte barycentric", ...).
 /// \param method the parameterizer to name
 inline std::string to_string(Patch_parameterizer method)
@@ -95,7 +97,7 @@ inline std::string to_string(Patch_parameterizer method)
   return "unknown";
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// The parameter domain of a `Triangle_patch_surface_3`.
 enum class Patch_domain
 {
@@ -109,7 +111,7 @@ enum class Patch_domain
   SEAMED_BAND
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// Which copy of a vertex of the seam of a band `Triangle_patch_surface_3::uv_of()` returns.
 enum class Seam_copy
 {
@@ -117,7 +119,7 @@ enum class Seam_copy
   AT_S_1  ///< the copy on the side s = 1
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// Options of `parameterize_cap_patch()`, `parameterize_linking_patch()` and
 /// `parameterize_band_patch()`.
 struct Triangle_patch_parameterization_options
@@ -147,7 +149,7 @@ struct Triangle_patch_parameterization_options
   std::string patch_name = "the patch";
 };
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// One parameterizer tried on a patch, and what came out.
 struct Patch_parameterization_attempt
 {
@@ -200,10 +202,11 @@ namespace internal {
 template <class Point_3> struct Triangle_patch_builder;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// A face (patch) of a triangle mesh with a bijective uv map onto the unit disc or the unit
-/// square. Model of `ParametricSurface_3`: `point()` locates the uv in the parameterized
-/// triangles and interpolates their 3D corners barycentrically.
+/// square. `point()` locates the uv in the parameterized triangles and interpolates their 3D
+/// corners barycentrically; the domain is bounded (`point_if_in_domain()`).
+/// \cgalModels `ParametricSurface_3`
 ///
 /// Made by `parameterize_cap_patch()`, `parameterize_linking_patch()` or
 /// `parameterize_band_patch()`. Copies are cheap and share the (immutable) patch data.
@@ -1126,7 +1129,7 @@ struct Triangle_patch_builder
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// The faces of `mesh` whose patch id is `patch`.
 /// \tparam Point_3 the point type of the mesh
 /// \tparam FacePatchMap a readable property map from the faces of `mesh` to patch ids
@@ -1144,7 +1147,7 @@ faces_of_patch(const CGAL::Surface_mesh<Point_3>& mesh, const FacePatchMap& face
   return result;
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// Parameterizes a cap (a disc, or a disc with holes) onto the unit disc: the outer loop is
 /// placed on the unit circle by arc length (`Circular_border_arc_length_parameterizer_3`), the
 /// interior and the hole loops are solved for, trying `options.parameterizers` in order until
@@ -1171,7 +1174,7 @@ parameterize_cap_patch(const CGAL::Surface_mesh<Point_3>& mesh,
   return builder.make_cap(patch_faces, outer_loop_vertex);
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// Parameterizes a linking face (a disc with four corners on its border) onto the unit square
 /// with `corners[0..3]` at (0,0), (1,0), (1,1), (0,1) and the border between them placed by
 /// arc length (`Square_border_arc_length_parameterizer_3`).
@@ -1195,7 +1198,7 @@ parameterize_linking_patch(const CGAL::Surface_mesh<Point_3>& mesh,
   return builder.make_linking(patch_faces, corners);
 }
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3Surfaces
 /// Parameterizes a smooth annular band (two border loops) onto the unit square: the band is
 /// cut along a seam, the shortest path of interior edges (Dijkstra, 3D lengths) from the first
 /// loop to the second, whose vertices are duplicated in the patch copy; the cut disc is mapped

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_PARAMETERS_H
 #define CGAL_SWEEP_MESHER_3_PARAMETERS_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 // The named parameters of `CGAL::make_sweep_mesh_3()`. CGAL 5.5's list of named parameters is
 // closed (it is generated inside CGAL), so the package's own ones are tags of its own carried by
 // a class derived from `CGAL::Named_function_parameters`: `get_parameter()` and

@@ -3,6 +3,8 @@
 #ifndef CGAL_SWEEP_MESHER_3_IO_WRITE_HEXAHEDRAL_MESH_H
 #define CGAL_SWEEP_MESHER_3_IO_WRITE_HEXAHEDRAL_MESH_H
 
+#include <CGAL/license/Sweep_mesher_3.h>
+
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
 #include <CGAL/Sweep_mesher_3/IO/write_MEDIT.h>
@@ -19,7 +21,7 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace IO {
 
-/// \ingroup PkgSweepMesher3Ref
+/// \ingroup PkgSweepMesher3IO
 /// Writes `mesh` in the format given by the extension of `filename` (case-insensitive):
 /// `.vtu` (`write_VTU()`), `.msh` (`write_MSH()`, Gmsh 4.1) or `.mesh` (`write_MEDIT()`).
 ///
@@ -29,6 +31,8 @@ namespace IO {
 ///
 /// \throws Sweep_error with `Error_code::IO_ERROR` for an unknown extension and for any failure
 ///         of the chosen writer; an existing file of that name is then left untouched.
+///
+/// \sa `write_VTU()`, `write_MSH()`, `write_MEDIT()`
 template <class Point_3>
 void write_hexahedral_mesh(const std::string& filename,
                            const Hexahedral_mesh_3<Point_3>& mesh,
