@@ -105,10 +105,10 @@ Surface_mesh<Point_3> copy_of_solid(const TriangleMesh& tmesh, VertexPointMap vp
 /// not the boundary of one solid is refused); `tmesh` itself is never modified.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
-/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \tparam NamedParameters a sequence of named parameters
 ///
 /// \param tmesh the boundary of the solid: closed, without self-intersections, one component
-/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
+/// \param np an optional sequence of named parameters among the ones
 ///        listed below; start the chain with one of the package's own (see `Sweep_3::Named_parameters`)
 ///
 /// \cgalNamedParamsBegin
