@@ -4,6 +4,7 @@
 - elliptic_loft.vtu and twisted_tube.vtu (VTK's XML reader): cell count, and the
   "scaled_jacobian" array written by Sweep_mesher_3 against VTK's own Verdict
   (vtkMeshQuality) computed on the same cells, to 1e-9; no inverted cell.
+- solid_hexahedra.vtu (make_sweep_mesh_3 in sweep_solid): cell count and quality;
 - toothed_prism.vtu and toothed_prism.json from sweep_mesh: the report's counts against the mesh.
 - bent_rod.vtu / .msh / .mesh (meshio): the same points and hexahedra in all three files,
   and the counts the example reports (768 hexahedra, 949 vertices, 320 boundary quads).
@@ -66,6 +67,7 @@ def check_formats(basename, hexahedra, vertices, quads):
     print(f"{basename}.vtu/.msh/.mesh: {hexahedra} hexahedra and {vertices} points, identical in all three")
 
 
+check_quality("solid_hexahedra.vtu", 1002, 0.7)  # sweep_solid: the toothed prism at size 0.25 (min 0.771)
 check_quality("elliptic_loft.vtu", 2112, 0.5)
 check_quality("twisted_tube.vtu", 1280, 0.2)
 check_formats("bent_rod", 768, 949, 320)

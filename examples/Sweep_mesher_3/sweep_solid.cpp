@@ -26,7 +26,8 @@ int main(int argc, char** argv)
     SW::Solid_sweep_report report;
     const SW::Hexahedral_mesh_3<K::Point_3> hexahedra =
       CGAL::make_sweep_mesh_3(solid, CGAL::parameters::element_size(0.25).sweep_report(report));
-    SW::IO::write_hexahedral_mesh("solid_hexahedra.vtu", hexahedra);
+    // With each cell's scaled Jacobian, for ParaView.
+    SW::IO::write_hexahedral_mesh("solid_hexahedra.vtu", hexahedra, {{"scaled_jacobian", SW::scaled_jacobians(hexahedra)}});
     std::cout << report.description << "\n" << hexahedra.number_of_hexahedra() << " hexahedra in " << report.layers
               << " layers, min scaled Jacobian " << SW::compute_quality_summary(hexahedra).min_scaled_jacobian << std::endl;
   }

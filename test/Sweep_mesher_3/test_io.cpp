@@ -226,6 +226,26 @@ void test_writers(const Mesh& mesh)
   std::filesystem::remove("io_case.MSH");
   std::filesystem::remove("io_case.Mesh");
 
+  // To a stream: the same bytes as to a file; a failed stream and a bad mesh are errors.
+  {
+    std::ostringstream vtu, msh, medit;
+    CGAL::Sweep_3::IO::write_VTU(vtu, mesh, { jacobian }, ascii);
+    CGAL::Sweep_3::IO::write_MSH(msh, mesh);
+    CGAL::Sweep_3::IO::write_MEDIT(medit, mesh);
+    SWEEP_CHECK(vtu.str() == file_content("io_box.vtu"));
+    SWEEP_CHECK(msh.str() == file_content("io_box_binary.msh"));
+    SWEEP_CHECK(medit.str() == file_content("io_box.mesh"));
+    std::ostringstream failed;
+    failed.setstate(std::ios::badbit);
+    check_io_error([&] { CGAL::Sweep_3::IO::write_MEDIT(failed, mesh); },
+                   "the output stream failed while write_MEDIT() wrote to it", "failed stream");
+    Mesh out_of_range = mesh;
+    out_of_range.hexahedra()[2][0] = 999;
+    std::ostringstream unused;
+    check_io_error([&] { CGAL::Sweep_3::IO::write_VTU(unused, out_of_range); }, "hexahedron 2 refers to vertex 999",
+                   "bad mesh to a stream");
+  }
+
   // A directory that does not exist: an error naming the path, and nothing created.
   const std::string missing_directory = "io_no_such_directory";
   const std::string in_missing_directory = missing_directory + "/io_box.vtu";

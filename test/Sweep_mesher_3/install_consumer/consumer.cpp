@@ -1,9 +1,13 @@
-// Straight extrusion of a disc between two planes, through the installed headers.
+// Through the installed headers: the main entry on a triangulated cube, and a straight
+// extrusion of a disc between two planes by the class on parametric caps.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Sweep_mesher_3.h>
 #include <CGAL/Sweep_mesher_3/Periodic_band_sides.h>
 #include <CGAL/Sweep_mesher_3/Structured_cap_meshes.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/make_sweep_mesh_3.h>
 
 #include <cmath>
 #include <functional>
@@ -15,6 +19,14 @@ typedef CGAL::Sweep_3::Function_surface_3<K, std::function<K::Point_3(const K::P
 
 int main()
 {
+  CGAL::Surface_mesh<K::Point_3> cube;
+  CGAL::make_hexahedron(K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(1, 1, 0), K::Point_3(0, 1, 0),
+                        K::Point_3(0, 1, 1), K::Point_3(0, 0, 1), K::Point_3(1, 0, 1), K::Point_3(1, 1, 1), cube);
+  CGAL::Polygon_mesh_processing::triangulate_faces(cube);
+  const auto grid = CGAL::make_sweep_mesh_3(cube, CGAL::parameters::element_size(0.25));
+  std::cout << grid.number_of_hexahedra() << " hexahedra in the cube" << std::endl;
+  if(grid.number_of_hexahedra() != 64) return 1;
+
   const double pi = std::acos(-1.);
   const Plane source(K::Point_3(0, 0, 0), K::Vector_3(1, 0, 0), K::Vector_3(0, 1, 0));
   const Plane target(K::Point_3(0, 0, 1), K::Vector_3(1, 0, 0), K::Vector_3(0, 1, 0));

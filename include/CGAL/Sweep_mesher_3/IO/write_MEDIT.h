@@ -20,29 +20,13 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace IO {
 
-/// \ingroup PkgSweepMesher3IO
-/// Writes `mesh` in the ASCII MEDIT format (`.mesh`, `MeshVersionFormatted 2`, i.e.\ double
-/// precision coordinates): `Vertices` with reference 0, `Quadrilaterals` (the boundary
-/// quadrilaterals, outward oriented) with the `Boundary_tag` value as reference (1 source cap,
-/// 2 target cap, 3 linking sides), `Hexahedra` with reference 1. Indices are 1-based.
-///
-/// MEDIT lists the nodes of a hexahedron as one face, then the opposite face with node `i+4`
-/// joined to node `i`: the same order as `Hexahedral_mesh_3` (VTK_HEXAHEDRON), so the cells
-/// are written unpermuted; meshio reads them back into the same VTK-order cells.
-/// The file is replaced atomically: on failure an existing file of that name is untouched.
-///
-/// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
-/// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, or if the
-///         mesh has an out-of-range vertex index or a non-finite coordinate.
-///
-/// \sa `write_hexahedral_mesh()`, `write_VTU()`, `write_MSH()`
+namespace internal {
+
+// The file's bytes to `os`; `filename` names the output in messages.
 template <class Point_3>
-void write_MEDIT(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh)
+void write_MEDIT_to(std::ostream& os, const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh)
 {
   internal::check_mesh_for_output(mesh, filename);
-
-  internal::Atomic_output_file file(filename);
-  std::ostream& os = file.stream();
 
   os << "MeshVersionFormatted 2\n\nDimension 3\n\n";
 
@@ -76,7 +60,44 @@ void write_MEDIT(const std::string& filename, const Hexahedral_mesh_3<Point_3>& 
   }
 
   os << "\nEnd\n";
+}
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` in the ASCII MEDIT format (`.mesh`, `MeshVersionFormatted 2`, i.e.\ double
+/// precision coordinates): `Vertices` with reference 0, `Quadrilaterals` (the boundary
+/// quadrilaterals, outward oriented) with the `Boundary_tag` value as reference (1 source cap,
+/// 2 target cap, 3 linking sides), `Hexahedra` with reference 1. Indices are 1-based.
+///
+/// MEDIT lists the nodes of a hexahedron as one face, then the opposite face with node `i+4`
+/// joined to node `i`: the same order as `Hexahedral_mesh_3` (VTK_HEXAHEDRON), so the cells
+/// are written unpermuted; meshio reads them back into the same VTK-order cells.
+/// The file is replaced atomically: on failure an existing file of that name is untouched.
+///
+/// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
+/// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, or if the
+///         mesh has an out-of-range vertex index or a non-finite coordinate.
+///
+/// \sa `write_hexahedral_mesh()`, `write_VTU()`, `write_MSH()`
+template <class Point_3>
+void write_MEDIT(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh)
+{
+  internal::Atomic_output_file file(filename);
+  internal::write_MEDIT_to(file.stream(), filename, mesh);
   file.commit();
+}
+
+/// \ingroup PkgSweepMesher3IO
+/// The same to a stream, for example a `std::ostringstream` or a file the caller opened (in
+/// binary mode for the binary encoding); the stream's state is checked at the end.
+/// \throws Sweep_error with `Error_code::IO_ERROR` as the version on a file name, or when the
+///         stream fails.
+template <class Point_3>
+void write_MEDIT(std::ostream& os, const Hexahedral_mesh_3<Point_3>& mesh)
+{
+  internal::write_MEDIT_to(os, "the output stream", mesh);
+  os.flush();
+  if(!os) throw Sweep_error(Error_code::IO_ERROR, "the output stream failed while write_MEDIT() wrote to it");
 }
 
 } // namespace IO

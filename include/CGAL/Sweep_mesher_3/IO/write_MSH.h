@@ -80,31 +80,13 @@ private:
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3IO
-/// Writes `mesh` in the Gmsh MSH 4.1 format, binary (the default: counts and tags as 8-byte
-/// size_t, entity tags and element types as 4-byte int, coordinates as doubles, in the machine's
-/// byte order, which the format's header records) or ASCII.
-///
-/// - One discrete volume entity (tag 1, physical group 3D tag 1 "volume") holds all nodes and
-///   the hexahedra (element type 5, node order of `Hexahedral_mesh_3`, which is Gmsh's).
-/// - One discrete surface entity per boundary tag present in the mesh; its tag and its 2D
-///   physical group tag are the `Boundary_tag` value: 1 "source_cap", 2 "target_cap",
-///   3 "linking_sides". The boundary quadrilaterals (element type 3, outward oriented) go to
-///   the entity of their tag.
-/// - Node tags are vertex indices + 1; hexahedron `h` has element tag `h + 1`, the boundary
-///   quadrilaterals follow, grouped by tag.
-///
-/// Cell fields are not written to MSH files (see `write_VTU()`).
-/// The file is replaced atomically: on failure an existing file of that name is untouched.
-///
-/// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
-/// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, or if the
-///         mesh has an out-of-range vertex index or a non-finite coordinate.
-///
-/// \sa `write_hexahedral_mesh()`, `write_VTU()`, `write_MEDIT()`
+namespace internal {
+
+// The file's bytes to `os`; `filename` names the output in messages.
 template <class Point_3>
-void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh,
-               File_encoding encoding = File_encoding::BINARY)
+void write_MSH_to(std::ostream& os, const std::string& filename,
+                  const Hexahedral_mesh_3<Point_3>& mesh,
+                  File_encoding encoding)
 {
   const bool binary = encoding == File_encoding::BINARY;
   internal::check_mesh_for_output(mesh, filename);
@@ -141,8 +123,6 @@ void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& me
     if(!quads_of_tag[t].empty())
       present_surfaces.push_back(t);
 
-  internal::Atomic_output_file file(filename);
-  std::ostream& os = file.stream();
 
   os << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << ' ' << sizeof(double) << '\n';
   if(binary)
@@ -225,7 +205,52 @@ void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& me
   out.end_section();
   os << "$EndElements\n";
 
+}
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` in the Gmsh MSH 4.1 format, binary (the default: counts and tags as 8-byte
+/// size_t, entity tags and element types as 4-byte int, coordinates as doubles, in the machine's
+/// byte order, which the format's header records) or ASCII.
+///
+/// - One discrete volume entity (tag 1, physical group 3D tag 1 "volume") holds all nodes and
+///   the hexahedra (element type 5, node order of `Hexahedral_mesh_3`, which is Gmsh's).
+/// - One discrete surface entity per boundary tag present in the mesh; its tag and its 2D
+///   physical group tag are the `Boundary_tag` value: 1 "source_cap", 2 "target_cap",
+///   3 "linking_sides". The boundary quadrilaterals (element type 3, outward oriented) go to
+///   the entity of their tag.
+/// - Node tags are vertex indices + 1; hexahedron `h` has element tag `h + 1`, the boundary
+///   quadrilaterals follow, grouped by tag.
+///
+/// Cell fields are not written to MSH files (see `write_VTU()`).
+/// The file is replaced atomically: on failure an existing file of that name is untouched.
+///
+/// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
+/// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, or if the
+///         mesh has an out-of-range vertex index or a non-finite coordinate.
+///
+/// \sa `write_hexahedral_mesh()`, `write_VTU()`, `write_MEDIT()`
+template <class Point_3>
+void write_MSH(const std::string& filename, const Hexahedral_mesh_3<Point_3>& mesh,
+               File_encoding encoding = File_encoding::BINARY)
+{
+  internal::Atomic_output_file file(filename);
+  internal::write_MSH_to(file.stream(), filename, mesh, encoding);
   file.commit();
+}
+
+/// \ingroup PkgSweepMesher3IO
+/// The same to a stream, for example a `std::ostringstream` or a file the caller opened (in
+/// binary mode for the binary encoding); the stream's state is checked at the end.
+/// \throws Sweep_error with `Error_code::IO_ERROR` as the version on a file name, or when the
+///         stream fails.
+template <class Point_3>
+void write_MSH(std::ostream& os, const Hexahedral_mesh_3<Point_3>& mesh,
+               File_encoding encoding = File_encoding::BINARY)
+{
+  internal::write_MSH_to(os, "the output stream", mesh, encoding);
+  os.flush();
+  if(!os) throw Sweep_error(Error_code::IO_ERROR, "the output stream failed while write_MSH() wrote to it");
 }
 
 } // namespace IO

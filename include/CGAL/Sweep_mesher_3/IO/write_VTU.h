@@ -76,33 +76,18 @@ inline std::string xml_escaped(const std::string& text)
 
 } // namespace internal
 
-/// \ingroup PkgSweepMesher3IO
-/// Writes `mesh` as a VTK XML UnstructuredGrid (`.vtu`): the hexahedra as VTK_HEXAHEDRON cells
-/// (type 12, the node order of `Hexahedral_mesh_3`), the points as doubles, and one Float64
-/// cell-data array per entry of `cell_fields`. `File_encoding::BINARY` (the default) puts the
-/// arrays in one raw appended block (UInt64 sizes, the machine's byte order, as VTK, ParaView and
-/// meshio read it); `File_encoding::ASCII` writes them as text in full double precision.
-/// Boundary quadrilaterals are not written (use `write_MSH()` or `write_MEDIT()` for them).
-///
-/// The file is replaced atomically: on failure an existing file of that name is untouched.
-///
-/// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
-/// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, if a field
-///         does not have exactly one finite value per hexahedron, or if the mesh has an
-///         out-of-range vertex index or a non-finite coordinate.
-///
-/// \sa `write_hexahedral_mesh()`, `write_MSH()`, `write_MEDIT()`, `Cell_scalar_field`
+namespace internal {
+
+// The file's bytes to `os`; `filename` names the output in messages.
 template <class Point_3>
-void write_VTU(const std::string& filename,
-               const Hexahedral_mesh_3<Point_3>& mesh,
-               const std::vector<Cell_scalar_field>& cell_fields = {},
-               File_encoding encoding = File_encoding::BINARY)
+void write_VTU_to(std::ostream& os, const std::string& filename,
+                  const Hexahedral_mesh_3<Point_3>& mesh,
+                  const std::vector<Cell_scalar_field>& cell_fields,
+                  File_encoding encoding)
 {
   internal::check_mesh_for_output(mesh, filename);
   internal::check_cell_fields(cell_fields, mesh.number_of_hexahedra(), filename);
 
-  internal::Atomic_output_file file(filename);
-  std::ostream& os = file.stream();
   const bool binary = encoding == File_encoding::BINARY;
   const std::size_t n = mesh.number_of_vertices(), h = mesh.number_of_hexahedra();
 
@@ -229,7 +214,49 @@ void write_VTU(const std::string& filename,
   }
   os << "</VTKFile>\n";
 
+}
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3IO
+/// Writes `mesh` as a VTK XML UnstructuredGrid (`.vtu`): the hexahedra as VTK_HEXAHEDRON cells
+/// (type 12, the node order of `Hexahedral_mesh_3`), the points as doubles, and one Float64
+/// cell-data array per entry of `cell_fields`. `File_encoding::BINARY` (the default) puts the
+/// arrays in one raw appended block (UInt64 sizes, the machine's byte order, as VTK, ParaView and
+/// meshio read it); `File_encoding::ASCII` writes them as text in full double precision.
+/// Boundary quadrilaterals are not written (use `write_MSH()` or `write_MEDIT()` for them).
+///
+/// The file is replaced atomically: on failure an existing file of that name is untouched.
+///
+/// \tparam Point_3 a point type whose coordinates `CGAL::to_double()` accepts
+/// \throws Sweep_error with `Error_code::IO_ERROR` if the file cannot be written, if a field
+///         does not have exactly one finite value per hexahedron, or if the mesh has an
+///         out-of-range vertex index or a non-finite coordinate.
+///
+/// \sa `write_hexahedral_mesh()`, `write_MSH()`, `write_MEDIT()`, `Cell_scalar_field`
+template <class Point_3>
+void write_VTU(const std::string& filename,
+               const Hexahedral_mesh_3<Point_3>& mesh,
+               const std::vector<Cell_scalar_field>& cell_fields = {},
+               File_encoding encoding = File_encoding::BINARY)
+{
+  internal::Atomic_output_file file(filename);
+  internal::write_VTU_to(file.stream(), filename, mesh, cell_fields, encoding);
   file.commit();
+}
+
+/// \ingroup PkgSweepMesher3IO
+/// The same to a stream, for example a `std::ostringstream` or a file the caller opened (in
+/// binary mode for the binary encoding); the stream's state is checked at the end.
+/// \throws Sweep_error with `Error_code::IO_ERROR` as the version on a file name, or when the
+///         stream fails.
+template <class Point_3>
+void write_VTU(std::ostream& os, const Hexahedral_mesh_3<Point_3>& mesh,
+               const std::vector<Cell_scalar_field>& cell_fields = {},
+               File_encoding encoding = File_encoding::BINARY)
+{
+  internal::write_VTU_to(os, "the output stream", mesh, cell_fields, encoding);
+  os.flush();
+  if(!os) throw Sweep_error(Error_code::IO_ERROR, "the output stream failed while write_VTU() wrote to it");
 }
 
 } // namespace IO
