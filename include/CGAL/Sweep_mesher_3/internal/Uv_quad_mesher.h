@@ -1,0 +1,688 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_UV_QUAD_MESHER_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_UV_QUAD_MESHER_H
+
+// The phases of the cap mesher (Quad_mesh_of_uv_domain.h) for one choice of the coarsening
+// costs, one member function each: coarse loops, interior points, coarse constrained Delaunay
+// triangulation, parity paths, pairing of triangles, fine nodes, templates, smoothing, validity.
+
+#include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Quad_templates.h>
+#include <CGAL/Sweep_mesher_3/internal/Triangle_pairing.h>
+#include <CGAL/Sweep_mesher_3/internal/Uv_loop_coarsening.h>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Triangulation_data_structure_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <list>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+namespace internal {
+namespace uv_quad {
+
+// Tuned distances, in coarse edge lengths d (boundary layer) or lattice lengths H = 2 h:
+// - a boundary-layer point closer than 0.68 d to the previous one of its loop replaces it by
+//   their midpoint: a ring any denser leaves a small inner region with one lattice point joined
+//   to the whole ring (the spring's disc of 32 nodes got an interior vertex of valence 10, min
+//   0.58; with 0.68 it gets 0.83, and the other caps of compare_cap_mesher_with_gmsh.py stay
+//   within 0.01 of their minimum and mean);
+constexpr double ring_merge_distance = 0.68;
+// - lattice points are kept 0.5 H from the boundary and 0.7 H from other points: with 0.6 and
+//   0.8 the gaps left along the boundary became larger, irregular cells (measured on the caps of
+//   benchmark/Sweep_mesher_3/compare_cap_mesher_with_gmsh.py);
+constexpr double lattice_boundary_clearance = 0.5;
+constexpr double lattice_point_clearance = 0.7;
+// - boundary-layer points are kept 0.6 d from the boundary and from each other.
+constexpr double layer_clearance = 0.6;
+// Two triangles merge into a coarse quad when its quality (merged_quad_quality()) is at least
+// this: the corners of its four sub-quads are then at least 0.4 in sine (about 24 degrees).
+constexpr double minimum_pair_quality = 0.4;
+// Boundary corners turning more than 0.6 pi keep their own triangles (no layer point).
+constexpr double sharp_corner_turn = 0.6;
+// Ears whose boundary angle is above this (degrees) get a point at their missing square corner;
+// an interior point closer to it than `ear_point_snap` d is moved there instead.
+constexpr double flat_ear_angle = 140.;
+constexpr double ear_point_snap = 0.6;
+// The single quad of a triangle with sides 1, 1, 2 has its interior midpoint pushed off the
+// coarse edge by this fraction of the distance to the opposite corner.
+constexpr double ear_midpoint_push = 0.35;
+
+// A coarse edge and the fine nodes inside it, listed from its smaller to its larger end id.
+struct Coarse_edge
+{
+  std::vector<std::size_t> inner_nodes;
+  bool on_boundary = false;
+  bool flipped = false; // an even number of inner nodes: carries parity
+  std::size_t segments() const { return inner_nodes.size() + 1; }
+};
+
+typedef std::pair<std::size_t, std::size_t> Edge_key;
+inline Edge_key edge_key(std::size_t a, std::size_t b) { return a < b ? Edge_key(a, b) : Edge_key(b, a); }
+
+struct Face_info
+{
+  int nesting_level = -1;
+  int index = -1;
+};
+
+// Nesting level of each face: 0 outside, 1 inside the outer loop, 2 in a hole...
+template <class CDT>
+void mark_nesting_levels(CDT& cdt)
+{
+  typedef typename CDT::Face_handle Face_handle;
+  typedef typename CDT::Edge Edge;
+  for(Face_handle f : cdt.all_face_handles()) f->info().nesting_level = -1;
+  std::list<Edge> border;
+  auto flood = [&](Face_handle start, int level) {
+    if(start->info().nesting_level != -1) return;
+    std::list<Face_handle> queue(1, start);
+    while(!queue.empty())
+    {
+      Face_handle f = queue.front();
+      queue.pop_front();
+      if(f->info().nesting_level != -1) continue;
+      f->info().nesting_level = level;
+      for(int i = 0; i < 3; ++i)
+      {
+        Face_handle g = f->neighbor(i);
+        if(g->info().nesting_level != -1) continue;
+        if(cdt.is_constrained(Edge(f, i))) border.push_back(Edge(f, i));
+        else queue.push_back(g);
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while(!border.empty())
+  {
+    const Edge e = border.front();
+    border.pop_front();
+    Face_handle g = e.first->neighbor(e.second);
+    if(g->info().nesting_level == -1) flood(g, e.first->info().nesting_level + 1);
+  }
+}
+
+// Points hashed in square cells, to find the earlier points near a new one.
+class Point_cells
+{
+public:
+  Point_cells(double umin, double vmin, double spacing) : umin_(umin), vmin_(vmin), spacing_(spacing) {}
+  long long cell_of(const Uv& p, long long di = 0, long long dj = 0) const
+  {
+    const long long i = (long long)std::floor((p.u - umin_) / spacing_) + di;
+    const long long j = (long long)std::floor((p.v - vmin_) / spacing_) + dj;
+    return i * 1000003LL + j;
+  }
+  void insert(const Uv& p, std::size_t index) { cells_[cell_of(p)].push_back(index); }
+  const std::vector<std::size_t>* near(const Uv& p, long long di, long long dj) const
+  {
+    const auto it = cells_.find(cell_of(p, di, dj));
+    return it == cells_.end() ? nullptr : &it->second;
+  }
+
+private:
+  double umin_, vmin_, spacing_;
+  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+};
+
+// The mesher of one uv domain for one choice of the coarsening costs; `run()` throws
+// Sweep_error when it cannot produce valid quads.
+template <class Point_2, class SizeAt>
+class Uv_quad_mesher
+{
+  typedef typename Kernel_traits<Point_2>::Kernel K;
+  typedef Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
+  typedef Triangulation_face_base_with_info_2<Face_info, K> Fbb;
+  typedef Constrained_triangulation_face_base_2<K, Fbb> Fb;
+  typedef Triangulation_data_structure_2<Vb, Fb> Tds;
+  typedef Constrained_Delaunay_triangulation_2<K, Tds, No_constraint_intersection_tag> CDT;
+  typedef typename CDT::Vertex_handle Vertex_handle;
+  typedef typename CDT::Face_handle Face_handle;
+
+public:
+  Uv_quad_mesher(const std::vector<std::vector<std::size_t>>& oriented, std::vector<Uv> positions,
+                 const SizeAt& size_at, const Coarsening_costs& costs, std::size_t smoothing_iterations)
+    : oriented(oriented), positions(std::move(positions)), size_at(size_at), costs(costs),
+      smoothing_iterations(smoothing_iterations), loop_count(oriented.size()), total(this->positions.size()),
+      single_quad(loop_count == 1 && total == 4), first_interior(total)
+  {}
+
+  // The quads, their nodes and their quality; `parity_paths` receives the number of paths.
+  Quad_builder run(std::size_t& parity_paths)
+  {
+    coarsen_loops();
+    if(!single_quad) place_interior_points();
+    triangulate();
+    if(!single_quad && add_points_at_flat_ears()) triangulate();
+    positions.insert(positions.end(), lattice.begin(), lattice.end());
+    collect_inside_faces();
+    parity_paths = join_flipped_edges();
+    pair_triangles();
+    add_fine_nodes();
+    apply_templates();
+    smooth_and_check();
+    return builder;
+  }
+
+private:
+  static void fail(const std::string& what) { throw Sweep_error(Error_code::INVALID_SOURCE_MESH, what); }
+
+  // Every loop coarsened; each coarse boundary edge keeps its fine nodes.
+  void coarsen_loops()
+  {
+    coarse_loops.assign(loop_count, {});
+    for(std::size_t k = 0; k < loop_count; ++k)
+    {
+      const std::size_t n = oriented[k].size();
+      std::vector<Uv> loop;
+      for(std::size_t id : oriented[k]) loop.push_back(positions[id]);
+      const Coarse_loop coarse = coarsen_loop(loop, costs);
+      for(std::size_t i = 0; i < coarse.positions.size(); ++i)
+      {
+        const std::size_t a = oriented[k][coarse.positions[i]];
+        const std::size_t b = oriented[k][(coarse.positions[i] + coarse.spans[i]) % n];
+        Coarse_edge e;
+        e.on_boundary = true;
+        for(std::size_t m = 1; m < coarse.spans[i]; ++m) e.inner_nodes.push_back(oriented[k][(coarse.positions[i] + m) % n]);
+        if(a > b) std::reverse(e.inner_nodes.begin(), e.inner_nodes.end());
+        e.flipped = e.inner_nodes.size() % 2 == 0;
+        edges[edge_key(a, b)] = e;
+        coarse_loops[k].push_back(a);
+        coarse_segments.push_back({positions[a], positions[b]});
+        coarse_segment_length.push_back(length(positions[b] - positions[a]));
+      }
+    }
+  }
+
+  // Interior points at twice the target length (a coarse edge becomes two quad edges): a layer
+  // along the boundary, then a square lattice.
+  void place_interior_points()
+  {
+    umin = positions[0].u, umax = umin, vmin = positions[0].v, vmax = vmin;
+    for(const Uv& p : positions)
+    {
+      umin = (std::min)(umin, p.u); umax = (std::max)(umax, p.u);
+      vmin = (std::min)(vmin, p.v); vmax = (std::max)(vmax, p.v);
+    }
+    const double diagonal = std::hypot(umax - umin, vmax - vmin);
+    double h_min = std::numeric_limits<double>::infinity();
+    for(const Uv& p : positions) h_min = (std::min)(h_min, size_at(p));
+    for(int i = 0; i <= 32; ++i)
+      for(int j = 0; j <= 32; ++j)
+        h_min = (std::min)(h_min, size_at({umin + (umax - umin) * i / 32., vmin + (vmax - vmin) * j / 32.}));
+    if(!(h_min > 0) || !std::isfinite(h_min))
+      fail("quad mesh of a uv domain: the target edge length must be positive and finite");
+    spacing = 2 * (std::max)(h_min, diagonal * 1e-3);
+    for(std::size_t k = 0; k < loop_count; ++k) add_boundary_layer(coarse_loops[k]);
+    Point_cells cells(umin, vmin, spacing);
+    for(std::size_t s = 0; s < lattice.size(); ++s) cells.insert(lattice[s], s);
+    add_square_lattice(cells);
+  }
+
+  // A layer of points one coarse edge inside each coarse boundary node of `loop`, on the
+  // bisector (at the corner of the square a straight or right-angled boundary would have there):
+  // the boundary then gets quads standing on it rather than ear triangles with an angle near 180
+  // degrees at a boundary node. Points too close to another boundary part or to an earlier point
+  // are skipped (thin parts, sharp corners).
+  void add_boundary_layer(const std::vector<std::size_t>& loop)
+  {
+    const std::size_t n = loop.size(), loop_start = lattice.size();
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const Uv previous = positions[loop[(i + n - 1) % n]], here = positions[loop[i]], next = positions[loop[(i + 1) % n]];
+      const Uv in = here - previous, out = next - here;
+      const double turn = std::atan2(cross(in, out), dot(in, out));
+      if(std::abs(turn) > sharp_corner_turn * std::acos(-1.)) continue;
+      const Uv normal_in = {-in.v / length(in), in.u / length(in)}, normal_out = {-out.v / length(out), out.u / length(out)};
+      const Uv bisector = (1. / length(normal_in + normal_out)) * (normal_in + normal_out);
+      const double d = 0.5 * (length(in) + length(out));
+      const Uv p = here + (d / std::cos(0.5 * turn)) * bisector;
+      if(!inside_segments(p, coarse_segments)) continue;
+      bool keep = true;
+      for(std::size_t s = 0; s < coarse_segments.size() && keep; ++s)
+        if(distance_to_segment(p, coarse_segments[s].first, coarse_segments[s].second) < layer_clearance * d) keep = false;
+      if(!keep) continue;
+      // Where the boundary curves inwards the bisectors converge: a point too close to the
+      // previous one of the loop replaces it by their midpoint (no ear triangle is left).
+      if(lattice.size() > loop_start && length(lattice.back() - p) < ring_merge_distance * d)
+      {
+        lattice.back() = 0.5 * (lattice.back() + p);
+        continue;
+      }
+      for(std::size_t s = 0; s < lattice.size() && keep; ++s)
+        if(length(lattice[s] - p) < layer_clearance * d) keep = false;
+      if(!keep) continue;
+      lattice.push_back(p);
+    }
+    // The ring's last point too close to its first (0.3 of the last step): merged.
+    if(lattice.size() > loop_start + 1 &&
+       length(lattice.back() - lattice[loop_start]) < 0.3 * length(lattice.back() - lattice[lattice.size() - 2]))
+    {
+      lattice[loop_start] = 0.5 * (lattice[loop_start] + lattice.back());
+      lattice.pop_back();
+    }
+  }
+
+  // A square lattice: its Delaunay triangles are right isosceles, and pairs of them make squares.
+  // It is turned to the boundary's dominant direction (the mean of the coarse edge directions
+  // modulo 90 degrees, weighted by length) and passes through a coarse boundary node, so that a
+  // rectangle, turned or not, gets a structured grid.
+  void add_square_lattice(Point_cells& cells)
+  {
+    double c4 = 0, s4 = 0;
+    for(const auto& segment : coarse_segments)
+    {
+      const Uv d = segment.second - segment.first;
+      const double phi = std::atan2(d.v, d.u);
+      c4 += length(d) * std::cos(4 * phi);
+      s4 += length(d) * std::sin(4 * phi);
+    }
+    const double theta = (c4 == 0 && s4 == 0) ? 0. : 0.25 * std::atan2(s4, c4);
+    const Uv axis_u = {std::cos(theta), std::sin(theta)}, axis_v = {-std::sin(theta), std::cos(theta)};
+    const Uv origin = positions[coarse_loops[0][0]];
+    double a_min = HUGE_VAL, a_max = -HUGE_VAL, b_min = HUGE_VAL, b_max = -HUGE_VAL;
+    for(const Uv& p : positions)
+    {
+      const double a = dot(p - origin, axis_u), b = dot(p - origin, axis_v);
+      a_min = (std::min)(a_min, a); a_max = (std::max)(a_max, a);
+      b_min = (std::min)(b_min, b); b_max = (std::max)(b_max, b);
+    }
+    const long long i_min = (long long)std::floor(a_min / spacing), i_max = (long long)std::ceil(a_max / spacing);
+    const long long j_min = (long long)std::floor(b_min / spacing), j_max = (long long)std::ceil(b_max / spacing);
+    for(long long j = j_min; j <= j_max; ++j)
+      for(long long i = i_min; i <= i_max; ++i)
+      {
+        const Uv p = origin + (double(i) * spacing) * axis_u + (double(j) * spacing) * axis_v;
+        if(p.u < umin || p.u > umax || p.v < vmin || p.v > vmax) continue;
+        if(!inside_segments(p, coarse_segments) || !lattice_point_is_clear(p, cells)) continue;
+        cells.insert(p, lattice.size());
+        lattice.push_back(p);
+      }
+  }
+
+  bool lattice_point_is_clear(const Uv& p, const Point_cells& cells) const
+  {
+    const double H = 2 * size_at(p);
+    for(std::size_t s = 0; s < coarse_segments.size(); ++s)
+      if(distance_to_segment(p, coarse_segments[s].first, coarse_segments[s].second) <
+         lattice_boundary_clearance * (std::max)(H, coarse_segment_length[s]))
+        return false;
+    for(std::size_t s = 0; s < positions.size(); ++s)
+      if(length(p - positions[s]) < lattice_boundary_clearance * H) return false;
+    const long long reach = (long long)std::ceil(lattice_point_clearance * H / spacing);
+    for(long long di = -reach; di <= reach; ++di)
+      for(long long dj = -reach; dj <= reach; ++dj)
+        if(const std::vector<std::size_t>* near = cells.near(p, di, dj))
+          for(std::size_t other : *near)
+            if(length(lattice[other] - p) < lattice_point_clearance * H) return false;
+    return true;
+  }
+
+  // The coarse constrained Delaunay triangulation (never refined: boundary edges stay whole).
+  void triangulate()
+  {
+    cdt.clear();
+    coarse_vertex.clear();
+    for(std::size_t k = 0; k < loop_count; ++k)
+      for(std::size_t id : coarse_loops[k])
+      {
+        Vertex_handle v = cdt.insert(typename K::Point_2(positions[id].u, positions[id].v));
+        v->info() = id;
+        coarse_vertex[id] = v;
+      }
+    if(cdt.number_of_vertices() != coarse_vertex.size()) fail("quad mesh of a uv domain: two boundary nodes coincide");
+    try
+    {
+      for(std::size_t k = 0; k < loop_count; ++k)
+        for(std::size_t i = 0; i < coarse_loops[k].size(); ++i)
+          cdt.insert_constraint(coarse_vertex[coarse_loops[k][i]],
+                                coarse_vertex[coarse_loops[k][(i + 1) % coarse_loops[k].size()]]);
+    }
+    catch(const std::exception&) // CGAL's No_constraint_intersection_tag throws on crossing constraints
+    {
+      fail("quad mesh of a uv domain: the coarsened boundary loops cross (loops too close for their node spacing)");
+    }
+    for(std::size_t j = 0; j < lattice.size(); ++j)
+    {
+      Vertex_handle v = cdt.insert(typename K::Point_2(lattice[j].u, lattice[j].v));
+      v->info() = first_interior + j;
+    }
+    if(cdt.number_of_vertices() != coarse_vertex.size() + lattice.size())
+      fail("quad mesh of a uv domain: an interior point fell on a boundary node");
+    for(std::size_t k = 0; k < loop_count; ++k)
+      for(std::size_t i = 0; i < coarse_loops[k].size(); ++i)
+        if(!cdt.is_edge(coarse_vertex[coarse_loops[k][i]], coarse_vertex[coarse_loops[k][(i + 1) % coarse_loops[k].size()]]))
+          fail("quad mesh of a uv domain: a coarse boundary edge was split in the triangulation");
+    mark_nesting_levels(cdt);
+  }
+
+  Uv point_of(Vertex_handle v) const
+  {
+    return v->info() < first_interior ? positions[v->info()] : lattice[v->info() - first_interior];
+  }
+
+  // Ears (a triangle on two boundary edges) at a boundary angle above `flat_ear_angle` would
+  // give a quad with that angle: a point is put where the ear's missing square corner is, moving
+  // the nearest interior point there if it is close. Returns whether a point moved or was added
+  // (the domain is then triangulated again).
+  bool add_points_at_flat_ears()
+  {
+    bool changed = false;
+    for(Face_handle f : cdt.finite_face_handles())
+    {
+      if(f->info().nesting_level % 2 != 1) continue;
+      for(int i = 0; i < 3; ++i)
+      {
+        if(!cdt.is_constrained(typename CDT::Edge(f, (i + 1) % 3)) || !cdt.is_constrained(typename CDT::Edge(f, (i + 2) % 3)))
+          continue;
+        const Uv A = point_of(f->vertex(i)), B = point_of(f->vertex((i + 1) % 3)), C = point_of(f->vertex((i + 2) % 3));
+        const double angle = std::acos((std::max)(-1., (std::min)(1., dot(B - A, C - A) / (length(B - A) * length(C - A)))));
+        if(angle < flat_ear_angle * std::acos(-1.) / 180.) continue;
+        const Uv toward = 0.5 * (B + C) - A;
+        if(!(length(toward) > 0)) continue;
+        const double d = 0.5 * (length(B - A) + length(C - A));
+        const Uv p = A + (d / length(toward)) * toward;
+        if(!inside_segments(p, coarse_segments)) continue;
+        std::size_t nearest = lattice.size();
+        double nearest_distance = HUGE_VAL;
+        for(std::size_t j = 0; j < lattice.size(); ++j)
+          if(length(lattice[j] - p) < nearest_distance) { nearest_distance = length(lattice[j] - p); nearest = j; }
+        if(nearest < lattice.size() && nearest_distance < ear_point_snap * d) lattice[nearest] = p;
+        else lattice.push_back(p);
+        changed = true;
+      }
+    }
+    return changed;
+  }
+
+  void collect_inside_faces()
+  {
+    for(Face_handle f : cdt.finite_face_handles())
+      if(f->info().nesting_level % 2 == 1)
+      {
+        f->info().index = int(inside.size());
+        inside.push_back(f);
+      }
+      else f->info().index = -1;
+    if(inside.empty()) fail("quad mesh of a uv domain: the domain has no triangle");
+  }
+
+  static Edge_key face_edge_key(Face_handle f, int i)
+  {
+    return edge_key(f->vertex((i + 1) % 3)->info(), f->vertex((i + 2) % 3)->info());
+  }
+
+  // Parity paths: the flipped boundary edges joined in pairs through the dual graph; each
+  // crossed interior edge toggles between 1 and 2 inner nodes. Returns the number of paths.
+  std::size_t join_flipped_edges()
+  {
+    std::size_t paths = 0;
+    std::map<Edge_key, int> unpaired; // flipped boundary edge -> its inside face
+    for(Face_handle f : inside)
+      for(int i = 0; i < 3; ++i)
+        if(cdt.is_constrained(typename CDT::Edge(f, i)))
+        {
+          const auto it = edges.find(face_edge_key(f, i));
+          if(it == edges.end()) fail("quad mesh of a uv domain: internal error, unknown boundary edge");
+          if(it->second.flipped) unpaired[it->first] = f->info().index;
+        }
+    while(!unpaired.empty())
+    {
+      const int start = unpaired.begin()->second;
+      unpaired.erase(unpaired.begin());
+      std::vector<int> parent(inside.size(), -2);
+      std::vector<Edge_key> crossed(inside.size());
+      std::deque<int> queue(1, start);
+      parent[start] = -1;
+      int reached = -1;
+      Edge_key end_edge;
+      while(!queue.empty() && reached < 0)
+      {
+        const int fi = queue.front();
+        queue.pop_front();
+        Face_handle f = inside[fi];
+        for(int i = 0; i < 3 && reached < 0; ++i)
+        {
+          const Edge_key key = face_edge_key(f, i);
+          if(cdt.is_constrained(typename CDT::Edge(f, i)))
+          {
+            if(unpaired.count(key)) { reached = fi; end_edge = key; }
+            continue;
+          }
+          const int gi = f->neighbor(i)->info().index;
+          if(gi < 0 || parent[gi] != -2) continue;
+          parent[gi] = fi;
+          crossed[gi] = key;
+          queue.push_back(gi);
+        }
+      }
+      if(reached < 0) fail("quad mesh of a uv domain: an odd loop cannot be paired (the domain is not connected)");
+      unpaired.erase(end_edge);
+      ++paths;
+      for(int fi = reached; parent[fi] >= 0; fi = parent[fi])
+        if(!toggled.insert(crossed[fi]).second) toggled.erase(crossed[fi]);
+    }
+    return paths;
+  }
+
+  bool has_flipped_side(Face_handle f) const
+  {
+    for(int i = 0; i < 3; ++i)
+    {
+      const Edge_key key = face_edge_key(f, i);
+      const auto it = edges.find(key);
+      if((it != edges.end() && it->second.flipped) || toggled.count(key)) return true;
+    }
+    return false;
+  }
+
+  Uv first_fine_node(std::size_t from, std::size_t to) const
+  {
+    const auto it = edges.find(edge_key(from, to));
+    if(it == edges.end() || it->second.inner_nodes.empty()) return 0.5 * (positions[from] + positions[to]);
+    return positions[from < to ? it->second.inner_nodes.front() : it->second.inner_nodes.back()];
+  }
+
+  // The quality of a merged quad, taken at its corners between the first fine nodes of its
+  // sides (on boundary edges the real nodes, which bulge out of the coarse chord on curved
+  // boundaries), so that a pair is refused when a corner of its four sub-quads would be flat.
+  double merged_quad_quality(std::size_t a, std::size_t b, std::size_t c, std::size_t d) const
+  {
+    const std::array<std::size_t, 4> corner = {a, b, c, d};
+    double worst = scaled_jacobian(positions[a], positions[b], positions[c], positions[d]);
+    for(int i = 0; i < 4; ++i)
+    {
+      const Uv here = positions[corner[i]];
+      const Uv next = first_fine_node(corner[i], corner[(i + 1) % 4]) - here;
+      const Uv previous = first_fine_node(corner[i], corner[(i + 3) % 4]) - here;
+      worst = (std::min)(worst, cross(next, previous) / (length(next) * length(previous)));
+    }
+    return worst;
+  }
+
+  // Pairing of triangles into coarse quads (Blossom-quad idea): acceptable pairs share an
+  // interior edge, have no flipped side and merge into a convex quad of quality at least
+  // `minimum_pair_quality`.
+  void pair_triangles()
+  {
+    std::vector<Triangle_pair> candidate_pairs;
+    for(Face_handle f : inside)
+    {
+      if(has_flipped_side(f)) continue;
+      for(int i = 0; i < 3; ++i)
+      {
+        Face_handle g = f->neighbor(i);
+        if(cdt.is_constrained(typename CDT::Edge(f, i)) || g->info().index <= f->info().index || has_flipped_side(g))
+          continue;
+        const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
+        const std::size_t c = g->vertex(g->index(f))->info();
+        const double q = merged_quad_quality(a, b, c, d);
+        if(q >= minimum_pair_quality) candidate_pairs.push_back({std::size_t(f->info().index), std::size_t(g->info().index), q});
+      }
+    }
+    mate = Triangle_pairing::match(inside.size(), candidate_pairs);
+    for(Face_handle f : inside)
+      for(int i = 0; i < 3; ++i)
+      {
+        const int gi = f->neighbor(i)->info().index;
+        if(gi >= 0 && mate[f->info().index] == std::size_t(gi)) merged_diagonals.insert(face_edge_key(f, i));
+      }
+  }
+
+  // Fine nodes on interior coarse edges: one, or two on a parity path.
+  void add_fine_nodes()
+  {
+    builder.nodes = positions;
+    for(Face_handle f : inside)
+      for(int i = 0; i < 3; ++i)
+      {
+        const Edge_key key = face_edge_key(f, i);
+        if(edges.count(key) || merged_diagonals.count(key)) continue;
+        Coarse_edge e;
+        e.flipped = toggled.count(key) > 0;
+        const std::size_t segments = e.flipped ? 3 : 2;
+        for(std::size_t m = 1; m < segments; ++m)
+        {
+          const double t = double(m) / double(segments);
+          e.inner_nodes.push_back(builder.add((1 - t) * positions[key.first] + t * positions[key.second]));
+        }
+        edges[key] = e;
+      }
+  }
+
+  // The node ids of the coarse edge from `a` to `b`, both ends included.
+  std::vector<std::size_t> side(std::size_t a, std::size_t b)
+  {
+    std::vector<std::size_t> nodes(1, a);
+    std::vector<std::size_t> inner = edges[edge_key(a, b)].inner_nodes;
+    if(a > b) std::reverse(inner.begin(), inner.end());
+    nodes.insert(nodes.end(), inner.begin(), inner.end());
+    return nodes;
+  }
+
+  // Templates (Quad_templates.h). Triangles with sides 1, 1, 2 come first: their single quad
+  // needs the interior midpoint pushed off the coarse edge (away from the opposite corner).
+  void apply_templates()
+  {
+    std::vector<std::array<std::vector<std::size_t>, 3>> triangles;
+    for(Face_handle f : inside)
+    {
+      const std::size_t fi = std::size_t(f->info().index);
+      if(mate[fi] != Triangle_pairing::unpaired)
+      {
+        if(mate[fi] < fi) continue; // the pair was split from its other triangle
+        int i = 0;
+        while(f->neighbor(i)->info().index != int(mate[fi])) ++i;
+        Face_handle g = f->neighbor(i);
+        const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
+        const std::size_t c = g->vertex(g->index(f))->info();
+        builder.split_2222(side(a, b), side(b, c), side(c, d), side(d, a));
+        continue;
+      }
+      std::array<std::size_t, 3> corner = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+      std::array<std::vector<std::size_t>, 3> sides;
+      for(int i = 0; i < 3; ++i) sides[i] = side(corner[i], corner[(i + 1) % 3]);
+      // Rotate so that the side with 2 segments is the last one (the only one if any is flipped).
+      for(int r = 0; r < 3 && !(sides[2].size() == 2); ++r) std::rotate(sides.begin(), sides.begin() + 1, sides.end());
+      if(sides[2].size() != 2) fail("quad mesh of a uv domain: internal error, a triangle has no side with one midpoint");
+      triangles.push_back(sides);
+    }
+    for(const auto& s : triangles)
+      if(s[0].size() == 1 && s[1].size() == 1 && s[2][1] >= total)
+      {
+        const Uv middle = 0.5 * (builder.at(s[2][0]) + builder.at(s[0][0]));
+        builder.nodes[s[2][1]] = middle + ear_midpoint_push * (middle - builder.at(s[1][0]));
+      }
+    for(const auto& s : triangles)
+    {
+      const std::size_t ab = s[0].size(), bc = s[1].size();
+      if(ab == 2 && bc == 2) builder.split_222(s);
+      else if(ab == 3 && bc == 3) builder.split_332(s);
+      else if(ab == 1 && bc == 3) builder.split_132(s[0][0], s[1][0], s[1][1], s[1][2], s[2][0], s[2][1], false);
+      else if(ab == 3 && bc == 1) // mirror: (C, B, a2, a1, A, c1) is a 1, 3, 2 triangle clockwise
+        builder.split_132(s[2][0], s[1][0], s[0][2], s[0][1], s[0][0], s[2][1], true);
+      else if(ab == 1 && bc == 1) builder.quad(s[0][0], s[1][0], s[2][0], s[2][1]);
+      else fail("quad mesh of a uv domain: internal error, a triangle has an unexpected side division");
+    }
+  }
+
+  // Smoothing of the interior vertices in uv (Quad_mesh_smoothing.h), then every quad must be
+  // strictly convex.
+  void smooth_and_check()
+  {
+    std::vector<Uv>& uv = builder.nodes;
+    const auto& quads = builder.quads;
+    std::vector<bool> fixed(uv.size(), false);
+    for(std::size_t v = 0; v < total; ++v) fixed[v] = true;
+    Quad_smoothing_options options;
+    options.smoothing_passes = smoothing_iterations;
+    options.optimization_passes = smoothing_iterations > 0 ? 8 : 0;
+    quad_smoothing::smooth(uv, quads, fixed, options);
+    double sum = 0, worst = 1.;
+    for(std::size_t q = 0; q < quads.size(); ++q)
+    {
+      const double j = scaled_jacobian(uv[quads[q][0]], uv[quads[q][1]], uv[quads[q][2]], uv[quads[q][3]]);
+      if(!(j > 0))
+      {
+        std::ostringstream message;
+        message << "quad mesh of a uv domain: quad " << q << " is inverted or degenerate (scaled Jacobian " << j
+                << ", first corner at uv " << uv[quads[q][0]].u << " " << uv[quads[q][0]].v << ")";
+        fail(message.str());
+      }
+      sum += j;
+      worst = (std::min)(worst, j);
+    }
+    builder.quality_min = worst;
+    builder.quality_sum = sum;
+  }
+
+  // Input.
+  const std::vector<std::vector<std::size_t>>& oriented;
+  std::vector<Uv> positions; // the boundary nodes, then (after the triangulation) the interior points
+  const SizeAt& size_at;
+  const Coarsening_costs costs;
+  const std::size_t smoothing_iterations, loop_count, total;
+  const bool single_quad;
+  const std::size_t first_interior;
+  // Coarse loops and edges.
+  std::map<Edge_key, Coarse_edge> edges;
+  std::vector<std::pair<Uv, Uv>> coarse_segments;
+  std::vector<double> coarse_segment_length;
+  std::vector<std::vector<std::size_t>> coarse_loops;
+  // Interior points and their bounding box and spacing.
+  std::vector<Uv> lattice;
+  double umin = 0, umax = 0, vmin = 0, vmax = 0, spacing = 0;
+  // The coarse triangulation, its triangles in the domain, the parity paths and the pairs.
+  CDT cdt;
+  std::map<std::size_t, Vertex_handle> coarse_vertex;
+  std::vector<Face_handle> inside;
+  std::set<Edge_key> toggled;
+  std::vector<std::size_t> mate;
+  std::set<Edge_key> merged_diagonals;
+  Quad_builder builder;
+};
+
+} // namespace uv_quad
+} // namespace internal
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_UV_QUAD_MESHER_H
