@@ -15,10 +15,10 @@
 //                                              prints peak RSS and the output arrays' size
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
-#include <CGAL/Sweep_mesher_3/Hexahedra_from_layers.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Cap_quad_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Hexahedra_from_layers.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
-#include <CGAL/Sweep_mesher_3/Inner_layers.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Inner_layers.h>
 #include <CGAL/Sweep_mesher_3/Parametric_surfaces_3.h>
 #include <CGAL/Sweep_mesher_3/Structured_cap_meshes.h>
 

@@ -11,7 +11,7 @@
 // .loops format: a size line ("uniform h" or "graded h0 c g x y" for h = min(h0, c + g |p - (x, y)|)),
 // the number of loops, then for each loop its number of nodes and one "u v" line per node.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_of_uv_domain.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
 #include <CGAL/make_sweep_mesh_3.h>
 

@@ -24,11 +24,11 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/make_sweep_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
-#include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
-#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Level_affine_map_3.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
-#include <CGAL/Sweep_mesher_3/Sweep_topology.h>
-#include <CGAL/Sweep_mesher_3/Target_cap_projection.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Sweep_topology.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Target_cap_projection.h>
 #include <CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>

@@ -73,7 +73,7 @@ export CONFIGURE_CMD="${configure[*]}" BUILD_CMD="cmake --build $build --target 
 export MEMORY_CMD="/usr/bin/time -v $bench --peak_memory=<hexahedra>"
 export NPROC="$(nproc)" LSCPU="$(lscpu)" FREE="$(free -h)" UNAME="$(uname -srm)"
 export CXX_VERSION="$(c++ --version | head -1)" HEAD_COMMIT="$(git -C "$root" rev-parse HEAD)"
-export DIRTY="$(git -C "$root" status --porcelain -- include/CGAL/Sweep_mesher_3/Inner_layers.h include/CGAL/Sweep_mesher_3/Hexahedra_from_layers.h benchmark/Sweep_mesher_3 | wc -l)"
+export DIRTY="$(git -C "$root" status --porcelain -- include/CGAL/Sweep_mesher_3/internal/Sweep/Inner_layers.h include/CGAL/Sweep_mesher_3/internal/Sweep/Hexahedra_from_layers.h benchmark/Sweep_mesher_3 | wc -l)"
 export THP="$(cat /sys/kernel/mm/transparent_hugepage/enabled 2>/dev/null || echo unknown)"
 export BENCHMARK_VERSION="$(dpkg-query -W -f='${Version}' libbenchmark-dev 2>/dev/null || echo unknown)"
 export CGAL_VERSION="$(dpkg-query -W -f='${Version}' libcgal-dev 2>/dev/null || echo unknown)"

@@ -52,10 +52,10 @@ int main(int argc, char** argv)
   mesher.set_source_cap(source_mesh);
   std::vector<double> s;
   std::vector<Point_2> target_loop;
-  for(std::size_t v : mesher.source_cap().boundary_loops.front())
+  for(std::size_t v : mesher.source_boundary_loops().front())
   {
-    const Eigen::Vector2d& uv = mesher.source_cap().uv[v];
-    s.push_back(std::atan2(uv[1] / b0, uv[0] / a0) / (2 * pi));
+    const Point_2 uv = mesher.source_parameter(v);
+    s.push_back(std::atan2(uv.y() / b0, uv.x() / a0) / (2 * pi));
     target_loop.push_back(Point_2(a0 * std::cos(2 * pi * s.back()), b0 * std::sin(2 * pi * s.back())));
   }
   mesher.set_target_cap(target, {target_loop});

@@ -38,9 +38,10 @@ int main(int argc, char** argv)
   CGAL::Sweep_mesher_3<Surface> mesher;
   mesher.set_source_cap(annulus);
   std::vector<std::vector<Point_2>> target_loops;
-  for(const auto& loop : mesher.source_cap().boundary_loops) // outer loop and hole
+  for(const auto& loop : mesher.source_boundary_loops()) // outer loop and hole
   {
-    const double radius = mesher.source_cap().uv[loop.front()].norm();
+    const Point_2 first = mesher.source_parameter(loop.front());
+    const double radius = std::hypot(first.x(), first.y());
     const Surface band([=](const Point_2& st) {
       return turned(radius * std::cos(2 * pi * st.x()), radius * std::sin(2 * pi * st.x()), st.y());
     });
@@ -48,9 +49,9 @@ int main(int argc, char** argv)
     target_loops.emplace_back();
     for(std::size_t v : loop)
     {
-      const Eigen::Vector2d& uv = mesher.source_cap().uv[v];
-      s.push_back(std::atan2(uv[1], uv[0]) / (2 * pi));
-      target_loops.back().push_back(Point_2(uv[0], uv[1])); // the target shares the source's parameters
+      const Point_2 uv = mesher.source_parameter(v);
+      s.push_back(std::atan2(uv.y(), uv.x()) / (2 * pi));
+      target_loops.back().push_back(uv); // the target shares the source's parameters
     }
     mesher.add_linking_band(SW::make_periodic_band_sides(band, s, s, SW::uniform_levels(m), 4, K()));
   }
@@ -60,7 +61,7 @@ int main(int argc, char** argv)
   {
     const auto mesh = mesher.mesh();
     const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
-    std::cout << "Annulus swept with a twist of 60 degrees: " << mesher.source_cap().boundary_loops.size()
+    std::cout << "Annulus swept with a twist of 60 degrees: " << mesher.source_boundary_loops().size()
               << " boundary loops\n";
     SW::print_quality_summary(std::cout, quality);
     SW::IO::write_hexahedral_mesh(output, mesh, {{"scaled_jacobian", SW::scaled_jacobians(mesh)}});

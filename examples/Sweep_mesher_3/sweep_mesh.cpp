@@ -371,10 +371,9 @@ int main(int argc, char** argv)
       }
       catch(const SW::Sweep_error& e)
       {
-        // What the recognition saw is most wanted when it found no sweep: the faces at sharp edges.
+        // The report has the faces at sharp edges when no sweep was found.
         if(!options.faces.empty() && e.code() == SW::Error_code::NOT_SWEEPABLE)
-          SW::IO::write_surface_faces_VTU(options.faces, solid,
-                                          SW::make_surface_patches(solid, options.sweep.sharp_edge_angle).face_patch);
+          SW::IO::write_surface_faces_VTU(options.faces, solid, sweep.face_of_triangle);
         throw;
       }
     }();

@@ -44,11 +44,11 @@ int main(int argc, char** argv)
   mesher.set_source_cap(disc);
   std::vector<double> s;
   std::vector<Point_2> target_loop;
-  for(std::size_t v : mesher.source_cap().boundary_loops.front())
+  for(std::size_t v : mesher.source_boundary_loops().front())
   {
-    const Eigen::Vector2d& uv = mesher.source_cap().uv[v];
-    s.push_back(std::atan2(uv[1], uv[0]) / (2 * pi));
-    target_loop.push_back(Point_2(uv[0], uv[1]));
+    const Point_2 uv = mesher.source_parameter(v);
+    s.push_back(std::atan2(uv.y(), uv.x()) / (2 * pi));
+    target_loop.push_back(uv);
   }
   mesher.set_target_cap(target, {target_loop});
   mesher.add_linking_band(SW::make_periodic_band_sides(band, s, s, SW::uniform_levels(12), 4, K()));

@@ -9,18 +9,19 @@
 // for hexahedral mesh generation by sweeping" (IMR 2004). Each stage lives in its own header
 // under CGAL/Sweep_mesher_3/; this class runs them in order.
 
-#include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
-#include <CGAL/Sweep_mesher_3/Hexahedra_from_layers.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_optimization.h>
-#include <CGAL/Sweep_mesher_3/Inner_layers.h>
-#include <CGAL/Sweep_mesher_3/Linking_side_mesh.h>
-#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Parametric_surfaces_3.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
-#include <CGAL/Sweep_mesher_3/Sweep_levels_assembly.h>
-#include <CGAL/Sweep_mesher_3/Target_cap_projection.h>
-#include <CGAL/Sweep_mesher_3/Target_cap_smoothing.h>
+#include <CGAL/Sweep_mesher_3/Sweep_fit_reports.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Cap_quad_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Hexahedra_from_layers.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Inner_layers.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Linking_side_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Sweep_levels_assembly.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Target_cap_projection.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Target_cap_smoothing.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>
@@ -219,22 +220,39 @@ public:
     return hexahedra;
   }
 
+  /// \name The caps
+  /// The source cap's nodes as the stages number them (valid once the source cap is set), and the
+  /// target cap's nodes in the same order (valid after `mesh()`).
+  /// @{
+  /// The number of nodes of each cap.
+  std::size_t number_of_cap_nodes() const { return source_ ? source_->points.size() : 0; }
+  /// The source nodes of each boundary loop (the outer loop, then the holes), in loop order.
+  const std::vector<std::vector<std::size_t>>& source_boundary_loops() const { return source_->boundary_loops; }
+  /// The parameter \f$ u_S \f$ of source node `i`.
+  Point_2 source_parameter(std::size_t i) const { return Sweep_3::internal::to_point_2(source_->uv[i], traits_); }
+  /// The point of source node `i`.
+  Point_3 source_point(std::size_t i) const { return Sweep_3::internal::to_point_3(source_->points[i], traits_); }
+  /// The parameter of target node `i` (eq.\ 14, then the target smoothing when it ran).
+  Point_2 target_parameter(std::size_t i) const { return Sweep_3::internal::to_point_2(target_.uv[i], traits_); }
+  /// The point of target node `i` (eq.\ 15).
+  Point_3 target_point(std::size_t i) const { return Sweep_3::internal::to_point_3(target_.points[i], traits_); }
+  /// @}
+
   /// \name Results of the stages, valid after `mesh()`
   /// @{
-  /// The source cap mesh as the stages read it (valid once set).
-  const Sweep_3::Cap_quad_mesh& source_cap() const { return *source_; }
-  /// The target cap nodes, in the order of the source nodes (eq.\ 15).
-  const Sweep_3::Target_cap_nodes& target_cap() const { return target_; }
+  /// \f$ \psi_0(u_S) \f$: the fitted map between the caps' parameter spaces (eq.\ 14) at `source_uv`.
+  Point_2 parametric_map(const Point_2& source_uv) const
+  {
+    return Sweep_3::internal::to_point_2(psi_(Sweep_3::internal::to_eigen(source_uv, traits_)), traits_);
+  }
+  /// How the fit of \f$ \psi_0 \f$ went: its conditioning and residual.
+  Sweep_3::Parametric_map_fit parametric_map_fit() const { return {psi_.reciprocal_condition, psi_.rms_residual}; }
   /// Whether the target cap mesh was smoothed, and why (folds, nodes outside).
   const Sweep_3::Target_smoothing_report& target_smoothing_report() const { return target_smoothing_report_; }
-  /// The fitted map \f$ \psi_0 \f$ between the caps' parameter spaces (eq.\ 14).
-  const Sweep_3::Parametric_affine_map_2& parametric_map() const { return psi_; }
   /// Whether the hexahedral mesh was optimized, and its quality before and after.
   const Sweep_3::Hexahedral_optimization_report& optimization_report() const { return optimization_report_; }
   /// How each level was computed (conditioning, residuals, blend weight).
   const std::vector<Sweep_3::Level_fit_report>& level_reports() const { return level_reports_; }
-  /// The level loops, target loop parameters and side patches, in source loop order.
-  const Sweep_3::Sweep_boundary& sweep_boundary() const { return boundary_; }
   /// m, the number of layers of hexahedra.
   std::size_t number_of_intervals() const { return boundary_.levels.intervals; }
   /// `true` when the source quads were reversed to give positive Jacobians.

@@ -11,7 +11,7 @@
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
 #include <CGAL/Sweep_mesher_3/Solid_sweep_report.h>
 #include <CGAL/Sweep_mesher_3/Sweep_visitor.h>
-#include <CGAL/Sweep_mesher_3/internal/Solid_sweep.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Solid_sweep.h>
 #include <CGAL/Sweep_mesher_3/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -139,7 +139,7 @@ Surface_mesh<Point_3> copy_of_solid(const TriangleMesh& tmesh, VertexPointMap vp
 ///     \cgalParamDescription{the dihedral angle, in degrees, above which an edge separates two
 ///       faces of the solid (`Sweep_3::make_surface_patches()`)}
 ///     \cgalParamType{`double`}
-///     \cgalParamDefault{`Sweep_3::default_sharp_edge_angle`}
+///     \cgalParamDefault{40 (`Sweep_3::default_sharp_edge_angle`)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{source_near}
 ///     \cgalParamDescription{when given, the source cap is the face nearest to this point}

@@ -69,11 +69,11 @@ int main()
   mesher.set_source_cap(source);
   std::vector<double> s;
   std::vector<Traits::Point_2> target_loop;
-  for(std::size_t v : mesher.source_cap().boundary_loops.front())
+  for(std::size_t v : mesher.source_boundary_loops().front())
   {
-    const Eigen::Vector2d& uv = mesher.source_cap().uv[v];
-    s.push_back(std::atan2(uv[1], uv[0]) / (2 * std::acos(-1.)));
-    target_loop.push_back({uv[0], uv[1]});
+    const Traits::Point_2 uv = mesher.source_parameter(v);
+    s.push_back(std::atan2(traits.compute_y_2_object()(uv), traits.compute_x_2_object()(uv)) / (2 * std::acos(-1.)));
+    target_loop.push_back(uv);
   }
   mesher.set_target_cap(archetype::Cap_surface{2.}, {target_loop});
   mesher.add_linking_band(CGAL::Sweep_3::make_periodic_band_sides(archetype::Band_surface(), s, s,

@@ -1,6 +1,6 @@
 // Tests of Curvature_element_sizes.h: the default size's refinement along curved cap
 // boundaries, checked against the predicted chord loss h^2 kappa / 12 per unit length.
-#include <CGAL/Sweep_mesher_3/Curvature_element_sizes.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Curvature_element_sizes.h>
 
 #include "sweep_test_checks.h"
 

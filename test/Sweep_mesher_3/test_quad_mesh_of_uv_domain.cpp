@@ -5,7 +5,7 @@
 // public smoother of Quad_mesh_smoothing.h on a distorted grid (the target smoothing of
 // Target_cap_smoothing.h is tested in test_target_cap_smoothing.cpp).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_of_uv_domain.h>
 
 #include "sweep_test_checks.h"
 

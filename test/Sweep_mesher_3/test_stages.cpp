@@ -3,13 +3,13 @@
 #include "sweep_test_checks.h"
 
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/Sweep_mesher_3/Boundary_residual_correction.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Boundary_residual_correction.h>
 #include <CGAL/Sweep_mesher_3/Element_size_field.h>
-#include <CGAL/Sweep_mesher_3/Inner_layers.h>
-#include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
-#include <CGAL/Sweep_mesher_3/Linking_side_mesh.h>
-#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
-#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Inner_layers.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Level_affine_map_3.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Linking_side_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Parametric_surfaces_3.h>
 
 #include <Eigen/Geometry>

@@ -61,7 +61,7 @@ void test_affine_family(const Affine_family& family, const char* name)
   for(std::size_t k = 0; k <= m; ++k)
     for(std::size_t i = 0; i < N; ++i)
     {
-      const Eigen::Vector3d expected = family.image(mesher.source_cap().points[i], double(k) / m);
+      const Eigen::Vector3d expected = family.image(to_vector(mesher.source_point(i)), double(k) / m);
       worst = std::max(worst, (to_vector(mesh.points()[k * N + i]) - expected).norm());
     }
   std::cout << name << ": worst node error " << worst << " (tolerance " << tolerance << ")" << std::endl;
@@ -72,7 +72,7 @@ void test_affine_family(const Affine_family& family, const char* name)
     SWEEP_CHECK(mesher.level_reports()[k].source_reciprocal_condition > 1e-4);
     SWEEP_CHECK(mesher.level_reports()[k].target_reciprocal_condition > 1e-4);
   }
-  SWEEP_CHECK(mesher.parametric_map().rms_residual < 1e-12);
+  SWEEP_CHECK(mesher.parametric_map_fit().rms_residual < 1e-12);
   check_valid(mesh, 0.1, name);
 }
 
@@ -173,7 +173,7 @@ void test_holed_cap_and_orientation()
     Mesher mesher;
     const Hex_mesh mesh = sweep(loft, source, 10, mesher);
     check_valid(mesh, 0.2, "twisted annulus");
-    SWEEP_CHECK(mesher.source_cap().boundary_loops.size() == 2);
+    SWEEP_CHECK(mesher.source_boundary_loops().size() == 2);
     SWEEP_CHECK(!mesher.source_orientation_reversed());
     reference_hexahedra = mesh.number_of_hexahedra();
     // Boundary quads carry their tags: 128 per cap, 4 sides x 2 loops, 10 layers around.
@@ -253,10 +253,11 @@ void test_user_supplied_source_mesh()
     else mesher.set_source_cap(square, "v:param");
     std::vector<double> s;
     std::vector<Point_2> target_loop;
-    for(std::size_t v : mesher.source_cap().boundary_loops.front())
+    for(std::size_t v : mesher.source_boundary_loops().front())
     {
-      s.push_back(s_of(mesher.source_cap().uv[v]));
-      target_loop.push_back(Point_2(mesher.source_cap().uv[v][0], mesher.source_cap().uv[v][1]));
+      const Point_2 uv = mesher.source_parameter(v);
+      s.push_back(s_of(Eigen::Vector2d(uv.x(), uv.y())));
+      target_loop.push_back(uv);
     }
     mesher.set_target_cap(target, {target_loop});
     mesher.add_linking_band(SW::make_periodic_band_sides(band, s, s, SW::uniform_levels(3), 4, K()));

@@ -3,7 +3,7 @@
 #undef NDEBUG
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Sweep_mesher_3/Sweep_topology.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Sweep_topology.h>
 
 #include "sweep_test_checks.h"
 

@@ -9,13 +9,13 @@
 // reversed or outside, a corner fixed by the boundary) are refused with the reason, and the
 // class throws FOLDED_TARGET_CAP; the class sweeps the solids (stars, a moving hole).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Cap_quad_mesh.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
-#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
-#include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_of_uv_domain.h>
 #include <CGAL/Sweep_mesher_3/Structured_cap_meshes.h>
-#include <CGAL/Sweep_mesher_3/Target_cap_projection.h>
-#include <CGAL/Sweep_mesher_3/Target_cap_smoothing.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Target_cap_projection.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Target_cap_smoothing.h>
 
 #include "sweep_test_checks.h"
 #include "sweep_test_lofts.h"

@@ -184,9 +184,9 @@ double hexahedron_scaled_jacobian(const std::array<Point_3, 8>& p, const Traits&
 /// to the previous one) with the unit normal n, divided by the two edge lengths, where n is the
 /// direction of the cross product of the diagonals (p2 - p0) and (p3 - p1). For a planar quad
 /// this is the sine of the smallest corner angle, negative at a re-entrant corner, as in
-/// `quad_scaled_jacobian_in_uv()`; a quad with a zero-length edge or parallel diagonals gets -1.
+/// the quality of the cap mesher in uv; a quad with a zero-length edge or parallel diagonals gets -1.
 ///
-/// \sa `quad_scaled_jacobian_in_uv()`, `hexahedron_scaled_jacobian()`
+/// \sa `hexahedron_scaled_jacobian()`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 double quadrilateral_scaled_jacobian(const std::array<Point_3, 4>& p, const Traits& traits = Traits())
 {

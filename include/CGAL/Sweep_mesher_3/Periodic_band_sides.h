@@ -8,7 +8,7 @@
 // Analytic linking bands: a surface phi(s, t), periodic in s with period 1 (s runs along the cap
 // loop, t from 0 on the source cap to 1 on the target cap), cut into mappable linking sides.
 
-#include <CGAL/Sweep_mesher_3/Linking_side_mesh.h>
+#include <CGAL/Sweep_mesher_3/Linking_side.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
 #include <cmath>

@@ -257,6 +257,174 @@ void check_soup_topology(const std::vector<Point_3>& points,
 
 } // namespace internal
 
+namespace internal {
+
+// Every face index names a point of the soup.
+inline void check_soup_indices(std::size_t points_size, const std::vector<std::vector<std::size_t>>& polygons)
+{
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t v : polygons[f])
+      if(v >= points_size)
+        throw Sweep_error(Error_code::UNREADABLE_FILE, "face " + std::to_string(f) + " refers to vertex " +
+                          std::to_string(v) + " but there are only " +
+                          internal::plural(points_size, "vertex", "vertices") + " (indices start at 0)");
+}
+
+// No point has a NaN or infinite coordinate; the message names the first and a face using it.
+template <class Point_3>
+void check_finite_points(const std::vector<Point_3>& points, const std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::size_t non_finite = 0, first = 0;
+  for(std::size_t v = 0; v < points.size(); ++v)
+  {
+    const Point_3& p = points[v];
+    if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+       !std::isfinite(CGAL::to_double(p.z())))
+      if(non_finite++ == 0) first = v;
+  }
+  if(non_finite > 0)
+  {
+    std::ostringstream msg;
+    msg << internal::plural(non_finite, "vertex has", "vertices have") << " a non-finite coordinate: the first is vertex "
+        << first << " (counted from 0)";
+    for(std::size_t f = 0; f < polygons.size(); ++f)
+    {
+      const auto it = std::find(polygons[f].begin(), polygons[f].end(), first);
+      if(it != polygons[f].end())
+      {
+        msg << ", corner " << (it - polygons[f].begin()) << " of face " << f;
+        break;
+      }
+    }
+    msg << ", at " << internal::point_string(points[first]) << ". Fix or remove it in the file";
+    throw Sweep_error(Error_code::NON_FINITE_COORDINATE, msg.str());
+  }
+}
+
+// No face has fewer than three distinct vertices, and no triangle collinear corners.
+template <class Point_3>
+void check_degenerate_polygons(const std::vector<Point_3>& points, const std::vector<std::vector<std::size_t>>& polygons)
+{
+  typedef typename Kernel_traits<Point_3>::Kernel Kernel;
+  const Kernel kernel;
+  std::size_t degenerate = 0, first = 0;
+  std::string why;
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+  {
+    const std::vector<std::size_t>& polygon = polygons[f];
+    std::vector<std::size_t> sorted(polygon);
+    std::sort(sorted.begin(), sorted.end());
+    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    const bool collinear = !repeated && polygon.size() == 3 &&
+      kernel.collinear_3_object()(points[polygon[0]], points[polygon[1]], points[polygon[2]]);
+    if(polygon.size() < 3 || repeated || collinear)
+      if(degenerate++ == 0)
+      {
+        first = f;
+        why = polygon.size() < 3 ? "it has fewer than three vertices"
+            : repeated ? "a point appears twice in it"
+            : "its corners " + internal::point_string(points[polygon[0]]) + ", " +
+              internal::point_string(points[polygon[1]]) + ", " + internal::point_string(points[polygon[2]]) +
+              " are collinear";
+      }
+  }
+  if(degenerate > 0)
+    throw Sweep_error(Error_code::DEGENERATE_FACES,
+                      "the surface has " + internal::plural(degenerate, "degenerate face", "degenerate faces") +
+                      " (of zero area): the first is face " + std::to_string(first) + " (counted from 0), " + why +
+                      ". Remove it and close the surface without it");
+}
+
+// The polygonal faces split into triangles (counted in `report`), none of them degenerate.
+template <class Point_3>
+void triangulate_polygonal_faces(Surface_mesh<Point_3>& solid, Solid_input_report& report)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename Surface_mesh<Point_3>::Face_index Face_index;
+  for(Face_index f : faces(solid))
+    if(solid.degree(f) != 3) ++report.triangulated_faces;
+  if(report.triangulated_faces > 0 && !PMP::triangulate_faces(solid))
+    throw Sweep_error(Error_code::DEGENERATE_FACES,
+                      "a polygonal face could not be triangulated (it is degenerate or far from planar): "
+                      "split the polygons into triangles");
+  if(report.triangulated_faces > 0)
+  {
+    std::vector<Face_index> degenerate;
+    PMP::degenerate_faces(solid, std::back_inserter(degenerate));
+    if(!degenerate.empty())
+      throw Sweep_error(Error_code::DEGENERATE_FACES,
+                        "triangulating the polygonal faces gave " +
+                        internal::plural(degenerate.size(), "degenerate triangle", "degenerate triangles") +
+                        ": remove the collinear vertices of the polygons, or split them into triangles");
+  }
+}
+
+// One connected component: one solid per call.
+template <class Point_3>
+void check_single_component(Surface_mesh<Point_3>& solid)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename Surface_mesh<Point_3>::Face_index Face_index;
+  auto component = solid.template add_property_map<Face_index, std::size_t>("f:sweep_input_component", 0).first;
+  const std::size_t n = PMP::connected_components(solid, component);
+  if(n > 1)
+  {
+    std::vector<std::size_t> sizes(n, 0);
+    for(Face_index f : faces(solid)) ++sizes[get(component, f)];
+    std::sort(sizes.begin(), sizes.end(), std::greater<std::size_t>());
+    std::ostringstream msg;
+    msg << "the surface has " << n << " connected components (of ";
+    for(std::size_t i = 0; i < n && i < 5; ++i) msg << (i > 0 ? ", " : "") << sizes[i];
+    msg << (n > 5 ? ", ..." : "") << " triangles): give one solid per file "
+        << "(a solid with an inner cavity is not supported either)";
+    throw Sweep_error(Error_code::MULTIPLE_COMPONENTS, msg.str());
+  }
+  solid.remove_property_map(component);
+}
+
+// No two faces intersect (at most `maximum_reported_self_intersections` pairs are searched for).
+template <class Point_3>
+void check_no_self_intersection(const Surface_mesh<Point_3>& solid)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename Kernel_traits<Point_3>::Kernel Kernel;
+  typedef typename Surface_mesh<Point_3>::Face_index Face_index;
+  std::vector<std::pair<Face_index, Face_index>> pairs;
+  PMP::self_intersections(faces(solid), solid, std::back_inserter(pairs),
+                          parameters::maximum_number(maximum_reported_self_intersections));
+  if(!pairs.empty())
+  {
+    const Face_index f = pairs.front().first;
+    Point_3 a[3];
+    int k = 0;
+    for(auto v : vertices_around_face(solid.halfedge(f), solid)) a[k++] = solid.point(v);
+    std::ostringstream msg;
+    msg << "the surface intersects itself: "
+        << (pairs.size() >= maximum_reported_self_intersections ? "at least " : "")
+        << internal::plural(pairs.size(), "pair", "pairs") << " of faces intersect; for example near "
+        << internal::point_string(Kernel().construct_centroid_3_object()(a[0], a[1], a[2])) << ". Fix the surface so that it bounds a solid";
+    throw Sweep_error(Error_code::SELF_INTERSECTING, msg.str());
+  }
+}
+
+// The counts, bounding box and volume of the validated solid.
+template <class Point_3>
+void measure_solid(const Surface_mesh<Point_3>& solid, Solid_input_report& report)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  report.number_of_vertices = solid.number_of_vertices();
+  report.number_of_edges = solid.number_of_edges();
+  report.number_of_faces = solid.number_of_faces();
+  Bbox_3 box;
+  for(auto v : vertices(solid)) box += solid.point(v).bbox();
+  report.bbox = box;
+  report.bbox_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                   CGAL::square(box.zmax() - box.zmin()));
+  report.volume = CGAL::to_double(PMP::volume(solid));
+}
+
+} // namespace internal
+
 /// \ingroup PkgSweepMesher3Solid
 /// Turns a polygon soup into a valid, closed, outward-oriented triangle mesh of one solid, or
 /// refuses it. This is the validation of `read_solid()`, for a soup already in memory.
@@ -298,91 +466,22 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
                                            Surface_mesh<Point_3>& mesh)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  typedef typename Kernel_traits<Point_3>::Kernel Kernel;
   typedef Surface_mesh<Point_3> Mesh;
-  typedef typename Mesh::Face_index Face_index;
 
   mesh.clear();
   Solid_input_report report;
   report.number_of_input_vertices = points.size();
   report.number_of_input_faces = polygons.size();
-
   if(polygons.empty())
     throw Sweep_error(Error_code::EMPTY_MESH, "the surface is empty: " +
                       internal::plural(points.size(), "vertex", "vertices") + " and no face");
-
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    for(std::size_t v : polygons[f])
-      if(v >= points.size())
-        throw Sweep_error(Error_code::UNREADABLE_FILE, "face " + std::to_string(f) + " refers to vertex " +
-                          std::to_string(v) + " but there are only " +
-                          internal::plural(points.size(), "vertex", "vertices") + " (indices start at 0)");
-
-  {
-    std::size_t non_finite = 0, first = 0;
-    for(std::size_t v = 0; v < points.size(); ++v)
-    {
-      const Point_3& p = points[v];
-      if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
-         !std::isfinite(CGAL::to_double(p.z())))
-        if(non_finite++ == 0) first = v;
-    }
-    if(non_finite > 0)
-    {
-      std::ostringstream msg;
-      msg << internal::plural(non_finite, "vertex has", "vertices have") << " a non-finite coordinate: the first is vertex "
-          << first << " (counted from 0)";
-      for(std::size_t f = 0; f < polygons.size(); ++f)
-      {
-        const auto it = std::find(polygons[f].begin(), polygons[f].end(), first);
-        if(it != polygons[f].end())
-        {
-          msg << ", corner " << (it - polygons[f].begin()) << " of face " << f;
-          break;
-        }
-      }
-      msg << ", at " << internal::point_string(points[first]) << ". Fix or remove it in the file";
-      throw Sweep_error(Error_code::NON_FINITE_COORDINATE, msg.str());
-    }
-  }
-
+  internal::check_soup_indices(points.size(), polygons);
+  internal::check_finite_points(points, polygons);
   report.merged_duplicate_vertices = PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
-
-  {
-    const Kernel kernel;
-    std::size_t degenerate = 0, first = 0;
-    std::string why;
-    for(std::size_t f = 0; f < polygons.size(); ++f)
-    {
-      const std::vector<std::size_t>& polygon = polygons[f];
-      std::vector<std::size_t> sorted(polygon);
-      std::sort(sorted.begin(), sorted.end());
-      const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-      const bool collinear = !repeated && polygon.size() == 3 &&
-        kernel.collinear_3_object()(points[polygon[0]], points[polygon[1]], points[polygon[2]]);
-      if(polygon.size() < 3 || repeated || collinear)
-        if(degenerate++ == 0)
-        {
-          first = f;
-          why = polygon.size() < 3 ? "it has fewer than three vertices"
-              : repeated ? "a point appears twice in it"
-              : "its corners " + internal::point_string(points[polygon[0]]) + ", " +
-                internal::point_string(points[polygon[1]]) + ", " + internal::point_string(points[polygon[2]]) +
-                " are collinear";
-        }
-    }
-    if(degenerate > 0)
-      throw Sweep_error(Error_code::DEGENERATE_FACES,
-                        "the surface has " + internal::plural(degenerate, "degenerate face", "degenerate faces") +
-                        " (of zero area): the first is face " + std::to_string(first) + " (counted from 0), " + why +
-                        ". Remove it and close the surface without it");
-  }
-
+  internal::check_degenerate_polygons(points, polygons);
   report.removed_duplicate_faces = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
   report.removed_isolated_vertices = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
-
   internal::check_soup_topology(points, polygons);
-
   if(!PMP::orient_polygon_soup(points, polygons) || !PMP::is_polygon_soup_a_polygon_mesh(polygons))
     throw Sweep_error(Error_code::NON_ORIENTABLE,
                       "the surface is not orientable (like a Klein bottle): no choice of face orientations "
@@ -390,77 +489,15 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
 
   Mesh solid;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, solid);
-
-  for(Face_index f : faces(solid))
-    if(solid.degree(f) != 3) ++report.triangulated_faces;
-  if(report.triangulated_faces > 0 && !PMP::triangulate_faces(solid))
-    throw Sweep_error(Error_code::DEGENERATE_FACES,
-                      "a polygonal face could not be triangulated (it is degenerate or far from planar): "
-                      "split the polygons into triangles");
-  if(report.triangulated_faces > 0)
-  {
-    std::vector<Face_index> degenerate;
-    PMP::degenerate_faces(solid, std::back_inserter(degenerate));
-    if(!degenerate.empty())
-      throw Sweep_error(Error_code::DEGENERATE_FACES,
-                        "triangulating the polygonal faces gave " +
-                        internal::plural(degenerate.size(), "degenerate triangle", "degenerate triangles") +
-                        ": remove the collinear vertices of the polygons, or split them into triangles");
-  }
-
-  {
-    auto component = solid.template add_property_map<Face_index, std::size_t>("f:sweep_input_component", 0).first;
-    const std::size_t n = PMP::connected_components(solid, component);
-    if(n > 1)
-    {
-      std::vector<std::size_t> sizes(n, 0);
-      for(Face_index f : faces(solid)) ++sizes[get(component, f)];
-      std::sort(sizes.begin(), sizes.end(), std::greater<std::size_t>());
-      std::ostringstream msg;
-      msg << "the surface has " << n << " connected components (of ";
-      for(std::size_t i = 0; i < n && i < 5; ++i) msg << (i > 0 ? ", " : "") << sizes[i];
-      msg << (n > 5 ? ", ..." : "") << " triangles): give one solid per file "
-          << "(a solid with an inner cavity is not supported either)";
-      throw Sweep_error(Error_code::MULTIPLE_COMPONENTS, msg.str());
-    }
-    solid.remove_property_map(component);
-  }
-
-  {
-    std::vector<std::pair<Face_index, Face_index>> pairs;
-    PMP::self_intersections(faces(solid), solid, std::back_inserter(pairs),
-                            parameters::maximum_number(maximum_reported_self_intersections));
-    if(!pairs.empty())
-    {
-      const Face_index f = pairs.front().first;
-      Point_3 a[3];
-      int k = 0;
-      for(auto v : vertices_around_face(solid.halfedge(f), solid)) a[k++] = solid.point(v);
-      std::ostringstream msg;
-      msg << "the surface intersects itself: "
-          << (pairs.size() >= maximum_reported_self_intersections ? "at least " : "")
-          << internal::plural(pairs.size(), "pair", "pairs") << " of faces intersect; for example near "
-          << internal::point_string(Kernel().construct_centroid_3_object()(a[0], a[1], a[2])) << ". Fix the surface so that it bounds a solid";
-      throw Sweep_error(Error_code::SELF_INTERSECTING, msg.str());
-    }
-  }
-
+  internal::triangulate_polygonal_faces(solid, report);
+  internal::check_single_component(solid);
+  internal::check_no_self_intersection(solid);
   if(!PMP::is_outward_oriented(solid))
   {
     PMP::reverse_face_orientations(solid);
     report.reoriented = true;
   }
-
-  report.number_of_vertices = solid.number_of_vertices();
-  report.number_of_edges = solid.number_of_edges();
-  report.number_of_faces = solid.number_of_faces();
-  Bbox_3 box;
-  for(auto v : vertices(solid)) box += solid.point(v).bbox();
-  report.bbox = box;
-  report.bbox_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                   CGAL::square(box.zmax() - box.zmin()));
-  report.volume = CGAL::to_double(PMP::volume(solid));
-
+  internal::measure_solid(solid, report);
   mesh = std::move(solid);
   return report;
 }

@@ -7,7 +7,7 @@
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_optimization.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
-#include <CGAL/Sweep_mesher_3/Target_cap_smoothing.h>
+#include <CGAL/Sweep_mesher_3/Target_smoothing.h>
 
 #include <string>
 #include <vector>
@@ -32,8 +32,9 @@ struct Solid_sweep_report
   Target_smoothing_report target_smoothing;   ///< whether the target cap was smoothed, and why
   Hexahedral_optimization_report optimization; ///< whether the hexahedra were optimized, quality before and after
   /// the face (patch) of each triangle of the solid, by its index, in the segmentation that gave
-  /// the sweep; the triangles are the input's, in the order of `faces(tmesh)`, when the
-  /// validation removed or triangulated none (see `input`)
+  /// the sweep (when the solid is refused as not sweepable: its faces at sharp edges); the
+  /// triangles are the input's, in the order of `faces(tmesh)`, when the validation removed or
+  /// triangulated none (see `input`)
   std::vector<std::size_t> face_of_triangle;
   std::size_t source_face = 0; ///< the source cap's face id in `face_of_triangle`
   std::size_t target_face = 0; ///< the target cap's face id

@@ -17,7 +17,7 @@
 // fails the next one of a list is tried, and the one used is reported.
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
-#include <CGAL/Sweep_mesher_3/internal/Uv_triangle_grid.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Uv_triangle_grid.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>

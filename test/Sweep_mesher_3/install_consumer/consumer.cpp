@@ -39,11 +39,11 @@ int main()
   mesher.set_source_cap(disc);
   std::vector<double> s;
   std::vector<K::Point_2> loop;
-  for(std::size_t v : mesher.source_cap().boundary_loops.front())
+  for(std::size_t v : mesher.source_boundary_loops().front())
   {
-    const Eigen::Vector2d& uv = mesher.source_cap().uv[v];
-    s.push_back(std::atan2(uv[1], uv[0]) / (2 * pi));
-    loop.push_back(K::Point_2(uv[0], uv[1]));
+    const K::Point_2 uv = mesher.source_parameter(v);
+    s.push_back(std::atan2(uv.y(), uv.x()) / (2 * pi));
+    loop.push_back(uv);
   }
   mesher.set_target_cap(target, {loop});
   mesher.add_linking_band(CGAL::Sweep_3::make_periodic_band_sides(band, s, s, CGAL::Sweep_3::uniform_levels(3), 4, K()));

@@ -1,18 +1,18 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_TARGET_CAP_PROJECTION_H
-#define CGAL_SWEEP_MESHER_3_TARGET_CAP_PROJECTION_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_PROJECTION_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_PROJECTION_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
 // Section 2.2, eq. (15): the target cap mesh is the source mesh mapped in parameter space by
 // psi_0 and lifted by the target's phi. No root finding: nodes lie on the target by construction.
 
-#include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
-#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Cap_quad_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
-#include <CGAL/Sweep_mesher_3/internal/Point_in_domain.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Point_in_domain.h>
 
 #include <sstream>
 #include <string>
@@ -123,4 +123,4 @@ Target_cap_nodes project_onto_target_cap(const Cap_quad_mesh& source_cap,
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_TARGET_CAP_PROJECTION_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_PROJECTION_H

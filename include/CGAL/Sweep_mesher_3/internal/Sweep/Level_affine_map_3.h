@@ -1,14 +1,14 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_LEVEL_AFFINE_MAP_3_H
-#define CGAL_SWEEP_MESHER_3_LEVEL_AFFINE_MAP_3_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_LEVEL_AFFINE_MAP_3_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_LEVEL_AFFINE_MAP_3_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
 // Section 2.4 of Roca, Sarrate and Huerta (IMR 2004): the least-squares affine map in R^3 from
 // the loops of a cap to the loops of level k, in Knupp's shifted coordinates.
 
-#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
 #include <Eigen/Dense>
@@ -182,4 +182,4 @@ fit_level_affine_map(const std::vector<Eigen::Vector3d>& cap_nodes,
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_LEVEL_AFFINE_MAP_3_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_LEVEL_AFFINE_MAP_3_H

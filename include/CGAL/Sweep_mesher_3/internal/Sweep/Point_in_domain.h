@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_POINT_IN_DOMAIN_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_POINT_IN_DOMAIN_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_POINT_IN_DOMAIN_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_POINT_IN_DOMAIN_H
 
 // How the stages ask a `ParametricSurface_3` for a point that may be outside its domain: a
 // surface on a bounded domain says so with `point_if_in_domain()` (an empty optional outside);
@@ -33,4 +33,4 @@ std::optional<typename Surface::Point_3> point_if_in_domain(const Surface& surfa
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_POINT_IN_DOMAIN_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_POINT_IN_DOMAIN_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_LOOP_DISCRETIZATION_H
-#define CGAL_SWEEP_MESHER_3_LOOP_DISCRETIZATION_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_LOOP_DISCRETIZATION_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_LOOP_DISCRETIZATION_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
@@ -236,4 +236,4 @@ inline std::vector<std::size_t> even_interval_counts(const std::vector<double>& 
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_LOOP_DISCRETIZATION_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_LOOP_DISCRETIZATION_H

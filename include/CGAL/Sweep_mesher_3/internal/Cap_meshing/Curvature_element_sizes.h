@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
-#define CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_CURVATURE_ELEMENT_SIZES_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_CURVATURE_ELEMENT_SIZES_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
@@ -11,7 +11,7 @@
 // predicts that loss and lowers the size until it fits a budget: a thin tube gets elements that
 // follow its curvature, a large part with small fillets keeps its size.
 
-#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -108,4 +108,4 @@ inline double curvature_element_size(const std::vector<std::pair<std::vector<Cap
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_CURVATURE_ELEMENT_SIZES_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_CURVATURE_ELEMENT_SIZES_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_TARGET_CAP_SMOOTHING_H
-#define CGAL_SWEEP_MESHER_3_TARGET_CAP_SMOOTHING_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_SMOOTHING_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_SMOOTHING_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
@@ -16,9 +16,10 @@
 // guarded smoother. With the boundary fixed and no quad folded the mesh is an embedding, so every
 // node lies inside the target's boundary loops.
 
-#include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
-#include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
-#include <CGAL/Sweep_mesher_3/internal/Target_cap_untangling.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Cap_quad_mesh.h>
+#include <CGAL/Sweep_mesher_3/Target_smoothing.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_smoothing.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Target_cap_untangling.h>
 
 #include <Eigen/Core>
 
@@ -30,48 +31,6 @@
 namespace CGAL {
 namespace Sweep_3 {
 
-/// \ingroup PkgSweepMesher3Sweep
-/// When the target cap mesh is smoothed after its projection.
-enum class Target_smoothing
-{
-  NEVER,       ///< keep the projection of eq.\ (15); folds and nodes outside the target are errors
-  WHEN_NEEDED, ///< smooth when a projected quad folds (or is worse than the threshold) or a node leaves the target
-  ALWAYS       ///< always smooth the target's interior nodes
-};
-
-/// \ingroup PkgSweepMesher3Sweep
-/// The method whose target cap mesh `smooth_target_cap_parameters()` kept.
-enum class Target_smoothing_method
-{
-  NONE,                 ///< not smoothed: the projection of eq.\ (14) as it is
-  LAPLACIAN_UNTANGLING, ///< the first try: the projection, its folded region moved to its neighbours' means, then the guarded smoother
-  HARMONIC_MAP,         ///< the fallback: the harmonic map of the source mesh onto the target boundary, then the guarded smoother
-  OPTIMIZATION_UNTANGLING ///< the fallback: the harmonic map untangled by Knupp's optimization, then the guarded smoother
-};
-
-/// \ingroup PkgSweepMesher3Sweep
-/// What the target smoothing found and did; qualities are scaled Jacobians of the quads in the
-/// target's parameter space (`quad_scaled_jacobian_in_uv()` semantics, 1 for a rectangle).
-struct Target_smoothing_report
-{
-  bool smoothed = false;                ///< whether the interior nodes were moved
-  std::size_t folded_before = 0;        ///< projected quads with a non-positive scaled Jacobian in uv
-  std::size_t outside_before = 0;       ///< projected nodes outside the target cap
-  double min_before = 0, min_after = 0; ///< worst quad in uv before and after (the same if not smoothed)
-  std::size_t untangling_passes = 0;    ///< Laplacian passes spent removing folds
-  std::size_t folded_after = 0;         ///< quads still folded after smoothing (then the sweep fails)
-  /// the method whose mesh was kept; when folds remain, the one that left the fewest
-  Target_smoothing_method method = Target_smoothing_method::NONE;
-  /// quads the first try (Laplacian untangling and the guarded smoother) left folded: the
-  /// fallback runs when there are any
-  std::size_t folded_after_first_try = 0;
-  /// quads the fallback's harmonic map folds, before Knupp's untangling (0 if the fallback did not run)
-  std::size_t folded_after_harmonic_map = 0;
-  /// Gauss-Seidel sweeps of Knupp's untangling (0 if it did not run)
-  std::size_t optimization_sweeps = 0;
-  /// when `folded_after > 0`: why the target cannot be meshed without folds, in words a user can act on
-  std::string failure_reason;
-};
 
 namespace internal {
 namespace target_smoothing {
@@ -227,4 +186,4 @@ inline Target_smoothing_report smooth_target_cap_parameters(const Cap_quad_mesh&
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_TARGET_CAP_SMOOTHING_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_SMOOTHING_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_SWEEP_LEVELS_ASSEMBLY_H
-#define CGAL_SWEEP_MESHER_3_SWEEP_LEVELS_ASSEMBLY_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_SWEEP_LEVELS_ASSEMBLY_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_SWEEP_LEVELS_ASSEMBLY_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
@@ -9,9 +9,9 @@
 // chained into one band per cap loop, and each band is matched node by node to a loop of the
 // source cap mesh and to a loop of the target cap.
 
-#include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
-#include <CGAL/Sweep_mesher_3/Inner_layers.h>
-#include <CGAL/Sweep_mesher_3/Linking_side_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Cap_quad_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Inner_layers.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Linking_side_mesh.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
 #include <Eigen/Core>
@@ -262,4 +262,4 @@ assemble_sweep_boundary(const Cap_quad_mesh& source_cap,
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_SWEEP_LEVELS_ASSEMBLY_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_SWEEP_LEVELS_ASSEMBLY_H

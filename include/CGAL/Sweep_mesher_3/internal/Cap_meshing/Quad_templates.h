@@ -1,12 +1,12 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_QUAD_TEMPLATES_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_QUAD_TEMPLATES_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_TEMPLATES_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_TEMPLATES_H
 
 // The cap mesher's templates: how a coarse triangle or quad, its sides divided into fine
 // segments, is split into quadrilaterals.
 
-#include <CGAL/Sweep_mesher_3/internal/Uv_loop_coarsening.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Uv_loop_coarsening.h>
 
 #include <CGAL/number_utils.h>
 
@@ -98,4 +98,4 @@ Uv to_uv(const Point_2& p)
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_QUAD_TEMPLATES_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_TEMPLATES_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_PLANAR_REGIONS_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_PLANAR_REGIONS_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_PLANAR_REGIONS_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_PLANAR_REGIONS_H
 
 // Planar regions of a triangulated boundary, for the faces a CAD kernel would have drawn where
 // sharp edges do not show them: a planar cap that meets its side through a tangent fillet, or
@@ -119,4 +119,4 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_PLANAR_REGIONS_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_PLANAR_REGIONS_H

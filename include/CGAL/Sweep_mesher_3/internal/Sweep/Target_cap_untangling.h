@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_TARGET_CAP_UNTANGLING_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_TARGET_CAP_UNTANGLING_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_UNTANGLING_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_UNTANGLING_H
 
 // The fallback of the target smoothing (Target_cap_smoothing.h), for targets that the affine
 // projection of eq. (14) folds beyond what Laplacian untangling repairs (stars, holes that move
@@ -27,7 +27,7 @@
 // (a boundary loop that crosses itself, loops in the wrong places or directions, a corner fixed
 // by the boundary alone) or, failing that, where the untangling stopped.
 
-#include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_smoothing.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -478,4 +478,4 @@ inline std::string why_target_stays_folded(const std::vector<Point>& source_uv, 
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_TARGET_CAP_UNTANGLING_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_TARGET_CAP_UNTANGLING_H

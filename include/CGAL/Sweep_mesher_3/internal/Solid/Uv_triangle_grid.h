@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_UV_TRIANGLE_GRID_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_UV_TRIANGLE_GRID_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_UV_TRIANGLE_GRID_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_UV_TRIANGLE_GRID_H
 
 // Point location among the uv triangles of a parameterized patch with a uniform grid of buckets:
 // each cell lists the triangles whose bounding box meets it, so a query tests the few triangles
@@ -118,4 +118,4 @@ private:
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_UV_TRIANGLE_GRID_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_UV_TRIANGLE_GRID_H

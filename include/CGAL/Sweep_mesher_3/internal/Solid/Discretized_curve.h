@@ -1,12 +1,12 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_DISCRETIZED_CURVE_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_DISCRETIZED_CURVE_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_DISCRETIZED_CURVE_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_DISCRETIZED_CURVE_H
 
 // Curves of a solid's edges (the loops and linking edges of a sweep) split into nodes, and the
 // nodes' parameters in any piecewise-linear parameterization of a face.
 
-#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
 
 #include <CGAL/number_utils.h>
 
@@ -109,4 +109,4 @@ Discretized_curve<Mesh> discretize_like(const Mesh& mesh, std::vector<typename M
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_DISCRETIZED_CURVE_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_DISCRETIZED_CURVE_H

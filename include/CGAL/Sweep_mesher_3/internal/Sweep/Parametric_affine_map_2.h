@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_PARAMETRIC_AFFINE_MAP_2_H
-#define CGAL_SWEEP_MESHER_3_PARAMETRIC_AFFINE_MAP_2_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_PARAMETRIC_AFFINE_MAP_2_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_PARAMETRIC_AFFINE_MAP_2_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
@@ -171,4 +171,4 @@ fit_parametric_affine_map(const std::vector<Eigen::Vector2d>& source_uv,
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_PARAMETRIC_AFFINE_MAP_2_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_PARAMETRIC_AFFINE_MAP_2_H

@@ -1,12 +1,12 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_UV_LOOP_COARSENING_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_UV_LOOP_COARSENING_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_UV_LOOP_COARSENING_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_UV_LOOP_COARSENING_H
 
 // The uv geometry of the cap mesher (Quad_mesh_of_uv_domain.h) and its first phase: each
 // boundary loop coarsened to every second node, odd loops with one span of 1 or 3 edges.
 
-#include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_smoothing.h>
 
 #include <algorithm>
 #include <cmath>
@@ -180,4 +180,4 @@ inline Coarse_loop coarsen_loop(const std::vector<Uv>& loop, const Coarsening_co
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_UV_LOOP_COARSENING_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_UV_LOOP_COARSENING_H

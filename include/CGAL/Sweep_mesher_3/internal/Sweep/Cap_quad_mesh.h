@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_CAP_QUAD_MESH_H
-#define CGAL_SWEEP_MESHER_3_CAP_QUAD_MESH_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_CAP_QUAD_MESH_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_CAP_QUAD_MESH_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
@@ -132,4 +132,4 @@ Cap_quad_mesh make_cap_quad_mesh(const FaceGraph& graph, VertexPointMap point_ma
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_CAP_QUAD_MESH_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_CAP_QUAD_MESH_H

@@ -1,13 +1,13 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_ANNULAR_CORRESPONDENCE_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_ANNULAR_CORRESPONDENCE_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_ANNULAR_CORRESPONDENCE_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_ANNULAR_CORRESPONDENCE_H
 
 // Where the target nodes of an annular linking band start: the shift along the target loop
 // that pairs them with the source nodes.
 
-#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
-#include <CGAL/Sweep_mesher_3/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Parametric_affine_map_2.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 
 #include <Eigen/Core>
@@ -99,4 +99,4 @@ double annular_correspondence_shift(const std::vector<Eigen::Vector2d>& source_u
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_ANNULAR_CORRESPONDENCE_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_ANNULAR_CORRESPONDENCE_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SOLID_SWEEP_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SOLID_SWEEP_H
 
 // A validated triangulated solid swept end to end: find the caps and the linking faces,
 // parameterize them, discretize the loops, mesh the source cap with quadrilaterals, then run the
@@ -9,17 +9,17 @@
 // a stage of its own header; this one only connects them, one member function per stage.
 
 #include <CGAL/Sweep_mesher_3.h>
-#include <CGAL/Sweep_mesher_3/Curvature_element_sizes.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Curvature_element_sizes.h>
 #include <CGAL/Sweep_mesher_3/Element_size_field.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_optimization.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
-#include <CGAL/Sweep_mesher_3/Loop_discretization.h>
-#include <CGAL/Sweep_mesher_3/Quad_mesh_of_uv_domain.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_of_uv_domain.h>
 #include <CGAL/Sweep_mesher_3/Solid_sweep_report.h>
-#include <CGAL/Sweep_mesher_3/Sweep_topology.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Sweep_topology.h>
 #include <CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h>
-#include <CGAL/Sweep_mesher_3/internal/Annular_correspondence.h>
-#include <CGAL/Sweep_mesher_3/internal/Discretized_curve.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Annular_correspondence.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Discretized_curve.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -154,7 +154,14 @@ private:
     options.sharp_edge_angle = settings_.sharp_edge_angle;
     options.source_near = settings_.source_near;
     options.target_near = settings_.target_near;
-    topology_.emplace(find_sweep_topology(solid_, options));
+    try { topology_.emplace(find_sweep_topology(solid_, options)); }
+    catch(const Sweep_error& e)
+    {
+      // What the recognition saw is most wanted when it found no sweep: the faces at sharp edges.
+      if(e.code() == Error_code::NOT_SWEEPABLE)
+        report_.face_of_triangle = make_surface_patches(solid_, settings_.sharp_edge_angle).face_patch;
+      throw;
+    }
     report_.description = topology_->description;
     report_.face_of_triangle = topology_->patches.face_patch;
     report_.source_face = topology_->source_patch;
@@ -500,4 +507,4 @@ private:
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SOLID_SWEEP_H

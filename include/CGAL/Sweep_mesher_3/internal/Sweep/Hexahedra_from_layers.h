@@ -1,14 +1,14 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_HEXAHEDRA_FROM_LAYERS_H
-#define CGAL_SWEEP_MESHER_3_HEXAHEDRA_FROM_LAYERS_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_HEXAHEDRA_FROM_LAYERS_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_HEXAHEDRA_FROM_LAYERS_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
 // The last step of section 2.4: hexahedra join corresponding quadrilaterals of consecutive
 // layers, oriented so that every valid element has a positive Jacobian.
 
-#include <CGAL/Sweep_mesher_3/Cap_quad_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Cap_quad_mesh.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
 
@@ -132,4 +132,4 @@ bool assemble_hexahedra(const Cap_quad_mesh& cap, std::size_t intervals,
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_HEXAHEDRA_FROM_LAYERS_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_HEXAHEDRA_FROM_LAYERS_H

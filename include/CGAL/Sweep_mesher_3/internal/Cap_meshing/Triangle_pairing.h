@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_TRIANGLE_PAIRING_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_TRIANGLE_PAIRING_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_TRIANGLE_PAIRING_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_TRIANGLE_PAIRING_H
 
 // Pairing of adjacent triangles into quadrilaterals: a matching on the dual graph whose edges
 // are the acceptable pairs, weighted by the quality of the merged quad. Boost's
@@ -133,4 +133,4 @@ private:
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_TRIANGLE_PAIRING_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_TRIANGLE_PAIRING_H

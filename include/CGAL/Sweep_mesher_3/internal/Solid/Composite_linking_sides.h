@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_COMPOSITE_LINKING_SIDES_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_COMPOSITE_LINKING_SIDES_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_COMPOSITE_LINKING_SIDES_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_COMPOSITE_LINKING_SIDES_H
 
 // Composite linking sides: side faces stacked along the sweep (a shaft's cylinder, groove and
 // cylinder; a wall under its fillet; a bore between two chamfers) are one linking side of the
@@ -320,4 +320,4 @@ private:
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_COMPOSITE_LINKING_SIDES_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_COMPOSITE_LINKING_SIDES_H

@@ -1,17 +1,17 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_UV_QUAD_MESHER_H
-#define CGAL_SWEEP_MESHER_3_INTERNAL_UV_QUAD_MESHER_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_UV_QUAD_MESHER_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_UV_QUAD_MESHER_H
 
 // The phases of the cap mesher (Quad_mesh_of_uv_domain.h) for one choice of the coarsening
 // costs, one member function each: coarse loops, interior points, coarse constrained Delaunay
 // triangulation, parity paths, pairing of triangles, fine nodes, templates, smoothing, validity.
 
-#include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_smoothing.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
-#include <CGAL/Sweep_mesher_3/internal/Quad_templates.h>
-#include <CGAL/Sweep_mesher_3/internal/Triangle_pairing.h>
-#include <CGAL/Sweep_mesher_3/internal/Uv_loop_coarsening.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_templates.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Triangle_pairing.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Uv_loop_coarsening.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
@@ -685,4 +685,4 @@ private:
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INTERNAL_UV_QUAD_MESHER_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_UV_QUAD_MESHER_H

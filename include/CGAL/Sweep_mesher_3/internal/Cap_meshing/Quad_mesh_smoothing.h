@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_QUAD_MESH_SMOOTHING_H
-#define CGAL_SWEEP_MESHER_3_QUAD_MESH_SMOOTHING_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_MESH_SMOOTHING_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_MESH_SMOOTHING_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
@@ -367,4 +367,4 @@ Quad_smoothing_report smooth_quad_mesh_in_uv(Surface_mesh<Point_3>& mesh, const 
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_QUAD_MESH_SMOOTHING_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_MESH_SMOOTHING_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_QUAD_MESH_OF_UV_DOMAIN_H
-#define CGAL_SWEEP_MESHER_3_QUAD_MESH_OF_UV_DOMAIN_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_MESH_OF_UV_DOMAIN_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_MESH_OF_UV_DOMAIN_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
@@ -12,11 +12,11 @@
 // edges get two nodes instead of one, pair triangles into quads, split every coarse face into
 // quadrilaterals, smooth in uv (Quad_mesh_smoothing.h).
 
-#include <CGAL/Sweep_mesher_3/Quad_mesh_smoothing.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_smoothing.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
-#include <CGAL/Sweep_mesher_3/internal/Quad_templates.h>
-#include <CGAL/Sweep_mesher_3/internal/Uv_loop_coarsening.h>
-#include <CGAL/Sweep_mesher_3/internal/Uv_quad_mesher.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_templates.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Uv_loop_coarsening.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Uv_quad_mesher.h>
 
 #include <CGAL/Surface_mesh.h>
 
@@ -308,4 +308,4 @@ make_quad_mesh_of_uv_domain(Surface_mesh<Point_3>& mesh, const std::vector<std::
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_QUAD_MESH_OF_UV_DOMAIN_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_QUAD_MESH_OF_UV_DOMAIN_H

@@ -1,15 +1,16 @@
 // Copyright (c) 2026 Sweep_mesher_3 contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_SWEEP_MESHER_3_INNER_LAYERS_H
-#define CGAL_SWEEP_MESHER_3_INNER_LAYERS_H
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_INNER_LAYERS_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_INNER_LAYERS_H
 
 #include <CGAL/license/Sweep_mesher_3.h>
+#include <CGAL/Sweep_mesher_3/Sweep_fit_reports.h>
 
 // Section 2.4, eq. (27)-(28): the nodes of layer k are the source mesh mapped to level k from
 // the source side and the target mesh mapped from the target side, blended by k/m.
 
-#include <CGAL/Sweep_mesher_3/Boundary_residual_correction.h>
-#include <CGAL/Sweep_mesher_3/Level_affine_map_3.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Boundary_residual_correction.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Level_affine_map_3.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
 
@@ -42,26 +43,6 @@ struct Sweep_levels
   }
 };
 
-/// \ingroup PkgSweepMesher3Sweep
-/// How each inner level was computed.
-struct Level_fit_report
-{
-  double source_reciprocal_condition = 0; ///< of the fit from the source loops
-  double target_reciprocal_condition = 0; ///< of the fit from the target loops
-  double source_rms_residual = 0;
-  double target_rms_residual = 0;
-  /// The reciprocal conditions are below the threshold, and the residual infinite, for a fit
-  /// that was singular and not used.
-  /// Weight of the target-side map: k/m (eq. 27), or 0 or 1 when the other side's fit
-  /// was degenerate and the level relies on one cap alone.
-  double target_weight = 0;
-  /// Both affine fits were singular and the level used least-squares similarities from both
-  /// caps instead (`fit_level_similarity_map()`), blended by k/m.
-  bool similarity_fallback = false;
-  /// The largest distance between a loop node of the level and the blended map's image of its
-  /// cap nodes (the misfit that `Boundary_residual_correction` spreads inside, when given).
-  double max_loop_misfit = 0;
-};
 
 namespace internal {
 
@@ -242,4 +223,4 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
 } // namespace Sweep_3
 } // namespace CGAL
 
-#endif // CGAL_SWEEP_MESHER_3_INNER_LAYERS_H
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SWEEP_INNER_LAYERS_H

@@ -1,0 +1,380 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_TOPOLOGY_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_TOPOLOGY_H
+
+#include <CGAL/license/Sweep_mesher_3.h>
+
+// Finding the sweep of a closed triangulated solid: the boundary is split into faces (patches)
+// along sharp edges (Surface_patches.h), each patch gets its boundary loops and logical sides, and
+// a pair of caps is chosen such that every other patch is a linking face of one band per cap
+// loop (Sweep_pair_checker.h); failing that, with planar regions as faces of their own, then with
+// stacked side faces merged (Composite_linking_sides.h).
+// Input: a closed, outward-oriented triangle mesh. Output: Sweep_topology (halfedge chains only;
+// parameterizing and discretizing them is the job of later stages).
+
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Composite_linking_sides.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Planar_regions.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Surface_patches.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Sweep_bands.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Sweep_pair_checker.h>
+
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+
+namespace internal {
+
+// The sweep on the given patches; with `forced_caps`, only that pair (source, target) is tried.
+template <class TriangleMesh>
+Sweep_topology<TriangleMesh>
+find_sweep_topology_of_patches(const TriangleMesh& mesh,
+                               const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options,
+                               Surface_patches<TriangleMesh> patches,
+                               std::optional<std::pair<std::size_t, std::size_t>> forced_caps = std::nullopt)
+{
+  typedef Sweep_topology<TriangleMesh> Topology;
+  typedef typename Topology::Cap_pair Cap_pair;
+  Topology result;
+  result.patches = std::move(patches);
+  const auto& P = result.patches.patches;
+  const std::size_t N = P.size();
+  const internal::Sweep_pair_checker<TriangleMesh> checker(mesh, result.patches);
+  const auto fail = [](const std::string& message) { throw Sweep_error(Error_code::NOT_SWEEPABLE, message); };
+
+  const auto score = [&](std::size_t a, std::size_t b) {
+    return std::sqrt(internal::squared_distance_3(P[a].centroid, P[b].centroid)) /
+           std::sqrt(0.5 * (P[a].area + P[b].area));
+  };
+  const auto equal_scores = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (std::max)(a, b); };
+  const auto better = [&](const Cap_pair& a, const Cap_pair& b) {
+    if(!equal_scores(a.score, b.score)) return a.score > b.score;
+    return std::make_pair((std::min)(a.source, a.target), (std::max)(a.source, a.target)) <
+           std::make_pair((std::min)(b.source, b.target), (std::max)(b.source, b.target));
+  };
+  const auto oriented = [&](std::size_t a, std::size_t b) {
+    const bool a_first = equal_scores(P[a].area, P[b].area) ? a < b : P[a].area > P[b].area;
+    return a_first ? Cap_pair{a, b, score(a, b)} : Cap_pair{b, a, score(a, b)};
+  };
+
+  if(forced_caps)
+  {
+    const Cap_pair pair{forced_caps->first, forced_caps->second, score(forced_caps->first, forced_caps->second)};
+    const std::string why = checker.check(pair.source, pair.target, &result.bands);
+    if(!why.empty()) fail(why);
+    result.candidates.push_back(pair);
+    result.source_patch = pair.source;
+    result.target_patch = pair.target;
+    result.source_named = bool(options.source_near);
+    result.target_named = bool(options.target_near);
+  }
+  else
+  {
+  for(std::size_t a = 0; a < N; ++a)
+    for(std::size_t b = a + 1; b < N; ++b)
+    {
+      const Cap_pair pair = oriented(a, b);
+      if(checker.check(pair.source, pair.target, nullptr).empty()) result.candidates.push_back(pair);
+    }
+  std::sort(result.candidates.begin(), result.candidates.end(), better);
+
+  // The best-scoring pair with equal loop counts, among those containing `cap` if given: the
+  // pair to explain when nothing qualifies.
+  const auto most_plausible = [&](std::optional<std::size_t> cap) {
+    std::optional<Cap_pair> best;
+    for(std::size_t a = 0; a < N; ++a)
+      for(std::size_t b = a + 1; b < N; ++b)
+      {
+        if(P[a].loops.size() != P[b].loops.size() || (cap && a != *cap && b != *cap)) continue;
+        const Cap_pair pair = oriented(a, b);
+        if(!best || better(pair, *best)) best = pair;
+      }
+    return best;
+  };
+
+  std::optional<std::size_t> named_source, named_target;
+  if(options.source_near) named_source = nearest_patch(mesh, result.patches, *options.source_near);
+  if(options.target_near) named_target = nearest_patch(mesh, result.patches, *options.target_near);
+  result.source_named = bool(named_source);
+  result.target_named = bool(named_target);
+
+  std::ostringstream message;
+  if(named_source && named_target)
+  {
+    if(*named_source == *named_target)
+    {
+      message << "the source and target points are both nearest to face " << *named_source;
+      fail(message.str());
+    }
+    result.source_patch = *named_source;
+    result.target_patch = *named_target;
+    const std::string why = checker.check(result.source_patch, result.target_patch, nullptr);
+    if(!why.empty())
+    {
+      message << "faces " << result.source_patch << " and " << result.target_patch
+              << ", named as the caps, are not the caps of a sweep: " << why;
+      fail(message.str());
+    }
+  }
+  else if(named_source || named_target)
+  {
+    const std::size_t cap = named_source ? *named_source : *named_target;
+    const char* role = named_source ? "source" : "target";
+    const auto pair = std::find_if(result.candidates.begin(), result.candidates.end(),
+                                   [&](const Cap_pair& c) { return c.source == cap || c.target == cap; });
+    if(pair == result.candidates.end())
+    {
+      message << "face " << cap << ", named as the " << role << " cap, is a cap of no sweep";
+      const std::optional<Cap_pair> best = most_plausible(cap);
+      if(!best)
+        message << ": no other face has " << P[cap].loops.size() << " boundary loop"
+                << (P[cap].loops.size() == 1 ? "" : "s");
+      else
+      {
+        const std::size_t other = best->source == cap ? best->target : best->source;
+        message << " (with face " << other << ", the best-scoring one with as many loops: "
+                << checker.check(cap, other, nullptr) << ")";
+      }
+      fail(message.str());
+    }
+    const std::size_t other = pair->source == cap ? pair->target : pair->source;
+    result.source_patch = named_source ? cap : other;
+    result.target_patch = named_source ? other : cap;
+  }
+  else
+  {
+    if(result.candidates.empty())
+    {
+      message << "no pair of opposite faces is joined by mappable linking sides";
+      const std::optional<Cap_pair> best = most_plausible(std::nullopt);
+      if(N == 1)
+        message << ": the surface is one smooth face (no edge is sharper than " << options.sharp_edge_angle
+                << " degrees)";
+      else if(!best)
+        message << ": no two of the " << N << " faces have the same number of boundary loops";
+      else
+        message << " (" << N << " faces; with the best-scoring pair, faces " << best->source << " and "
+                << best->target << ": " << checker.check(best->source, best->target, nullptr) << ")";
+      fail(message.str());
+    }
+    result.source_patch = result.candidates.front().source;
+    result.target_patch = result.candidates.front().target;
+  }
+
+  const std::string why = checker.check(result.source_patch, result.target_patch, &result.bands);
+  if(!why.empty()) fail(why); // cannot happen: the checks do not depend on which cap is the source
+  }
+
+  // The one-line description.
+  std::size_t mappable = 0, annular = 0;
+  for(const auto& band : result.bands) band.is_annular() ? ++annular : mappable += band.mappable_faces.size();
+  std::ostringstream line;
+  line << "sweep from face " << result.source_patch << " to face " << result.target_patch << " ("
+       << result.bands.size() << " loop" << (result.bands.size() == 1 ? "" : "s") << ", " << mappable
+       << " mappable and " << annular << " annular linking face" << (mappable + annular == 1 ? "" : "s") << "; "
+       << N << " faces at a sharp-edge angle of " << options.sharp_edge_angle << " degrees), ";
+  if(result.source_named || result.target_named)
+    line << (result.source_named && result.target_named ? "caps named by the user"
+             : result.source_named                      ? "source named by the user"
+                                                        : "target named by the user");
+  else
+    line << "chosen as the longest sweep for its cap size";
+  line << "; score " << score(result.source_patch, result.target_patch) << " (centroid distance / sqrt(mean cap area))";
+  std::size_t alternatives = 0;
+  for(const Cap_pair& c : result.candidates)
+  {
+    if((c.source == result.source_patch && c.target == result.target_patch) ||
+       (c.source == result.target_patch && c.target == result.source_patch))
+      continue;
+    line << (alternatives++ == 0 ? "; alternatives: " : ", ") << "faces " << c.source << "-" << c.target << " ("
+         << c.score << ")";
+  }
+  if(alternatives == 0) line << "; no alternative";
+  result.description = line.str();
+  return result;
+}
+
+// The sweep once the side faces stacked along it are merged (internal/Composite_linking_sides.h),
+// on the patches with planar regions separated: the pairs of caps (those the user named, or all
+// with as many loops, not touching) are tried by decreasing area, the one merging the fewest
+// chains wins. Nothing when none does; `not_one_to_one` then says why the best-scoring pair of parallel
+// planar caps is no one-to-one sweep when that is the reason (a plane at a third height).
+template <class TriangleMesh>
+std::optional<Sweep_topology<TriangleMesh>>
+find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
+                                       const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options,
+                                       std::string& not_one_to_one)
+{
+  typedef Surface_patches<TriangleMesh> Patches;
+  const Patches patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true);
+  const auto& P = patches.patches;
+  std::optional<std::size_t> named_source, named_target;
+  if(options.source_near) named_source = nearest_patch(mesh, patches, *options.source_near);
+  if(options.target_near) named_target = nearest_patch(mesh, patches, *options.target_near);
+
+  struct Pair { std::size_t source, target; double score; };
+  std::vector<Pair> pairs;
+  for(std::size_t a = 0; a < P.size(); ++a)
+    for(std::size_t b = 0; b < P.size(); ++b)
+    {
+      if(a == b || P[a].loops.empty() || P[a].loops.size() != P[b].loops.size()) continue;
+      if(named_source && a != *named_source) continue;
+      if(named_target && b != *named_target) continue;
+      // Unnamed, the larger cap is the source (equal areas: the lower id), as for the other passes.
+      if(!named_source && !named_target && (P[a].area < P[b].area || (P[a].area == P[b].area && a > b))) continue;
+      pairs.push_back({a, b, std::sqrt(squared_distance_3(P[a].centroid, P[b].centroid)) /
+                               std::sqrt(0.5 * (P[a].area + P[b].area))});
+    }
+  // Tried by decreasing area of the smaller cap: caps are the large faces of such parts, fillets,
+  // chamfers and grooves the small ones (by score, a grooved block has 60 pairs of its groove
+  // faces and walls ahead of its caps).
+  const auto smaller_area = [&](const Pair& x) { return (std::min)(P[x.source].area, P[x.target].area); };
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [&](const Pair& x, const Pair& y) { return smaller_area(x) > smaller_area(y); });
+
+  const Stacked_side_merger<TriangleMesh, Patches> merger(mesh, patches);
+  // Each try solves one Laplace problem on the side triangles (about 30 ms for 10^4 vertices):
+  // the first 64 pairs whose caps do not touch. Of the pairs that qualify,
+  // the one that merges the fewest chains wins (ties: the higher score): it keeps the most of
+  // the faces the designer drew. Merging can make a sweep of nearly anything (a nut swept from
+  // one bore chamfer around its cross-section to the other, through its top, sides and bottom
+  // merged: 12 chains), the nut's real sweep merges 2.
+  const std::size_t max_tries = 64;
+  std::optional<Sweep_topology<TriangleMesh>> best;
+  std::size_t best_chains = 0, tries = 0;
+  for(std::size_t k = 0; k < pairs.size() && tries < max_tries; ++k)
+  {
+    if(merger.caps_touch(pairs[k].source, pairs[k].target)) continue;
+    ++tries;
+    const Stacked_side_faces merged = merger.merge(pairs[k].source, pairs[k].target);
+    if(!merged.not_one_to_one.empty())
+    {
+      if(not_one_to_one.empty()) not_one_to_one = merged.not_one_to_one; // the best-scoring such pair
+      continue;
+    }
+    if(merged.merged_chains == 0) continue; // the same patches: the planar pass has tried them
+    if(best && merged.merged_chains >= best_chains) continue;
+    auto marks = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
+    for(auto e : edges(mesh)) put(marks, e, bool(merged.edge_is_sharp[get(patches.edge_index_map, e)]));
+    Patches composite =
+      surface_patches_of_sharp_edges(mesh, marks, options.corner_angle, &merged.vertex_on_merged_chain);
+    composite.sharp_edge_angle = options.sharp_edge_angle;
+    composite.planar_regions_separated = true;
+    composite.stacked_faces_merged = true;
+    // Merging side faces keeps the caps' triangles together; find their new ids.
+    const std::size_t source = composite.patch_of(P[pairs[k].source].faces.front());
+    const std::size_t target = composite.patch_of(P[pairs[k].target].faces.front());
+    try
+    {
+      best = find_sweep_topology_of_patches(mesh, options, std::move(composite), std::make_pair(source, target));
+      best_chains = merged.merged_chains;
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() != Error_code::NOT_SWEEPABLE) throw;
+    }
+  }
+  if(best)
+  {
+    std::ostringstream note;
+    note << "; planar faces separated and side faces stacked along the sweep merged (" << best_chains
+         << " chain" << (best_chains == 1 ? "" : "s") << " of edges across it)";
+    best->description += note.str();
+  }
+  return best;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Solid
+/// Finds the source cap, the target cap and the linking bands of a one-to-one sweepable solid.
+///
+/// The boundary is split into patches by `make_surface_patches()`: at sharp edges, and, when no
+/// sweep is found so, also around the planar regions that sharp edges do not bound (a planar cap
+/// that meets its side through a tangent fillet or at a shallow angle). When that fails too, side
+/// patches stacked along the sweep are merged into composite linking faces for each candidate
+/// pair of caps (`internal/Composite_linking_sides.h`; the pair merging the fewest chains of
+/// edges wins), and planar parallel caps with a planar side face parallel to both between them
+/// (a step, a head) are refused with that reason. Two patches `S` and `T`
+/// qualify as caps when they have the same number of boundary loops and every other patch is a
+/// linking face, that is either
+/// - mappable: one loop with exactly four logical sides, one on `S` (bottom), one on `T` (top)
+///   opposite to it, the other two (left, right) on linking faces; or
+/// - smooth annular: two loops, one all along a loop of `S`, the other all along a loop of `T`;
+///
+/// and when, for each loop of `S`, the linking faces along it form one band: one annular face,
+/// or mappable faces each sharing its whole right side with the next one's left side, whose tops
+/// go once around one loop of `T`, each loop of `T` being reached by one band.
+///
+/// Choice among qualifying pairs, unless the caller names caps: the pair with the highest score,
+/// the distance between the cap centroids divided by the square root of the mean cap area (the
+/// longest sweep relative to the size of its caps; a 1 x 2 x 4 box is swept along its length 4).
+/// Scores equal to a relative 1e-9 are broken by the lower patch ids. Of the two caps, the one
+/// with the larger area is the source (equal areas: the lower patch id). A cap named by a point
+/// (`options.source_near`, `options.target_near`) is the patch nearest to it (`nearest_patch()`);
+/// when one cap is named the other is the best-scoring partner that qualifies.
+///
+/// \tparam TriangleMesh see `Surface_patches`
+/// \param mesh a closed triangle mesh, oriented outward, without self-intersections
+/// \param options angles for the patches, and the optional points naming the caps
+/// \returns the sweep, with `description` summing up the choice in one line
+/// \throws Sweep_error with code `Error_code::NOT_SWEEPABLE` when no pair qualifies, or when the
+///         named caps do not; the message says why (for instance "face 12 has 5 logical sides")
+/// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
+///
+/// \sa `make_surface_patches()`, `read_solid()`
+template <class TriangleMesh>
+Sweep_topology<TriangleMesh>
+find_sweep_topology(const TriangleMesh& mesh,
+                    const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options =
+                      Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>())
+{
+  const auto patches = [&](bool separate_planar_regions) {
+    return make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, separate_planar_regions);
+  };
+  try { return internal::find_sweep_topology_of_patches(mesh, options, patches(false)); }
+  catch(const Sweep_error& at_sharp_edges)
+  {
+    if(at_sharp_edges.code() != Error_code::NOT_SWEEPABLE) throw;
+    try
+    {
+      Sweep_topology<TriangleMesh> topology = internal::find_sweep_topology_of_patches(mesh, options, patches(true));
+      topology.description += "; planar faces separated where no sharp edge bounds them";
+      return topology;
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() != Error_code::NOT_SWEEPABLE) throw;
+    }
+    std::string not_one_to_one;
+    if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, not_one_to_one))
+      return *topology;
+    if(!not_one_to_one.empty()) throw Sweep_error(Error_code::NOT_SWEEPABLE, not_one_to_one);
+    throw at_sharp_edges; // the first reason is the one the user can act on
+  }
+}
+
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_SWEEP_TOPOLOGY_H
