@@ -45,6 +45,40 @@ namespace Sweep_3 {
 
 namespace internal {
 
+// The one-line description of the sweep found: caps, bands, why this pair, the alternatives.
+template <class TriangleMesh>
+std::string sweep_description(const Sweep_topology<TriangleMesh>& result,
+                              const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options,
+                              double score)
+{
+  const std::size_t N = result.patches.patches.size();
+  std::size_t mappable = 0, annular = 0;
+  for(const auto& band : result.bands) band.is_annular() ? ++annular : mappable += band.mappable_faces.size();
+  std::ostringstream line;
+  line << "sweep from face " << result.source_patch << " to face " << result.target_patch << " ("
+       << result.bands.size() << " loop" << (result.bands.size() == 1 ? "" : "s") << ", " << mappable
+       << " mappable and " << annular << " annular linking face" << (mappable + annular == 1 ? "" : "s") << "; "
+       << N << " faces at a sharp-edge angle of " << options.sharp_edge_angle << " degrees), ";
+  if(result.source_named || result.target_named)
+    line << (result.source_named && result.target_named ? "caps named by the user"
+             : result.source_named                      ? "source named by the user"
+                                                        : "target named by the user");
+  else
+    line << "chosen as the longest sweep for its cap size";
+  line << "; score " << score << " (centroid distance / sqrt(mean cap area))";
+  std::size_t alternatives = 0;
+  for(const auto& c : result.candidates)
+  {
+    if((c.source == result.source_patch && c.target == result.target_patch) ||
+       (c.source == result.target_patch && c.target == result.source_patch))
+      continue;
+    line << (alternatives++ == 0 ? "; alternatives: " : ", ") << "faces " << c.source << "-" << c.target << " ("
+         << c.score << ")";
+  }
+  if(alternatives == 0) line << "; no alternative";
+  return line.str();
+}
+
 // The sweep on the given patches; with `forced_caps`, only that pair (source, target) is tried.
 template <class TriangleMesh>
 Sweep_topology<TriangleMesh>
@@ -185,32 +219,7 @@ find_sweep_topology_of_patches(const TriangleMesh& mesh,
   if(!why.empty()) fail(why); // cannot happen: the checks do not depend on which cap is the source
   }
 
-  // The one-line description.
-  std::size_t mappable = 0, annular = 0;
-  for(const auto& band : result.bands) band.is_annular() ? ++annular : mappable += band.mappable_faces.size();
-  std::ostringstream line;
-  line << "sweep from face " << result.source_patch << " to face " << result.target_patch << " ("
-       << result.bands.size() << " loop" << (result.bands.size() == 1 ? "" : "s") << ", " << mappable
-       << " mappable and " << annular << " annular linking face" << (mappable + annular == 1 ? "" : "s") << "; "
-       << N << " faces at a sharp-edge angle of " << options.sharp_edge_angle << " degrees), ";
-  if(result.source_named || result.target_named)
-    line << (result.source_named && result.target_named ? "caps named by the user"
-             : result.source_named                      ? "source named by the user"
-                                                        : "target named by the user");
-  else
-    line << "chosen as the longest sweep for its cap size";
-  line << "; score " << score(result.source_patch, result.target_patch) << " (centroid distance / sqrt(mean cap area))";
-  std::size_t alternatives = 0;
-  for(const Cap_pair& c : result.candidates)
-  {
-    if((c.source == result.source_patch && c.target == result.target_patch) ||
-       (c.source == result.target_patch && c.target == result.source_patch))
-      continue;
-    line << (alternatives++ == 0 ? "; alternatives: " : ", ") << "faces " << c.source << "-" << c.target << " ("
-         << c.score << ")";
-  }
-  if(alternatives == 0) line << "; no alternative";
-  result.description = line.str();
+  result.description = sweep_description(result, options, score(result.source_patch, result.target_patch));
   return result;
 }
 
