@@ -19,7 +19,12 @@ endforeach()
 find_program(SWEEP_MESHER_3_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 set(sweep_tests
-  test_stages
+  test_loop_discretization
+  test_parametric_affine_map
+  test_target_cap_projection
+  test_linking_side_mesh
+  test_level_affine_map
+  test_inner_layers
   test_sweep_mesher
   test_concepts
   test_quality
