@@ -69,6 +69,162 @@ double quad_scaled_jacobian_in_uv(const Point_2& p0, const Point_2& p1, const Po
   return internal::uv_quad::scaled_jacobian(to_uv(p0), to_uv(p1), to_uv(p2), to_uv(p3));
 }
 
+namespace internal {
+namespace uv_quad {
+
+// The boundary loops checked and oriented: outer loop counterclockwise, holes clockwise.
+struct Oriented_domain
+{
+  std::vector<std::vector<std::size_t>> oriented; // oriented[k][j]: the input id of the j-th node along loop k
+  std::vector<Uv> positions;                      // every node, in input order
+  std::vector<std::size_t> loop_first_vertex;     // the input id of node 0 of each loop
+  std::size_t total = 0, outer = 0;               // the number of nodes; the outer loop
+};
+
+inline void quad_mesh_failure(const std::string& what) { throw Sweep_error(Error_code::INVALID_SOURCE_MESH, what); }
+
+template <class Point_2>
+Oriented_domain oriented_domain(const std::vector<std::vector<Point_2>>& boundary_loops)
+{
+  const auto fail = quad_mesh_failure;
+  const std::size_t loop_count = boundary_loops.size();
+  if(loop_count == 0) throw Sweep_error(Error_code::TOO_FEW_BOUNDARY_NODES, "quad mesh of a uv domain: no boundary loop");
+  Oriented_domain d;
+  std::size_t& total = d.total;
+  std::vector<std::vector<Uv>> input_loops(loop_count);
+  for(std::size_t k = 0; k < loop_count; ++k)
+  {
+    const auto& loop = boundary_loops[k];
+    if(loop.size() < 3)
+      throw Sweep_error(Error_code::TOO_FEW_BOUNDARY_NODES, "quad mesh of a uv domain: boundary loop " + std::to_string(k) +
+                                                                " has " + std::to_string(loop.size()) + " nodes (at least 3 needed)");
+    d.loop_first_vertex.push_back(total);
+    total += loop.size();
+    for(const Point_2& p : loop)
+    {
+      const Uv q = to_uv(p);
+      if(!std::isfinite(q.u) || !std::isfinite(q.v))
+        fail("quad mesh of a uv domain: boundary loop " + std::to_string(k) + " has a non-finite node");
+      input_loops[k].push_back(q);
+    }
+    for(std::size_t i = 0; i < loop.size(); ++i)
+      if(length(input_loops[k][i] - input_loops[k][(i + 1) % loop.size()]) == 0)
+        fail("quad mesh of a uv domain: boundary loop " + std::to_string(k) + " repeats node " + std::to_string(i));
+  }
+  if(total % 2 != 0)
+  {
+    std::ostringstream message;
+    message << "quad mesh of a uv domain: the boundary loops have " << total
+            << " nodes in all, an odd number; an all-quadrilateral mesh needs an even number of boundary edges";
+    throw Sweep_error(Error_code::ODD_NUMBER_OF_BOUNDARY_NODES, message.str());
+  }
+  std::size_t& outer = d.outer;
+  std::vector<double> areas(loop_count);
+  for(std::size_t k = 0; k < loop_count; ++k)
+  {
+    areas[k] = signed_area(input_loops[k]);
+    if(!(std::abs(areas[k]) > 0)) fail("quad mesh of a uv domain: boundary loop " + std::to_string(k) + " has zero area");
+    if(std::abs(areas[k]) > std::abs(areas[outer])) outer = k;
+  }
+  // oriented[k][j] is the global id (input order) of the j-th node along the oriented loop.
+  std::vector<std::vector<std::size_t>>& oriented = d.oriented;
+  oriented.assign(loop_count, {});
+  std::vector<Uv>& positions = d.positions;
+  for(std::size_t k = 0; k < loop_count; ++k)
+  {
+    const std::size_t n = input_loops[k].size();
+    const bool reverse = (k == outer) ? areas[k] < 0 : areas[k] > 0;
+    for(std::size_t j = 0; j < n; ++j)
+      oriented[k].push_back(d.loop_first_vertex[k] + (reverse ? (n - j) % n : j));
+    for(const Uv& p : input_loops[k]) positions.push_back(p);
+  }
+  return d;
+}
+
+// Holes inside the outer loop, and no two fine boundary segments crossing or touching.
+inline void check_loops_do_not_cross(const Oriented_domain& d)
+{
+  const auto fail = quad_mesh_failure;
+  const auto& oriented = d.oriented;
+  const auto& positions = d.positions;
+  const std::size_t loop_count = oriented.size(), outer = d.outer;
+  // Fine boundary segments as pairs of global node ids.
+  std::vector<std::pair<std::size_t, std::size_t>> fine_segments;
+  for(std::size_t k = 0; k < loop_count; ++k)
+    for(std::size_t j = 0; j < oriented[k].size(); ++j)
+      fine_segments.push_back({oriented[k][j], oriented[k][(j + 1) % oriented[k].size()]});
+  std::vector<std::pair<Uv, Uv>> outer_segments;
+  for(std::size_t j = 0; j < oriented[outer].size(); ++j)
+    outer_segments.push_back({positions[oriented[outer][j]], positions[oriented[outer][(j + 1) % oriented[outer].size()]]});
+  for(std::size_t k = 0; k < loop_count; ++k)
+    if(k != outer && !inside_segments(positions[oriented[k][0]], outer_segments))
+      fail("quad mesh of a uv domain: hole loop " + std::to_string(k) + " is not inside the outer loop " + std::to_string(outer));
+  // Quadratic, so only for moderate sizes; the triangulation still refuses crossing coarse loops.
+  if(fine_segments.size() <= 6000)
+    for(std::size_t a = 0; a < fine_segments.size(); ++a)
+      for(std::size_t b = a + 1; b < fine_segments.size(); ++b)
+      {
+        const Uv p = positions[fine_segments[a].first], q = positions[fine_segments[a].second];
+        const Uv r = positions[fine_segments[b].first], t = positions[fine_segments[b].second];
+        if((std::max)(p.u, q.u) < (std::min)(r.u, t.u) || (std::max)(r.u, t.u) < (std::min)(p.u, q.u) ||
+           (std::max)(p.v, q.v) < (std::min)(r.v, t.v) || (std::max)(r.v, t.v) < (std::min)(p.v, q.v))
+          continue;
+        if(fine_segments[a].second == fine_segments[b].first || fine_segments[b].second == fine_segments[a].first)
+        {
+          // Consecutive segments meet only at their shared node unless they fold back.
+          const bool forward = fine_segments[a].second == fine_segments[b].first;
+          const Uv shared = forward ? q : p, x = forward ? p : q, y = forward ? t : r;
+          if(cross(x - shared, y - shared) == 0 && dot(x - shared, y - shared) > 0)
+            fail("quad mesh of a uv domain: a boundary loop folds back on itself");
+          continue;
+        }
+        if(segments_meet(p, q, r, t))
+          fail("quad mesh of a uv domain: boundary loops cross or touch each other (or themselves)");
+      }
+}
+
+// The best of the coarsening attempts; `parity_paths` receives its number of parity paths.
+template <class Point_2, class SizeAt>
+Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, std::size_t smoothing_iterations,
+                               std::size_t& parity_paths)
+{
+  const auto fail = quad_mesh_failure;
+  // Coarsening costs, tried in turn until the worst quad reaches 0.2 (else the best valid mesh
+  // is kept): the first gives the best meshes on the tests; keeping all re-entrant nodes, then
+  // skipping them freely, rescue domains where it inverts a quad; the last keeps every node
+  // coarse (spans of 1), for loops so coarse that their chords would cross other loops.
+  const std::array<Coarsening_costs, 4> attempts = {{{2., 1.5, 4.}, {10., 1.5, 4.}, {1., 1.5, 4.}, {10., 1.5, 0.}}};
+  Quad_builder best;
+  bool found = false;
+  std::string first_error;
+  for(const Coarsening_costs& costs : attempts)
+  {
+    try
+    {
+      std::size_t paths = 0;
+      Quad_builder attempt =
+        internal::uv_quad::Uv_quad_mesher<Point_2, std::decay_t<decltype(size_at)>>(d.oriented, d.positions, size_at, costs,
+                                                                                  smoothing_iterations).run(paths);
+      if(!found || attempt.quality_min > best.quality_min)
+      {
+        best = std::move(attempt);
+        parity_paths = paths;
+        found = true;
+      }
+      if(best.quality_min >= 0.2) break;
+    }
+    catch(const Sweep_error& e)
+    {
+      if(first_error.empty()) first_error = e.what();
+    }
+  }
+  if(!found) fail(first_error);
+  return best;
+}
+
+} // namespace uv_quad
+} // namespace internal
+
 /// \ingroup PkgSweepMesher3CapMeshing
 /// Fills `mesh` with an all-quadrilateral mesh of the planar domain bounded by
 /// `boundary_loops` in uv, lifted by `cap.point()`. The loops (the outer loop and one per hole,
@@ -127,127 +283,14 @@ make_quad_mesh_of_uv_domain(Surface_mesh<Point_3>& mesh, const std::vector<std::
                             std::size_t smoothing_iterations = 20, const std::string& uv_property = "v:uv")
 {
   using namespace internal::uv_quad;
-
-  const auto fail = [](const std::string& what) { throw Sweep_error(Error_code::INVALID_SOURCE_MESH, what); };
+  const auto fail = quad_mesh_failure;
   const auto size_at = [&](const Uv& p) { return double(target_edge_length(Point_2(p.u, p.v))); };
-
-  // ---- Input checks and orientation: outer loop counterclockwise, holes clockwise.
-  const std::size_t loop_count = boundary_loops.size();
-  if(loop_count == 0) throw Sweep_error(Error_code::TOO_FEW_BOUNDARY_NODES, "quad mesh of a uv domain: no boundary loop");
-  std::size_t total = 0;
+  const Oriented_domain d = oriented_domain(boundary_loops);
+  check_loops_do_not_cross(d);
   Quad_mesh_of_uv_domain_report report;
-  std::vector<std::vector<Uv>> input_loops(loop_count);
-  for(std::size_t k = 0; k < loop_count; ++k)
-  {
-    const auto& loop = boundary_loops[k];
-    if(loop.size() < 3)
-      throw Sweep_error(Error_code::TOO_FEW_BOUNDARY_NODES, "quad mesh of a uv domain: boundary loop " + std::to_string(k) +
-                                                                " has " + std::to_string(loop.size()) + " nodes (at least 3 needed)");
-    report.loop_first_vertex.push_back(total);
-    total += loop.size();
-    for(const Point_2& p : loop)
-    {
-      const Uv q = to_uv(p);
-      if(!std::isfinite(q.u) || !std::isfinite(q.v))
-        fail("quad mesh of a uv domain: boundary loop " + std::to_string(k) + " has a non-finite node");
-      input_loops[k].push_back(q);
-    }
-    for(std::size_t i = 0; i < loop.size(); ++i)
-      if(length(input_loops[k][i] - input_loops[k][(i + 1) % loop.size()]) == 0)
-        fail("quad mesh of a uv domain: boundary loop " + std::to_string(k) + " repeats node " + std::to_string(i));
-  }
-  if(total % 2 != 0)
-  {
-    std::ostringstream message;
-    message << "quad mesh of a uv domain: the boundary loops have " << total
-            << " nodes in all, an odd number; an all-quadrilateral mesh needs an even number of boundary edges";
-    throw Sweep_error(Error_code::ODD_NUMBER_OF_BOUNDARY_NODES, message.str());
-  }
-  std::size_t outer = 0;
-  std::vector<double> areas(loop_count);
-  for(std::size_t k = 0; k < loop_count; ++k)
-  {
-    areas[k] = signed_area(input_loops[k]);
-    if(!(std::abs(areas[k]) > 0)) fail("quad mesh of a uv domain: boundary loop " + std::to_string(k) + " has zero area");
-    if(std::abs(areas[k]) > std::abs(areas[outer])) outer = k;
-  }
-  // oriented[k][j] is the global id (input order) of the j-th node along the oriented loop.
-  std::vector<std::vector<std::size_t>> oriented(loop_count);
-  std::vector<Uv> positions;
-  for(std::size_t k = 0; k < loop_count; ++k)
-  {
-    const std::size_t n = input_loops[k].size();
-    const bool reverse = (k == outer) ? areas[k] < 0 : areas[k] > 0;
-    for(std::size_t j = 0; j < n; ++j)
-      oriented[k].push_back(report.loop_first_vertex[k] + (reverse ? (n - j) % n : j));
-    for(const Uv& p : input_loops[k]) positions.push_back(p);
-  }
-  {
-    // Fine boundary segments as pairs of global node ids.
-    std::vector<std::pair<std::size_t, std::size_t>> fine_segments;
-    for(std::size_t k = 0; k < loop_count; ++k)
-      for(std::size_t j = 0; j < oriented[k].size(); ++j)
-        fine_segments.push_back({oriented[k][j], oriented[k][(j + 1) % oriented[k].size()]});
-    std::vector<std::pair<Uv, Uv>> outer_segments;
-    for(std::size_t j = 0; j < oriented[outer].size(); ++j)
-      outer_segments.push_back({positions[oriented[outer][j]], positions[oriented[outer][(j + 1) % oriented[outer].size()]]});
-    for(std::size_t k = 0; k < loop_count; ++k)
-      if(k != outer && !inside_segments(positions[oriented[k][0]], outer_segments))
-        fail("quad mesh of a uv domain: hole loop " + std::to_string(k) + " is not inside the outer loop " + std::to_string(outer));
-    // Quadratic, so only for moderate sizes; the triangulation still refuses crossing coarse loops.
-    if(fine_segments.size() <= 6000)
-      for(std::size_t a = 0; a < fine_segments.size(); ++a)
-        for(std::size_t b = a + 1; b < fine_segments.size(); ++b)
-        {
-          const Uv p = positions[fine_segments[a].first], q = positions[fine_segments[a].second];
-          const Uv r = positions[fine_segments[b].first], t = positions[fine_segments[b].second];
-          if((std::max)(p.u, q.u) < (std::min)(r.u, t.u) || (std::max)(r.u, t.u) < (std::min)(p.u, q.u) ||
-             (std::max)(p.v, q.v) < (std::min)(r.v, t.v) || (std::max)(r.v, t.v) < (std::min)(p.v, q.v))
-            continue;
-          if(fine_segments[a].second == fine_segments[b].first || fine_segments[b].second == fine_segments[a].first)
-          {
-            // Consecutive segments meet only at their shared node unless they fold back.
-            const bool forward = fine_segments[a].second == fine_segments[b].first;
-            const Uv shared = forward ? q : p, x = forward ? p : q, y = forward ? t : r;
-            if(cross(x - shared, y - shared) == 0 && dot(x - shared, y - shared) > 0)
-              fail("quad mesh of a uv domain: a boundary loop folds back on itself");
-            continue;
-          }
-          if(segments_meet(p, q, r, t))
-            fail("quad mesh of a uv domain: boundary loops cross or touch each other (or themselves)");
-        }
-  }
-
-  // Coarsening costs, tried in turn until the worst quad reaches 0.2 (else the best valid mesh
-  // is kept): the first gives the best meshes on the tests; keeping all re-entrant nodes, then
-  // skipping them freely, rescue domains where it inverts a quad; the last keeps every node
-  // coarse (spans of 1), for loops so coarse that their chords would cross other loops.
-  const std::array<Coarsening_costs, 4> attempts = {{{2., 1.5, 4.}, {10., 1.5, 4.}, {1., 1.5, 4.}, {10., 1.5, 0.}}};
-  Quad_builder best;
-  bool found = false;
-  std::string first_error;
-  for(const Coarsening_costs& costs : attempts)
-  {
-    try
-    {
-      std::size_t paths = 0;
-      Quad_builder attempt =
-        internal::uv_quad::Uv_quad_mesher<Point_2, std::decay_t<decltype(size_at)>>(oriented, positions, size_at, costs,
-                                                                                  smoothing_iterations).run(paths);
-      if(!found || attempt.quality_min > best.quality_min)
-      {
-        best = std::move(attempt);
-        report.number_of_parity_paths = paths;
-        found = true;
-      }
-      if(best.quality_min >= 0.2) break;
-    }
-    catch(const Sweep_error& e)
-    {
-      if(first_error.empty()) first_error = e.what();
-    }
-  }
-  if(!found) fail(first_error);
+  report.loop_first_vertex = d.loop_first_vertex;
+  const Quad_builder best = best_quad_builder<Point_2>(d, size_at, smoothing_iterations, report.number_of_parity_paths);
+  const std::size_t loop_count = boundary_loops.size(), total = d.total;
 
   // ---- The output mesh.
   const std::vector<Uv>& uv = best.nodes;
