@@ -78,6 +78,39 @@ inline std::string xml_escaped(const std::string& text)
 
 namespace internal {
 
+// The raw appended blocks of a binary VTU file, in the order of the DataArrays' offsets: each a
+// UInt64 byte count, then the bytes.
+template <class Point_3>
+void write_VTU_appended_data(std::ostream& os, const Hexahedral_mesh_3<Point_3>& mesh,
+                             const std::vector<Cell_scalar_field>& cell_fields)
+{
+  const std::size_t n = mesh.number_of_vertices(), h = mesh.number_of_hexahedra();
+  os << "  <AppendedData encoding=\"raw\">\n   _";
+  {
+    internal::Binary_sink sink(os);
+    sink.put(std::uint64_t(24 * n));
+    for(const Point_3& p : mesh.points())
+    {
+      sink.put(double(CGAL::to_double(p.x())));
+      sink.put(double(CGAL::to_double(p.y())));
+      sink.put(double(CGAL::to_double(p.z())));
+    }
+    sink.put(std::uint64_t(64 * h));
+    for(const auto& hexahedron : mesh.hexahedra())
+      for(std::size_t v : hexahedron) sink.put(std::int64_t(v));
+    sink.put(std::uint64_t(8 * h));
+    for(std::size_t k = 0; k < h; ++k) sink.put(std::int64_t(8 * (k + 1)));
+    sink.put(std::uint64_t(h));
+    for(std::size_t k = 0; k < h; ++k) sink.put(std::uint8_t(12)); // VTK_HEXAHEDRON
+    for(const Cell_scalar_field& field : cell_fields)
+    {
+      sink.put(std::uint64_t(8 * h));
+      for(double value : field.values) sink.put(value);
+    }
+  }
+  os << "\n  </AppendedData>\n";
+}
+
 // The file's bytes to `os`; `filename` names the output in messages.
 template <class Point_3>
 void write_VTU_to(std::ostream& os, const std::string& filename,
@@ -185,33 +218,7 @@ void write_VTU_to(std::ostream& os, const std::string& filename,
 
   os << "    </Piece>\n"
      << "  </UnstructuredGrid>\n";
-  if(binary)
-  {
-    os << "  <AppendedData encoding=\"raw\">\n   _";
-    {
-      internal::Binary_sink sink(os);
-      sink.put(std::uint64_t(24 * n));
-      for(const Point_3& p : mesh.points())
-      {
-        sink.put(double(CGAL::to_double(p.x())));
-        sink.put(double(CGAL::to_double(p.y())));
-        sink.put(double(CGAL::to_double(p.z())));
-      }
-      sink.put(std::uint64_t(64 * h));
-      for(const auto& hexahedron : mesh.hexahedra())
-        for(std::size_t v : hexahedron) sink.put(std::int64_t(v));
-      sink.put(std::uint64_t(8 * h));
-      for(std::size_t k = 0; k < h; ++k) sink.put(std::int64_t(8 * (k + 1)));
-      sink.put(std::uint64_t(h));
-      for(std::size_t k = 0; k < h; ++k) sink.put(std::uint8_t(12)); // VTK_HEXAHEDRON
-      for(const Cell_scalar_field& field : cell_fields)
-      {
-        sink.put(std::uint64_t(8 * h));
-        for(double value : field.values) sink.put(value);
-      }
-    }
-    os << "\n  </AppendedData>\n";
-  }
+  if(binary) write_VTU_appended_data(os, mesh, cell_fields);
   os << "</VTKFile>\n";
 
 }
