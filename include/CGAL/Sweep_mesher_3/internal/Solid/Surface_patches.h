@@ -164,73 +164,57 @@ double angle_in_degrees(const Point_3& v, const Point_3& a, const Point_3& b)
   return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot) * 180. / CGAL_PI;
 }
 
-// The patches of `mesh` between the edges marked in `is_sharp` (which loses the creases that end
-// inside a patch), with their loops, corners and logical sides; the body of
-// make_surface_patches(), also used on the sharp edges that remain once stacked side faces are
-// merged (internal/Composite_linking_sides.h).
-// `no_angle_corner`, when given and true at a vertex index, keeps that vertex from being a corner
-// by its interior angle alone (the ends of merged chains, where the angle measures the crease).
-template <class TriangleMesh, class EdgeIsSharpMap>
-Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh& mesh, EdgeIsSharpMap is_sharp,
-                                                             double corner_angle,
-                                                             const std::vector<bool>* no_angle_corner = nullptr)
+// Creases that end inside a face (sharp edges with the same face on both sides, in a chain with
+// a free end) would be slits, extra boundary loops; on triangulated smooth surfaces they are
+// mostly artefacts of poor triangles. They are pruned from their free ends, so that only
+// creases that join other sharp edges remain (the tip of a teardrop, from cap to cap).
+template <class TriangleMesh, class EdgeIsSharpMap, class PatchIdMap>
+void prune_free_creases(const TriangleMesh& mesh, EdgeIsSharpMap is_sharp, const PatchIdMap& patch_id)
 {
-  const auto vertex_index = CGAL::get_initialized_vertex_index_map(mesh);
-  const auto angle_may_make_a_corner = [&](auto v) {
-    return no_angle_corner == nullptr || !(*no_angle_corner)[get(vertex_index, v)];
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  auto sharp_degree = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
+  for(vertex_descriptor v : vertices(mesh)) put(sharp_degree, v, 0);
+  for(auto e : edges(mesh))
+    if(get(is_sharp, e))
+    {
+      put(sharp_degree, source(e, mesh), get(sharp_degree, source(e, mesh)) + 1);
+      put(sharp_degree, target(e, mesh), get(sharp_degree, target(e, mesh)) + 1);
+    }
+  const auto is_crease = [&](halfedge_descriptor h) {
+    return get(is_sharp, edge(h, mesh)) && get(patch_id, face(h, mesh)) == get(patch_id, face(opposite(h, mesh), mesh));
   };
+  std::vector<vertex_descriptor> free_ends;
+  for(vertex_descriptor v : vertices(mesh))
+    if(get(sharp_degree, v) == 1) free_ends.push_back(v);
+  while(!free_ends.empty())
+  {
+    const vertex_descriptor v = free_ends.back();
+    free_ends.pop_back();
+    if(get(sharp_degree, v) != 1) continue;
+    for(halfedge_descriptor h : halfedges_around_target(v, mesh))
+      if(is_crease(h))
+      {
+        put(is_sharp, edge(h, mesh), false);
+        put(sharp_degree, v, 0);
+        const vertex_descriptor w = source(h, mesh);
+        put(sharp_degree, w, get(sharp_degree, w) - 1);
+        if(get(sharp_degree, w) == 1) free_ends.push_back(w);
+        break;
+      }
+  }
+}
+
+// The triangles of each patch, its area and its centroid.
+template <class TriangleMesh, class PatchIdMap>
+void measure_patches(const TriangleMesh& mesh, const PatchIdMap& patch_id, std::size_t number_of_patches,
+                     Surface_patches<TriangleMesh>& result)
+{
   typedef Surface_patches<TriangleMesh> Result;
   typedef typename Result::halfedge_descriptor halfedge_descriptor;
   typedef typename Result::face_descriptor face_descriptor;
   typedef typename Result::Point_3 Point_3;
-
-  Result result;
-  result.corner_angle = corner_angle;
-  result.face_index_map = CGAL::get_initialized_face_index_map(mesh);
   const auto vpm = get(CGAL::vertex_point, mesh);
-  auto patch_id = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
-  const std::size_t number_of_patches =
-    Polygon_mesh_processing::connected_components(mesh, patch_id, parameters::edge_is_constrained_map(is_sharp));
-
-  // Creases that end inside a face (sharp edges with the same face on both sides, in a chain with
-  // a free end) would be slits, extra boundary loops; on triangulated smooth surfaces they are
-  // mostly artefacts of poor triangles. They are pruned from their free ends, so that only
-  // creases that join other sharp edges remain (the tip of a teardrop, from cap to cap).
-  {
-    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-    auto sharp_degree = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
-    for(vertex_descriptor v : vertices(mesh)) put(sharp_degree, v, 0);
-    for(auto e : edges(mesh))
-      if(get(is_sharp, e))
-      {
-        put(sharp_degree, source(e, mesh), get(sharp_degree, source(e, mesh)) + 1);
-        put(sharp_degree, target(e, mesh), get(sharp_degree, target(e, mesh)) + 1);
-      }
-    const auto is_crease = [&](halfedge_descriptor h) {
-      return get(is_sharp, edge(h, mesh)) && get(patch_id, face(h, mesh)) == get(patch_id, face(opposite(h, mesh), mesh));
-    };
-    std::vector<vertex_descriptor> free_ends;
-    for(vertex_descriptor v : vertices(mesh))
-      if(get(sharp_degree, v) == 1) free_ends.push_back(v);
-    while(!free_ends.empty())
-    {
-      const vertex_descriptor v = free_ends.back();
-      free_ends.pop_back();
-      if(get(sharp_degree, v) != 1) continue;
-      for(halfedge_descriptor h : halfedges_around_target(v, mesh))
-        if(is_crease(h))
-        {
-          put(is_sharp, edge(h, mesh), false);
-          put(sharp_degree, v, 0);
-          const vertex_descriptor w = source(h, mesh);
-          put(sharp_degree, w, get(sharp_degree, w) - 1);
-          if(get(sharp_degree, w) == 1) free_ends.push_back(w);
-          break;
-        }
-    }
-  }
-
-  // Triangles, areas and centroids.
   std::size_t index_bound = 0;
   for(face_descriptor f : faces(mesh))
     index_bound = (std::max)(index_bound, std::size_t(get(result.face_index_map, f)) + 1);
@@ -260,6 +244,36 @@ Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh&
     result.patches[p].centroid =
       Point_3(weighted_centroid[p][0] / w, weighted_centroid[p][1] / w, weighted_centroid[p][2] / w);
   }
+}
+
+// The patches of `mesh` between the edges marked in `is_sharp` (which loses the creases that end
+// inside a patch), with their loops, corners and logical sides; the body of
+// make_surface_patches(), also used on the sharp edges that remain once stacked side faces are
+// merged (internal/Composite_linking_sides.h).
+// `no_angle_corner`, when given and true at a vertex index, keeps that vertex from being a corner
+// by its interior angle alone (the ends of merged chains, where the angle measures the crease).
+template <class TriangleMesh, class EdgeIsSharpMap>
+Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh& mesh, EdgeIsSharpMap is_sharp,
+                                                             double corner_angle,
+                                                             const std::vector<bool>* no_angle_corner = nullptr)
+{
+  const auto vertex_index = CGAL::get_initialized_vertex_index_map(mesh);
+  const auto angle_may_make_a_corner = [&](auto v) {
+    return no_angle_corner == nullptr || !(*no_angle_corner)[get(vertex_index, v)];
+  };
+  typedef Surface_patches<TriangleMesh> Result;
+  typedef typename Result::halfedge_descriptor halfedge_descriptor;
+
+  Result result;
+  result.corner_angle = corner_angle;
+  result.face_index_map = CGAL::get_initialized_face_index_map(mesh);
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  auto patch_id = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
+  const std::size_t number_of_patches =
+    Polygon_mesh_processing::connected_components(mesh, patch_id, parameters::edge_is_constrained_map(is_sharp));
+
+  prune_free_creases(mesh, is_sharp, patch_id);
+  measure_patches(mesh, patch_id, number_of_patches, result);
 
   // Boundary loops. A sharp edge bounds the patch even when the same patch lies on both sides
   // (a crease ending inside the patch), so the walk follows sharp edges, not patch changes.
