@@ -118,13 +118,16 @@ inline bool read_ply_binary(Input_file& file, Ply_type t, bool big_endian, Ply_v
   return true;
 }
 
-inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
+// The header of a PLY file: its format and its elements.
+struct Ply_header
 {
-  soup.format = "PLY";
-  Line_tokenizer in(file, '\0');
-  std::string_view t;
+  bool ascii = false, big_endian = false;
+  std::vector<Ply_element> elements;
+};
 
-  // ---- header
+inline Ply_header read_ply_header(Input_file& file, Line_tokenizer& in)
+{
+  std::string_view t;
   if(!in.next_line() || in.line_number() != 1 || !in.next_token(t) || t != "ply" || !in.at_end_of_line())
     file.fail(Error_code::UNREADABLE_FILE, "line 1: a PLY file starts with a line 'ply'");
   auto next_header_line = [&]() -> std::string_view {
@@ -138,15 +141,16 @@ inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
   t = next_header_line();
   if(t != "format") in.fail("expected 'format' after 'ply', found " + quote_token(t));
   t = in.expect_token("the format");
-  const bool ascii = t == "ascii";
-  const bool big_endian = t == "binary_big_endian";
-  if(!ascii && !big_endian && t != "binary_little_endian")
+  Ply_header h;
+  h.ascii = t == "ascii";
+  h.big_endian = t == "binary_big_endian";
+  if(!h.ascii && !h.big_endian && t != "binary_little_endian")
     in.fail(quote_token(t) + " is not a PLY format (ascii, binary_little_endian or binary_big_endian)");
   t = in.expect_token("the format version");
   if(t != "1.0") in.fail("PLY version " + quote_token(t) + " is not read (only 1.0)");
   in.expect_end_of_line("the format");
 
-  std::vector<Ply_element> elements;
+  std::vector<Ply_element>& elements = h.elements;
   for(;;)
   {
     t = next_header_line();
@@ -188,11 +192,24 @@ inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
   }
   if(!elements.empty() && elements.back().properties.empty())
     in.fail("element " + quote_token(elements.back().name) + " has no property");
+  return h;
+}
 
-  // ---- what the surface needs
-  std::uint64_t nv = 0;
-  int coordinate_of[3] = {-1, -1, -1};       // property indices of x, y, z in "vertex"
-  std::size_t vertex_element = elements.size(), face_element = elements.size(), indices_property = 0;
+// Where the surface is in the elements: the vertices' x, y, z and the faces' index lists.
+struct Ply_surface_properties
+{
+  std::uint64_t nv = 0;                 // vertices
+  int coordinate_of[3] = {-1, -1, -1};  // property indices of x, y, z in "vertex"
+  std::size_t vertex_element = 0, face_element = 0, indices_property = 0;
+};
+
+inline Ply_surface_properties find_ply_surface_properties(Input_file& file, const std::vector<Ply_element>& elements)
+{
+  Ply_surface_properties w;
+  w.vertex_element = w.face_element = elements.size();
+  std::uint64_t& nv = w.nv;
+  int* coordinate_of = w.coordinate_of;
+  std::size_t &vertex_element = w.vertex_element, &face_element = w.face_element, &indices_property = w.indices_property;
   for(std::size_t e = 0; e < elements.size(); ++e)
   {
     const Ply_element& el = elements[e];
@@ -226,34 +243,46 @@ inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
       if(!found) file.fail(Error_code::UNREADABLE_FILE, "the element 'face' has no list property 'vertex_indices'");
     }
   }
+  return w;
+}
 
-  // ---- the counts against the bytes: before anything is allocated
+// The counts against the bytes, before anything is allocated: each property takes at least its
+// size in binary, two bytes in ASCII.
+inline void check_ply_counts(Input_file& file, const std::vector<Ply_element>& elements, bool ascii)
+{
+  const std::uintmax_t available = file.remaining() + (ascii ? 1 : 0);
+  std::uintmax_t used = 0;
+  for(const Ply_element& el : elements)
   {
-    const std::uintmax_t available = file.remaining() + (ascii ? 1 : 0);
-    std::uintmax_t used = 0;
-    for(const Ply_element& el : elements)
-    {
-      std::uint64_t least = 0;
-      for(const Ply_property& p : el.properties) least += ascii ? 2 : ply_size(p.list ? p.count_type : p.type);
-      if(!fits(el.count, least, available - used))
-        file.fail(Error_code::UNREADABLE_FILE, "line " + std::to_string(el.line) + ": the header declares " +
-                  std::to_string(el.count) + " " + quote_token(el.name) + " elements, but the " +
-                std::to_string(file.remaining()) + " bytes after the header have room for at most " +
-                std::to_string((available - used) / least) + (used > 0 ? " after the elements before it" : "") +
-                " (one takes at least " + std::to_string(least) + " bytes)");
-      used += el.count * least;
-    }
+    std::uint64_t least = 0;
+    for(const Ply_property& p : el.properties) least += ascii ? 2 : ply_size(p.list ? p.count_type : p.type);
+    if(!fits(el.count, least, available - used))
+      file.fail(Error_code::UNREADABLE_FILE, "line " + std::to_string(el.line) + ": the header declares " +
+                std::to_string(el.count) + " " + quote_token(el.name) + " elements, but the " +
+              std::to_string(file.remaining()) + " bytes after the header have room for at most " +
+              std::to_string((available - used) / least) + (used > 0 ? " after the elements before it" : "") +
+              " (one takes at least " + std::to_string(least) + " bytes)");
+    used += el.count * least;
   }
-  if(vertex_element < elements.size()) soup.points.resize(std::size_t(nv));
-  if(face_element < elements.size()) // a triangle takes at least 4 bytes (uchar count and indices)
-    soup.polygons.reserve(std::size_t(std::min<std::uint64_t>(elements[face_element].count, file.remaining() / 4 + 1)));
+}
 
-  // ---- the data
-  for(std::size_t e = 0; e < elements.size(); ++e)
+// Reads the elements of a PLY file, in header order, into the soup.
+class Ply_element_reader
+{
+public:
+  Ply_element_reader(Input_file& file, Line_tokenizer& in, const Ply_header& header, const Ply_surface_properties& where,
+                     Polygon_soup_data& soup)
+    : file(file), in(in), ascii(header.ascii), big_endian(header.big_endian), where(where), soup(soup)
+  {}
+
+  // Element `i` of `el`, the `e`-th element of the header.
+  void read(std::size_t e, const Ply_element& el, std::uint64_t i)
   {
-    const Ply_element& el = elements[e];
-    for(std::uint64_t i = 0; i < el.count; ++i)
-    {
+    const std::size_t vertex_element = where.vertex_element, face_element = where.face_element;
+    const std::size_t indices_property = where.indices_property;
+    const int* coordinate_of = where.coordinate_of;
+    const std::uint64_t nv = where.nv;
+    std::string_view t;
       const std::string which = quote_token(el.name) + " element " + std::to_string(i);
       std::uintmax_t at = file.offset();
       if(ascii && !in.next_line())
@@ -334,8 +363,34 @@ inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
       }
       if(ascii) in.expect_end_of_line("the properties of " + which);
       if(e == face_element) soup.polygons.push_back(std::move(polygon));
-    }
   }
+
+private:
+  Input_file& file;
+  Line_tokenizer& in;
+  const bool ascii, big_endian;
+  const Ply_surface_properties& where;
+  Polygon_soup_data& soup;
+};
+
+inline void read_PLY(Input_file& file, Polygon_soup_data& soup)
+{
+  soup.format = "PLY";
+  Line_tokenizer in(file, '\0');
+  const Ply_header header = read_ply_header(file, in);
+  const std::vector<Ply_element>& elements = header.elements;
+  const bool ascii = header.ascii;
+  const Ply_surface_properties where = find_ply_surface_properties(file, elements);
+  check_ply_counts(file, elements, ascii);
+  const std::size_t vertex_element = where.vertex_element, face_element = where.face_element;
+  const std::uint64_t nv = where.nv;
+  if(vertex_element < elements.size()) soup.points.resize(std::size_t(nv));
+  if(face_element < elements.size()) // a triangle takes at least 4 bytes (uchar count and indices)
+    soup.polygons.reserve(std::size_t(std::min<std::uint64_t>(elements[face_element].count, file.remaining() / 4 + 1)));
+  Ply_element_reader reader(file, in, header, where, soup);
+  for(std::size_t e = 0; e < elements.size(); ++e)
+    for(std::uint64_t i = 0; i < elements[e].count; ++i) reader.read(e, elements[e], i);
+  std::string_view t;
   if(ascii && in.next_line())
   {
     in.next_token(t);
