@@ -79,6 +79,168 @@ std::string sweep_description(const Sweep_topology<TriangleMesh>& result,
   return line.str();
 }
 
+// The choice of the caps among the patches: every pair that is the caps of a sweep, ranked by
+// score, then the pair the user's points name, or the best one; each refusal says why.
+template <class TriangleMesh>
+class Cap_chooser
+{
+  typedef Sweep_topology<TriangleMesh> Topology;
+  typedef typename Topology::Cap_pair Cap_pair;
+  typedef typename Surface_patches<TriangleMesh>::Point_3 Point_3;
+
+public:
+  Cap_chooser(const TriangleMesh& mesh, const Sweep_topology_options<Point_3>& options, Topology& result)
+    : mesh_(mesh), options_(options), result_(result), P(result.patches.patches), checker_(mesh, result.patches)
+  {}
+
+  // Distance between the centroids / sqrt(mean area): long sweeps of small caps score high.
+  double score(std::size_t a, std::size_t b) const
+  {
+    return std::sqrt(squared_distance_3(P[a].centroid, P[b].centroid)) / std::sqrt(0.5 * (P[a].area + P[b].area));
+  }
+
+  // Only the pair (source, target).
+  void use_forced(std::size_t source, std::size_t target)
+  {
+    const Cap_pair pair{source, target, score(source, target)};
+    const std::string why = checker_.check(pair.source, pair.target, &result_.bands);
+    if(!why.empty()) fail(why);
+    result_.candidates.push_back(pair);
+    result_.source_patch = pair.source;
+    result_.target_patch = pair.target;
+    result_.source_named = bool(options_.source_near);
+    result_.target_named = bool(options_.target_near);
+  }
+
+  void choose()
+  {
+    const std::size_t N = P.size();
+    for(std::size_t a = 0; a < N; ++a)
+      for(std::size_t b = a + 1; b < N; ++b)
+      {
+        const Cap_pair pair = oriented(a, b);
+        if(checker_.check(pair.source, pair.target, nullptr).empty()) result_.candidates.push_back(pair);
+      }
+    std::sort(result_.candidates.begin(), result_.candidates.end(), [this](const Cap_pair& a, const Cap_pair& b) {
+      return better(a, b);
+    });
+    std::optional<std::size_t> named_source, named_target;
+    if(options_.source_near) named_source = nearest_patch(mesh_, result_.patches, *options_.source_near);
+    if(options_.target_near) named_target = nearest_patch(mesh_, result_.patches, *options_.target_near);
+    result_.source_named = bool(named_source);
+    result_.target_named = bool(named_target);
+    if(named_source && named_target) use_named_pair(*named_source, *named_target);
+    else if(named_source || named_target) use_named_cap(named_source ? *named_source : *named_target, bool(named_source));
+    else use_best_pair();
+    const std::string why = checker_.check(result_.source_patch, result_.target_patch, &result_.bands);
+    if(!why.empty()) fail(why); // cannot happen: the checks do not depend on which cap is the source
+  }
+
+private:
+  static void fail(const std::string& message) { throw Sweep_error(Error_code::NOT_SWEEPABLE, message); }
+
+  static bool equal_scores(double a, double b) { return std::abs(a - b) <= 1e-9 * (std::max)(a, b); }
+
+  bool better(const Cap_pair& a, const Cap_pair& b) const
+  {
+    if(!equal_scores(a.score, b.score)) return a.score > b.score;
+    return std::make_pair((std::min)(a.source, a.target), (std::max)(a.source, a.target)) <
+           std::make_pair((std::min)(b.source, b.target), (std::max)(b.source, b.target));
+  }
+
+  // The pair (a, b) with the larger cap as the source.
+  Cap_pair oriented(std::size_t a, std::size_t b) const
+  {
+    const bool a_first = equal_scores(P[a].area, P[b].area) ? a < b : P[a].area > P[b].area;
+    return a_first ? Cap_pair{a, b, score(a, b)} : Cap_pair{b, a, score(a, b)};
+  }
+
+  // The best-scoring pair with equal loop counts, among those containing `cap` if given: the
+  // pair to explain when nothing qualifies.
+  std::optional<Cap_pair> most_plausible(std::optional<std::size_t> cap) const
+  {
+    std::optional<Cap_pair> best;
+    for(std::size_t a = 0; a < P.size(); ++a)
+      for(std::size_t b = a + 1; b < P.size(); ++b)
+      {
+        if(P[a].loops.size() != P[b].loops.size() || (cap && a != *cap && b != *cap)) continue;
+        const Cap_pair pair = oriented(a, b);
+        if(!best || better(pair, *best)) best = pair;
+      }
+    return best;
+  }
+
+  void use_named_pair(std::size_t source, std::size_t target)
+  {
+    std::ostringstream message;
+    if(source == target)
+    {
+      message << "the source and target points are both nearest to face " << source;
+      fail(message.str());
+    }
+    result_.source_patch = source;
+    result_.target_patch = target;
+    const std::string why = checker_.check(source, target, nullptr);
+    if(!why.empty())
+    {
+      message << "faces " << source << " and " << target << ", named as the caps, are not the caps of a sweep: " << why;
+      fail(message.str());
+    }
+  }
+
+  void use_named_cap(std::size_t cap, bool is_source)
+  {
+    const char* role = is_source ? "source" : "target";
+    const auto pair = std::find_if(result_.candidates.begin(), result_.candidates.end(),
+                                   [&](const Cap_pair& c) { return c.source == cap || c.target == cap; });
+    if(pair == result_.candidates.end())
+    {
+      std::ostringstream message;
+      message << "face " << cap << ", named as the " << role << " cap, is a cap of no sweep";
+      const std::optional<Cap_pair> best = most_plausible(cap);
+      if(!best)
+        message << ": no other face has " << P[cap].loops.size() << " boundary loop" << (P[cap].loops.size() == 1 ? "" : "s");
+      else
+      {
+        const std::size_t other = best->source == cap ? best->target : best->source;
+        message << " (with face " << other << ", the best-scoring one with as many loops: "
+                << checker_.check(cap, other, nullptr) << ")";
+      }
+      fail(message.str());
+    }
+    const std::size_t other = pair->source == cap ? pair->target : pair->source;
+    result_.source_patch = is_source ? cap : other;
+    result_.target_patch = is_source ? other : cap;
+  }
+
+  void use_best_pair()
+  {
+    if(result_.candidates.empty())
+    {
+      const std::size_t N = P.size();
+      std::ostringstream message;
+      message << "no pair of opposite faces is joined by mappable linking sides";
+      const std::optional<Cap_pair> best = most_plausible(std::nullopt);
+      if(N == 1)
+        message << ": the surface is one smooth face (no edge is sharper than " << options_.sharp_edge_angle << " degrees)";
+      else if(!best)
+        message << ": no two of the " << N << " faces have the same number of boundary loops";
+      else
+        message << " (" << N << " faces; with the best-scoring pair, faces " << best->source << " and " << best->target
+                << ": " << checker_.check(best->source, best->target, nullptr) << ")";
+      fail(message.str());
+    }
+    result_.source_patch = result_.candidates.front().source;
+    result_.target_patch = result_.candidates.front().target;
+  }
+
+  const TriangleMesh& mesh_;
+  const Sweep_topology_options<Point_3>& options_;
+  Topology& result_;
+  const std::vector<typename Surface_patches<TriangleMesh>::Patch>& P;
+  const Sweep_pair_checker<TriangleMesh> checker_;
+};
+
 // The sweep on the given patches; with `forced_caps`, only that pair (source, target) is tried.
 template <class TriangleMesh>
 Sweep_topology<TriangleMesh>
@@ -87,139 +249,12 @@ find_sweep_topology_of_patches(const TriangleMesh& mesh,
                                Surface_patches<TriangleMesh> patches,
                                std::optional<std::pair<std::size_t, std::size_t>> forced_caps = std::nullopt)
 {
-  typedef Sweep_topology<TriangleMesh> Topology;
-  typedef typename Topology::Cap_pair Cap_pair;
-  Topology result;
+  Sweep_topology<TriangleMesh> result;
   result.patches = std::move(patches);
-  const auto& P = result.patches.patches;
-  const std::size_t N = P.size();
-  const internal::Sweep_pair_checker<TriangleMesh> checker(mesh, result.patches);
-  const auto fail = [](const std::string& message) { throw Sweep_error(Error_code::NOT_SWEEPABLE, message); };
-
-  const auto score = [&](std::size_t a, std::size_t b) {
-    return std::sqrt(internal::squared_distance_3(P[a].centroid, P[b].centroid)) /
-           std::sqrt(0.5 * (P[a].area + P[b].area));
-  };
-  const auto equal_scores = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (std::max)(a, b); };
-  const auto better = [&](const Cap_pair& a, const Cap_pair& b) {
-    if(!equal_scores(a.score, b.score)) return a.score > b.score;
-    return std::make_pair((std::min)(a.source, a.target), (std::max)(a.source, a.target)) <
-           std::make_pair((std::min)(b.source, b.target), (std::max)(b.source, b.target));
-  };
-  const auto oriented = [&](std::size_t a, std::size_t b) {
-    const bool a_first = equal_scores(P[a].area, P[b].area) ? a < b : P[a].area > P[b].area;
-    return a_first ? Cap_pair{a, b, score(a, b)} : Cap_pair{b, a, score(a, b)};
-  };
-
-  if(forced_caps)
-  {
-    const Cap_pair pair{forced_caps->first, forced_caps->second, score(forced_caps->first, forced_caps->second)};
-    const std::string why = checker.check(pair.source, pair.target, &result.bands);
-    if(!why.empty()) fail(why);
-    result.candidates.push_back(pair);
-    result.source_patch = pair.source;
-    result.target_patch = pair.target;
-    result.source_named = bool(options.source_near);
-    result.target_named = bool(options.target_near);
-  }
-  else
-  {
-  for(std::size_t a = 0; a < N; ++a)
-    for(std::size_t b = a + 1; b < N; ++b)
-    {
-      const Cap_pair pair = oriented(a, b);
-      if(checker.check(pair.source, pair.target, nullptr).empty()) result.candidates.push_back(pair);
-    }
-  std::sort(result.candidates.begin(), result.candidates.end(), better);
-
-  // The best-scoring pair with equal loop counts, among those containing `cap` if given: the
-  // pair to explain when nothing qualifies.
-  const auto most_plausible = [&](std::optional<std::size_t> cap) {
-    std::optional<Cap_pair> best;
-    for(std::size_t a = 0; a < N; ++a)
-      for(std::size_t b = a + 1; b < N; ++b)
-      {
-        if(P[a].loops.size() != P[b].loops.size() || (cap && a != *cap && b != *cap)) continue;
-        const Cap_pair pair = oriented(a, b);
-        if(!best || better(pair, *best)) best = pair;
-      }
-    return best;
-  };
-
-  std::optional<std::size_t> named_source, named_target;
-  if(options.source_near) named_source = nearest_patch(mesh, result.patches, *options.source_near);
-  if(options.target_near) named_target = nearest_patch(mesh, result.patches, *options.target_near);
-  result.source_named = bool(named_source);
-  result.target_named = bool(named_target);
-
-  std::ostringstream message;
-  if(named_source && named_target)
-  {
-    if(*named_source == *named_target)
-    {
-      message << "the source and target points are both nearest to face " << *named_source;
-      fail(message.str());
-    }
-    result.source_patch = *named_source;
-    result.target_patch = *named_target;
-    const std::string why = checker.check(result.source_patch, result.target_patch, nullptr);
-    if(!why.empty())
-    {
-      message << "faces " << result.source_patch << " and " << result.target_patch
-              << ", named as the caps, are not the caps of a sweep: " << why;
-      fail(message.str());
-    }
-  }
-  else if(named_source || named_target)
-  {
-    const std::size_t cap = named_source ? *named_source : *named_target;
-    const char* role = named_source ? "source" : "target";
-    const auto pair = std::find_if(result.candidates.begin(), result.candidates.end(),
-                                   [&](const Cap_pair& c) { return c.source == cap || c.target == cap; });
-    if(pair == result.candidates.end())
-    {
-      message << "face " << cap << ", named as the " << role << " cap, is a cap of no sweep";
-      const std::optional<Cap_pair> best = most_plausible(cap);
-      if(!best)
-        message << ": no other face has " << P[cap].loops.size() << " boundary loop"
-                << (P[cap].loops.size() == 1 ? "" : "s");
-      else
-      {
-        const std::size_t other = best->source == cap ? best->target : best->source;
-        message << " (with face " << other << ", the best-scoring one with as many loops: "
-                << checker.check(cap, other, nullptr) << ")";
-      }
-      fail(message.str());
-    }
-    const std::size_t other = pair->source == cap ? pair->target : pair->source;
-    result.source_patch = named_source ? cap : other;
-    result.target_patch = named_source ? other : cap;
-  }
-  else
-  {
-    if(result.candidates.empty())
-    {
-      message << "no pair of opposite faces is joined by mappable linking sides";
-      const std::optional<Cap_pair> best = most_plausible(std::nullopt);
-      if(N == 1)
-        message << ": the surface is one smooth face (no edge is sharper than " << options.sharp_edge_angle
-                << " degrees)";
-      else if(!best)
-        message << ": no two of the " << N << " faces have the same number of boundary loops";
-      else
-        message << " (" << N << " faces; with the best-scoring pair, faces " << best->source << " and "
-                << best->target << ": " << checker.check(best->source, best->target, nullptr) << ")";
-      fail(message.str());
-    }
-    result.source_patch = result.candidates.front().source;
-    result.target_patch = result.candidates.front().target;
-  }
-
-  const std::string why = checker.check(result.source_patch, result.target_patch, &result.bands);
-  if(!why.empty()) fail(why); // cannot happen: the checks do not depend on which cap is the source
-  }
-
-  result.description = sweep_description(result, options, score(result.source_patch, result.target_patch));
+  Cap_chooser<TriangleMesh> chooser(mesh, options, result);
+  if(forced_caps) chooser.use_forced(forced_caps->first, forced_caps->second);
+  else chooser.choose();
+  result.description = sweep_description(result, options, chooser.score(result.source_patch, result.target_patch));
   return result;
 }
 
