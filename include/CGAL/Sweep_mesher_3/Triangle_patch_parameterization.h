@@ -199,6 +199,7 @@ struct Uv_as_point_3_map
 template <class Point_3_> class Triangle_patch_surface_3;
 
 namespace internal {
+template <class Point_3> struct Triangle_patch_steps;
 template <class Point_3> struct Triangle_patch_builder;
 }
 
@@ -370,6 +371,7 @@ private:
 
   explicit Triangle_patch_surface_3(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
 
+  friend struct internal::Triangle_patch_steps<Point_3>;
   friend struct internal::Triangle_patch_builder<Point_3>;
 
   std::shared_ptr<const Data> data_;
