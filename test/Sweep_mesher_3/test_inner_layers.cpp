@@ -4,6 +4,7 @@
 // loop misfit), and Hexahedra_from_layers.h: assemble_hexahedra() on two layers of a unit square
 // cap of 2 x 2 quads, counterclockwise and clockwise.
 #include "sweep_test_checks.h"
+#include "sweep_test_loops.h"
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
@@ -25,23 +26,9 @@ typedef CGAL::Simple_cartesian<double> K;
 
 namespace {
 
-const double pi = std::acos(-1.);
-
-// An outer loop and one hole, as the caps of section 2.2 have.
-std::vector<Eigen::Vector2d> two_loops_uv()
-{
-  std::vector<Eigen::Vector2d> uv;
-  for(int i = 0; i < 24; ++i) uv.emplace_back(2 * std::cos(2 * pi * i / 24), 1.5 * std::sin(2 * pi * i / 24));
-  for(int i = 0; i < 10; ++i) uv.emplace_back(0.3 + 0.4 * std::cos(-2 * pi * i / 10), 0.4 * std::sin(-2 * pi * i / 10));
-  return uv;
-}
-
-std::vector<Eigen::Vector3d> planar_loops(double z)
-{
-  std::vector<Eigen::Vector3d> x;
-  for(const auto& u : two_loops_uv()) x.emplace_back(u[0], u[1], z);
-  return x;
-}
+using sweep_test::pi;
+using sweep_test::two_loops_uv;
+using sweep_test::planar_loops;
 
 // Eq. (27): when the source-side system of a level is singular, the level relies on the target.
 void test_layers_fallback()

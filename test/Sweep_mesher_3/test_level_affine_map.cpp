@@ -2,6 +2,7 @@
 // (eq. 16-26): exact on planar and non-planar loops, the paper's 9x9 system of eq. (23), and
 // the refusals of degenerate and mismatched loops.
 #include "sweep_test_checks.h"
+#include "sweep_test_loops.h"
 
 #include <CGAL/Sweep_mesher_3/internal/Sweep/Level_affine_map_3.h>
 
@@ -15,25 +16,10 @@ namespace SW = CGAL::Sweep_3;
 
 namespace {
 
-const double pi = std::acos(-1.);
-std::mt19937 rng(12345);
-double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-
-// An outer loop and one hole, as the caps of section 2.2 have.
-std::vector<Eigen::Vector2d> two_loops_uv()
-{
-  std::vector<Eigen::Vector2d> uv;
-  for(int i = 0; i < 24; ++i) uv.emplace_back(2 * std::cos(2 * pi * i / 24), 1.5 * std::sin(2 * pi * i / 24));
-  for(int i = 0; i < 10; ++i) uv.emplace_back(0.3 + 0.4 * std::cos(-2 * pi * i / 10), 0.4 * std::sin(-2 * pi * i / 10));
-  return uv;
-}
-
-std::vector<Eigen::Vector3d> planar_loops(double z)
-{
-  std::vector<Eigen::Vector3d> x;
-  for(const auto& u : two_loops_uv()) x.emplace_back(u[0], u[1], z);
-  return x;
-}
+using sweep_test::pi;
+using sweep_test::two_loops_uv;
+using sweep_test::uniform;
+using sweep_test::planar_loops;
 
 Eigen::Matrix3d random_linear_map()
 {
