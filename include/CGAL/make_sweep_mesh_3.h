@@ -11,6 +11,7 @@
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
 #include <CGAL/Sweep_mesher_3/Solid_sweep_report.h>
 #include <CGAL/Sweep_mesher_3/Sweep_visitor.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Local_frame.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Solid_sweep.h>
 #include <CGAL/Sweep_mesher_3/parameters.h>
 
@@ -54,6 +55,18 @@ Solid_sweep_settings<Point_3> solid_sweep_settings(const NamedParameters& np)
   s.loop_misfit_correction = choose_parameter(get_parameter(np, internal_np::loop_misfit_correction), s.loop_misfit_correction);
   set_optimization(s.optimization, choose_parameter(get_parameter(np, internal_np::mesh_optimization), s.optimization));
   return s;
+}
+
+// The settings with their lengths and points in the frame's local coordinates.
+template <class Point_3>
+void settings_to_local(Solid_sweep_settings<Point_3>& s, const Local_frame& frame)
+{
+  s.element_size = frame.length_to_local(s.element_size);
+  for(Local_element_size<Point_3>& local : s.local_sizes)
+    local = {frame.to_local(local.point), frame.length_to_local(local.size)};
+  if(s.source_near) s.source_near = frame.to_local(*s.source_near);
+  if(s.target_near) s.target_near = frame.to_local(*s.target_near);
+  s.length_unit = frame.unit();
 }
 
 // The solid as a Surface_mesh of the traits' points, validated (and reoriented if inward) unless
@@ -224,16 +237,21 @@ make_sweep_mesh_3(const TriangleMesh& tmesh, const NamedParameters& np = paramet
   auto& visitor = Sweep_3::internal::unwrap_visitor(visitor_parameter);
   const bool validate = choose_parameter(get_parameter(np, Sweep_3::internal_np::validate_input), true);
 
-  const Surface_mesh<Point_3> solid = Sweep_3::internal::copy_of_solid<Point_3>(tmesh, vpm, validate, report.input);
+  Surface_mesh<Point_3> solid = Sweep_3::internal::copy_of_solid<Point_3>(tmesh, vpm, validate, report.input);
   report.input_reoriented = report.input.reoriented;
   if(validate)
   {
     visitor.after_stage("validate", report.input.summary());
     if(visitor.stop_requested()) throw Sweep_3::Sweep_error(Sweep_3::Error_code::CANCELLED, "stopped by the visitor after the stage 'validate'");
   }
-  const Sweep_3::internal::Solid_sweep_settings<Point_3> settings = Sweep_3::internal::solid_sweep_settings<Point_3>(np);
+  // Meshed in the solid's local frame, so that the mesh does not depend on the unit or the place.
+  const Sweep_3::internal::Local_frame frame = Sweep_3::internal::move_to_local_frame(solid);
+  Sweep_3::internal::Solid_sweep_settings<Point_3> settings = Sweep_3::internal::solid_sweep_settings<Point_3>(np);
+  Sweep_3::internal::settings_to_local(settings, frame);
   Sweep_3::internal::Solid_sweep<Point_3, std::remove_reference_t<decltype(visitor)>> sweep(solid, settings, report, visitor);
-  return sweep.run();
+  Sweep_3::Hexahedral_mesh_3<Point_3> hexahedra = sweep.run();
+  for(Point_3& p : hexahedra.points()) p = frame.to_world(p);
+  return hexahedra;
 }
 
 } // namespace CGAL

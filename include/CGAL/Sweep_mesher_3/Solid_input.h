@@ -83,7 +83,7 @@ struct Solid_input_report
   std::size_t number_of_faces = 0;           ///< triangles of the output mesh
   Bbox_3 bbox;                               ///< bounding box of the output mesh
   double bbox_diagonal = 0;                  ///< length of the diagonal of `bbox`
-  double volume = 0;                         ///< enclosed volume (`PMP::volume()`), positive
+  double volume = 0;                         ///< enclosed volume (as `PMP::volume()`, summed about the box's centre), positive
 
   /// One line for a user: counts, volume, and every repair that was made.
   std::string summary() const
@@ -411,7 +411,6 @@ void check_no_self_intersection(const Surface_mesh<Point_3>& solid)
 template <class Point_3>
 void measure_solid(const Surface_mesh<Point_3>& solid, Solid_input_report& report)
 {
-  namespace PMP = CGAL::Polygon_mesh_processing;
   report.number_of_vertices = solid.number_of_vertices();
   report.number_of_edges = solid.number_of_edges();
   report.number_of_faces = solid.number_of_faces();
@@ -420,7 +419,27 @@ void measure_solid(const Surface_mesh<Point_3>& solid, Solid_input_report& repor
   report.bbox = box;
   report.bbox_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                    CGAL::square(box.zmax() - box.zmin()));
-  report.volume = CGAL::to_double(PMP::volume(solid));
+  // Summed about the box's centre, not the origin: far from the origin, PMP::volume() loses
+  // every digit to cancellation (a unit part at 1e9 gets a volume of -87).
+  const double centre[3] = {0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())};
+  double six_volumes = 0;
+  for(auto f : faces(solid))
+  {
+    double corner[3][3];
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, solid), solid))
+    {
+      const Point_3& p = solid.point(v);
+      const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      for(int k = 0; k < 3; ++k) corner[i][k] = x[k] - centre[k];
+      if(++i == 3) break;
+    }
+    const double* a = corner[0];
+    const double* b = corner[1];
+    const double* c = corner[2];
+    six_volumes += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  report.volume = six_volumes / 6;
 }
 
 } // namespace internal

@@ -52,6 +52,7 @@ struct Solid_sweep_settings
   Target_smoothing target_smoothing = Target_smoothing::WHEN_NEEDED;
   bool loop_misfit_correction = true;
   Hexahedral_optimization_options optimization;
+  double length_unit = 1; // the length of one unit of the solid's coordinates, for the report
 };
 
 // A linking face's surface as the sides of a sweep query it: for a band cut along a seam,
@@ -116,7 +117,7 @@ public:
     choose_element_size();
     choose_interval_counts();
     add_linking_bands();
-    stage_done("discretize", "element size " + std::to_string(h_) +
+    stage_done("discretize", "element size " + std::to_string(report_.element_size) +
                                (report_.size_from_curvature ? " (lowered for the caps' curved boundaries)" : "") +
                                ", " + std::to_string(m_) + " layers");
     mesh_source_cap();
@@ -263,7 +264,7 @@ private:
       h_ = curvature_element_size(caps, h_, default_volume_budget);
       report_.size_from_curvature = h_ < diagonal / 30;
     }
-    report_.element_size = h_;
+    report_.element_size = h_ * settings_.length_unit;
     size_field_ = Element_size_field_3<Point_3>(h_, settings_.local_sizes, settings_.size_grading);
   }
 

@@ -1,0 +1,119 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_LOCAL_FRAME_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_LOCAL_FRAME_H
+
+// The frame a solid is meshed in: centred on its bounding box, with the box's largest side as
+// the unit. The method is affine-invariant; its tolerances are numbers. Meshed in this frame,
+// the same solid in millimetres or in kilometres, at the origin or 1e9 away, gives the same
+// mesh: every tolerance is then relative to the part, and no coordinate carries the offset's
+// digits (at 1e9 a double keeps only 1e-7 of the part's size).
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Kernel/global_functions_3.h>
+#include <CGAL/number_utils.h>
+
+#include <array>
+#include <cmath>
+
+namespace CGAL {
+namespace Sweep_3 {
+namespace internal {
+
+// Local coordinates are rounded to multiples of 2^-28 of the unit (3.7e-9 of the part): the same
+// solid given in another unit differs in the last bits (about 1e-16) of its local coordinates,
+// and these bits break ties of the cap mesher one way or the other (a symmetric cap has many).
+// Rounded, the local coordinates are the same bit for bit, unless one of them lies within 1e-16
+// of a rounding boundary: about one coordinate in 10^6, so one part of 30 of 10^4 vertices. A
+// finer quantum makes that likelier (2^-40: nearly every part); a coarser one moves the part.
+constexpr double local_coordinate_quantum = 1. / 268435456.; // 2^-28
+
+class Local_frame
+{
+public:
+  Local_frame() = default;
+  explicit Local_frame(const Bbox_3& box) : unit_(0)
+  {
+    for(int k = 0; k < 3; ++k)
+    {
+      corner_[k] = box.min(k);
+      half_[k] = 0.5 * (box.max(k) - box.min(k));
+      unit_ = (std::max)(unit_, box.max(k) - box.min(k));
+    }
+    if(!(unit_ > 0) || !std::isfinite(unit_)) unit_ = 1;
+  }
+
+  double unit() const { return unit_; }
+  // A length's 28 leading bits: a size given in another unit then gives the same local size, and
+  // the counts rounded from length / size (an exact 20 in one unit, 19.999... in another) too.
+  double length_to_local(double length) const
+  {
+    if(!(quantum_ > 0)) return length / unit_;
+    int exponent = 0;
+    const double mantissa = std::frexp(length / unit_, &exponent);
+    return std::ldexp(std::nearbyint(std::ldexp(mantissa, 28)), exponent - 28);
+  }
+
+  // The same frame without the rounding: for a part with features near the quantum.
+  Local_frame unrounded() const
+  {
+    Local_frame f = *this;
+    f.quantum_ = 0;
+    return f;
+  }
+  double length_to_world(double length) const { return length * unit_; }
+
+  template <class Point_3> Point_3 to_local(const Point_3& p) const
+  {
+    return Point_3(local(CGAL::to_double(p.x()), 0), local(CGAL::to_double(p.y()), 1), local(CGAL::to_double(p.z()), 2));
+  }
+  template <class Point_3> Point_3 to_world(const Point_3& p) const
+  {
+    return Point_3(world(CGAL::to_double(p.x()), 0), world(CGAL::to_double(p.y()), 1), world(CGAL::to_double(p.z()), 2));
+  }
+
+private:
+  // x - corner - half, not x - (corner + half): the midpoint as one double may be rounded (at
+  // 1e9 it is), while x - corner is exact where the coordinates share the corner's exponent.
+  // The part moved away and back then has the same local coordinates, bit for bit.
+  double local(double x, int k) const
+  {
+    const double local = ((x - corner_[k]) - half_[k]) / unit_;
+    return quantum_ > 0 ? std::nearbyint(local / quantum_) * quantum_ : local;
+  }
+  double world(double x, int k) const { return (x * unit_ + half_[k]) + corner_[k]; }
+
+  std::array<double, 3> corner_{{0., 0., 0.}}, half_{{0., 0., 0.}};
+  double unit_ = 1;
+  double quantum_ = local_coordinate_quantum;
+};
+
+// The solid's local frame, and its points moved into it. When the rounding would flatten a
+// triangle (a feature below 4e-9 of the part), the points are moved unrounded.
+template <class Mesh> Local_frame move_to_local_frame(Mesh& solid)
+{
+  Bbox_3 box;
+  for(auto v : solid.vertices()) box += solid.point(v).bbox();
+  Local_frame frame(box);
+  Mesh moved = solid;
+  for(auto v : moved.vertices()) moved.point(v) = frame.to_local(solid.point(v));
+  for(auto f : moved.faces())
+  {
+    const auto h = moved.halfedge(f);
+    if(CGAL::collinear(moved.point(moved.source(h)), moved.point(moved.target(h)),
+                       moved.point(moved.target(moved.next(h)))))
+    {
+      frame = frame.unrounded();
+      for(auto v : moved.vertices()) moved.point(v) = frame.to_local(solid.point(v));
+      break;
+    }
+  }
+  solid = std::move(moved);
+  return frame;
+}
+
+} // namespace internal
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_LOCAL_FRAME_H
