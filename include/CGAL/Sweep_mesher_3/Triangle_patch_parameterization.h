@@ -137,8 +137,10 @@ struct Triangle_patch_parameterization_options
   double min_relative_uv_area = 1e-12;
   /// A cap is planar, and parameterized by its plane coordinates, when every vertex lies within
   /// this distance, relative to the cap's bounding-box diagonal, of the plane through the
-  /// centroid normal to the area-weighted normal; 0 disables the plane projection.
-  double planar_tolerance = 1e-9;
+  /// centroid normal to the area-weighted normal; 0 disables the plane projection. The default
+  /// covers the rounding of a float STL file (6e-8 of the coordinates) on a cap of a tenth of
+  /// the part; at 1e-9 such a planar cap was parameterized as a curved one.
+  double planar_tolerance = 1e-6;
   /// `point()` accepts a uv at most this far (in uv units, the domain has size 1) outside the
   /// triangulated domain and evaluates the closest point of the domain; farther it throws.
   /// The triangulated disc is the polygon inscribed in the unit circle: a point of the circle

@@ -20,13 +20,15 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace internal {
 
-// Local coordinates are rounded to multiples of 2^-28 of the unit (3.7e-9 of the part): the same
+// Local coordinates are rounded to multiples of 2^-32 of the unit (2.3e-10 of the part): the same
 // solid given in another unit differs in the last bits (about 1e-16) of its local coordinates,
 // and these bits break ties of the cap mesher one way or the other (a symmetric cap has many).
-// Rounded, the local coordinates are the same bit for bit, unless one of them lies within 1e-16
-// of a rounding boundary: about one coordinate in 10^6, so one part of 30 of 10^4 vertices. A
-// finer quantum makes that likelier (2^-40: nearly every part); a coarser one moves the part.
-constexpr double local_coordinate_quantum = 1. / 268435456.; // 2^-28
+// Rounded, the local coordinates are the same bit for bit, unless one lies within 1e-16 of a
+// rounding boundary: about one coordinate in 10^6 (at 2^-40, one in 4000: the bundled paper
+// example 5, 17,000 coordinates, then got another cap mesh at 1e6 than at 1). The quantum stays
+// far below the stages' tolerances (the planarity of a cap, 1e-6 of its size); 2^-28 with a
+// planarity of 1e-9 made planar caps curved by the rounding alone.
+constexpr double local_coordinate_quantum = 1. / 4294967296.; // 2^-32
 
 class Local_frame
 {
@@ -44,14 +46,14 @@ public:
   }
 
   double unit() const { return unit_; }
-  // A length's 28 leading bits: a size given in another unit then gives the same local size, and
+  // A length's 32 leading bits: a size given in another unit then gives the same local size, and
   // the counts rounded from length / size (an exact 20 in one unit, 19.999... in another) too.
   double length_to_local(double length) const
   {
     if(!(quantum_ > 0)) return length / unit_;
     int exponent = 0;
     const double mantissa = std::frexp(length / unit_, &exponent);
-    return std::ldexp(std::nearbyint(std::ldexp(mantissa, 28)), exponent - 28);
+    return std::ldexp(std::nearbyint(std::ldexp(mantissa, 32)), exponent - 32);
   }
 
   // The same frame without the rounding: for a part with features near the quantum.
@@ -89,7 +91,7 @@ private:
 };
 
 // The solid's local frame, and its points moved into it. When the rounding would flatten a
-// triangle (a feature below 4e-9 of the part), the points are moved unrounded.
+// triangle (a feature near 1e-10 of the part), the points are moved unrounded.
 template <class Mesh> Local_frame move_to_local_frame(Mesh& solid)
 {
   Bbox_3 box;
