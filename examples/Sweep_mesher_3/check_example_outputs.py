@@ -67,7 +67,7 @@ def check_formats(basename, hexahedra, vertices, quads):
     print(f"{basename}.vtu/.msh/.mesh: {hexahedra} hexahedra and {vertices} points, identical in all three")
 
 
-check_quality("solid_hexahedra.vtu", 1002, 0.7)  # sweep_solid: the toothed prism at size 0.25 (min 0.771)
+check_quality("solid_hexahedra.vtu", 1002, 0.7)  # sweep_solid: the toothed prism at size 0.25 (min 0.761)
 check_quality("elliptic_loft.vtu", 2112, 0.5)
 check_quality("twisted_tube.vtu", 1280, 0.2)
 check_formats("bent_rod", 768, 949, 320)

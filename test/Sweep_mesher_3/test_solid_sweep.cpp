@@ -296,7 +296,10 @@ int main()
   check_solid("curved_cap_cylinder.off", 0.70);
   check_solid("twisted_elliptic_loft.off", 0.71);
   check_solid("tilted_tube.off", 0.70);
-  check_solid("bent_block_two_holes.off", 0.66);
+  // Since the local frame (issue 15) the block measures 0.631; moved by 1e-12 to 1e-9 of its size
+  // its minimum moves by up to 0.031 (benchmark/Sweep_mesher_3/perturbation_sensitivity.py): the
+  // cap mesher's discrete choices, not the frame. The floor is the lowest of those less 0.02.
+  check_solid("bent_block_two_holes.off", 0.58);
 
   // Size control: the unit cube (the inward box, reoriented) with small elements at one corner of
   // its source cap, as in the paper's example 7. Uniform size 0.125: a structured 8 x 8 x 8 grid.
