@@ -11,7 +11,6 @@ the script exits 1 when a line differs, and says which.
 """
 
 import argparse
-import glob
 import json
 import os
 import subprocess
@@ -20,18 +19,8 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
-
-
-def cases():
-    for path in sorted(glob.glob(os.path.join(ROOT, "test", "Sweep_mesher_3", "data", "solids", "*.off"))):
-        yield os.path.basename(path), path, []
-    with open(os.path.join(ROOT, "examples", "Sweep_mesher_3", "data", "paper", "examples.json")) as f:
-        for example in json.load(f):
-            yield "paper " + example["name"], os.path.join(ROOT, example["input"]), example["args"]
-    parts = os.path.join(ROOT, "test", "Sweep_mesher_3", "data", "cad_parts")
-    with open(os.path.join(parts, "parts.json")) as f:
-        for part in json.load(f):
-            yield "cad " + part["name"], os.path.join(parts, part["file"]), []
+sys.path.insert(0, os.path.join(ROOT, "test", "Sweep_mesher_3", "checks"))
+from invariance import cases  # noqa: E402  the bundled solids, shared with the invariance check
 
 
 def run(sweep_mesh, path, args, scratch):

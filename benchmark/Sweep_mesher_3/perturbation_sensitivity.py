@@ -24,32 +24,10 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "test", "Sweep_mesher_3", "checks"))
-from invariance import cases  # noqa: E402  the same bundled solids as the invariance check
+from invariance import cases, read_off, write_off  # noqa: E402  the invariance check's solids and OFF helpers
 from benchmark_common import machine_line  # noqa: E402
 
 EPSILONS = (1e-12, 1e-9, 1e-6)
-
-
-def read_off(path):
-    tokens = []
-    with open(path) as f:
-        for line in f:
-            tokens.extend(line.split("#", 1)[0].split())
-    nv, nf = int(tokens[1]), int(tokens[2])
-    points = [[float(tokens[4 + 3 * i + k]) for k in range(3)] for i in range(nv)]
-    return points, tokens[4 + 3 * nv:], nf
-
-
-def write_off(path, points, face_tokens, nf):
-    with open(path, "w") as out:
-        out.write("OFF\n%d %d 0\n" % (len(points), nf))
-        for p in points:
-            out.write("%r %r %r\n" % tuple(p))
-        k = 0
-        for _ in range(nf):
-            n = int(face_tokens[k])
-            out.write(" ".join(face_tokens[k:k + n + 1]) + "\n")
-            k += n + 1
 
 
 def run(sweep_mesh, path, args, scratch):

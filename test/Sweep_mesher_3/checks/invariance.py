@@ -52,36 +52,48 @@ def cases():
                 yield "cad " + part["name"], os.path.join(parts, part["file"]), []
 
 
-def transformed_off(source, target, scale, shift, back=False):
-    """Writes the OFF file `source` moved: x -> scale * x + shift, in shortest round-trip form.
-    With `back`, each moved coordinate is moved back by -shift: exactly (Sterbenz), so the file
-    holds the solid the translated file describes, rounded as it is, at the original place."""
+def read_off(path):
+    """(points, face tokens, face count) of an OFF file; ValueError or IndexError when malformed."""
     tokens = []
-    with open(source) as f:
+    with open(path) as f:
         for line in f:
-            line = line.split("#", 1)[0].split()
-            tokens.extend(line)
-    try:
-        nv, nf = int(tokens[1]), int(tokens[2])
-        [float(t) for t in tokens[4:4 + 3 * nv]]
-    except (IndexError, ValueError):
-        return False  # a malformed file on purpose: the readers' tests cover it
-    if tokens[0] != "OFF" or len(tokens) < 4 + 3 * nv:
-        return False
-    coordinates = tokens[4:4 + 3 * nv]
-    faces = tokens[4 + 3 * nv:]
-    with open(target, "w") as out:
-        out.write("OFF\n%d %d 0\n" % (nv, nf))
-        for i in range(nv):
-            p = [scale * float(coordinates[3 * i + k]) + shift[k] for k in range(3)]
-            if back:
-                p = [p[k] - shift[k] for k in range(3)]
+            tokens.extend(line.split("#", 1)[0].split())
+    if tokens[0] != "OFF":
+        raise ValueError("not OFF")
+    nv, nf = int(tokens[1]), int(tokens[2])
+    if len(tokens) < 4 + 3 * nv:
+        raise ValueError("truncated")
+    points = [[float(tokens[4 + 3 * i + k]) for k in range(3)] for i in range(nv)]
+    return points, tokens[4 + 3 * nv:], nf
+
+
+def write_off(path, points, face_tokens, nf):
+    """Writes points in shortest round-trip form and the faces as they were."""
+    with open(path, "w") as out:
+        out.write("OFF\n%d %d 0\n" % (len(points), nf))
+        for p in points:
             out.write("%r %r %r\n" % tuple(p))
         k = 0
         for _ in range(nf):
-            n = int(faces[k])
-            out.write(" ".join(faces[k:k + n + 1]) + "\n")
+            n = int(face_tokens[k])
+            out.write(" ".join(face_tokens[k:k + n + 1]) + "\n")
             k += n + 1
+
+
+def transformed_off(source, target, scale, shift, back=False):
+    """Writes the OFF file `source` moved: x -> scale * x + shift. With `back`, each moved
+    coordinate is moved back by -shift: exactly (Sterbenz), so the file holds the solid the
+    translated file describes, rounded as it is, at the original place. False when `source` is
+    malformed on purpose (the readers' tests cover those)."""
+    try:
+        points, faces, nf = read_off(source)
+    except (IndexError, ValueError):
+        return False
+    moved = []
+    for p in points:
+        q = [scale * p[k] + shift[k] for k in range(3)]
+        moved.append([q[k] - shift[k] for k in range(3)] if back else q)
+    write_off(target, moved, faces, nf)
     return True
 
 
