@@ -5,10 +5,12 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Sweep_mesher_3/Element_size_field.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Annular_correspondence.h>
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace SW = CGAL::Sweep_3;
@@ -57,10 +59,56 @@ void test_loop_discretization()
   SWEEP_CHECK_THROWS_WITH(SW::Element_size_field_3<P3>(1., {}, 0.), "size grading must be positive");
 }
 
+// A loop with a half-turn symmetry (a rounded rectangle) fits the source's affine map equally
+// well at shifts 0 and 1/2; rounding noise must not choose between them: the shift nearest the
+// closest correspondence in space is kept, whichever that is (before, both hints gave the same
+// shift, and a float STL of the rounded slab was swept half a turn twisted).
+void test_symmetric_annular_correspondence()
+{
+  const double pi = std::acos(-1.);
+  const auto rounded_rectangle = [pi](double t) {
+    const double c = std::cos(2 * pi * t), s = std::sin(2 * pi * t);
+    return Eigen::Vector2d(2 * std::copysign(std::sqrt(std::abs(c)), c), std::copysign(std::sqrt(std::abs(s)), s));
+  };
+  std::vector<Eigen::Vector2d> source;
+  const std::size_t n = 40;
+  for(std::size_t k = 0; k < n; ++k) source.push_back(rounded_rectangle(double(k) / double(n)));
+  for(unsigned seed : {1u, 2u, 3u})
+  {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> noise(-1e-9, 1e-9);
+    std::vector<Eigen::Vector2d> wobble(997);
+    for(auto& w : wobble) w = Eigen::Vector2d(noise(random), noise(random));
+    const auto target_uv_at = [&](double f) {
+      f -= std::floor(f);
+      return Eigen::Vector2d(rounded_rectangle(f) + wobble[std::size_t(f * 996.)]);
+    };
+    for(double hint : {0.01, 0.49})
+    {
+      const double shift = SW::internal::annular_correspondence_shift(source, target_uv_at, hint);
+      const double off = std::abs(shift - hint - std::round(shift - hint));
+      SWEEP_CHECK(off < 0.05);
+    }
+  }
+  // A loop without the symmetry keeps its one best shift whatever the hint.
+  const auto egg = [&](double t) {
+    return Eigen::Vector2d(rounded_rectangle(t) + Eigen::Vector2d(0.6 * std::pow(std::sin(2 * pi * t), 2), 0));
+  };
+  std::vector<Eigen::Vector2d> egg_source;
+  for(std::size_t k = 0; k < n; ++k) egg_source.push_back(egg(double(k) / double(n)));
+  const auto egg_at = [&](double f) { return egg(f - std::floor(f) + 0.25); };
+  for(double hint : {0.01, 0.49})
+  {
+    const double shift = SW::internal::annular_correspondence_shift(egg_source, egg_at, hint);
+    SWEEP_CHECK(std::abs(shift - (-0.25) - std::round(shift + 0.25)) < 0.01);
+  }
+}
+
 } // namespace
 
 int main()
 {
   test_loop_discretization();
+  test_symmetric_annular_correspondence();
   return sweep_test::finish("test_loop_discretization");
 }

@@ -138,9 +138,11 @@ struct Triangle_patch_parameterization_options
   /// A cap is planar, and parameterized by its plane coordinates, when every vertex lies within
   /// this distance, relative to the cap's bounding-box diagonal, of the plane through the
   /// centroid normal to the area-weighted normal; 0 disables the plane projection. The default
-  /// covers the rounding of a float STL file (6e-8 of the coordinates) on a cap of a tenth of
-  /// the part; at 1e-9 such a planar cap was parameterized as a curved one.
-  double planar_tolerance = 1e-6;
+  /// covers the rounding of a float STL file (6e-8 of the coordinates) of a part placed 100 sizes
+  /// away (at 1e-9, and at 1e-6 on vertices moved by 1e-6, such planar caps were parameterized
+  /// as curved ones, and the bent sheet clamp got inverted hexahedra); a nearly planar cap is
+  /// projected only when the projection is one to one, and evaluated on its own triangles.
+  double planar_tolerance = 1e-5;
   /// `point()` accepts a uv at most this far (in uv units, the domain has size 1) outside the
   /// triangulated domain and evaluates the closest point of the domain; farther it throws.
   /// The triangulated disc is the polygon inscribed in the unit circle: a point of the circle

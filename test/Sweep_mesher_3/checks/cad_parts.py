@@ -2,7 +2,7 @@
 """The bundled CAD parts (test/Sweep_mesher_3/data/cad_parts, made by make_cad_parts.py) through
 sweep_mesh at its defaults, each checked by readers we did not write:
 
-    /usr/bin/python3 cad_parts.py --sweep-mesh PATH [--parts DIR] [--only NAME,...] [--table]
+    /usr/bin/python3 cad_parts.py --sweep-mesh PATH [--parts DIR] [--only NAME,...] [--float-stl OFFSET]
 
 A sweepable part must exit 0 with no inverted hexahedron and a minimum scaled Jacobian of at
 least 0.2 (Verdict, through VTK's reader of the VTU), its mesh volume within 3 % of the CAD
@@ -10,11 +10,17 @@ volume and every boundary node of the mesh on the input surface (within 1e-6 of 
 diagonal, VTK's cell locator). A part that is not one-to-one sweepable must exit 1 with one line
 naming its reason (the part's `reason_words`) and write nothing. Prints one line per part (the
 actual figures) and exits 1 when any part fails.
+
+With --float-stl OFFSET each part is first moved by OFFSET along every axis and written as a
+binary STL, as a CAD system exports it: its coordinates rounded to 32-bit floats (6e-8 of their
+magnitude: 1.5e-6 of a part of size 4 at OFFSET 100). The expectations are the same; volume and
+boundary are checked against the rounded triangles.
 """
 
 import argparse
 import json
 import os
+import struct
 import subprocess
 import sys
 import tempfile
@@ -58,10 +64,7 @@ def boundary_nodes(cells):
 
 def distance_to_input(path, points):
     # VTK 9.1 of Debian 12 has no OFF reader: read the ASCII OFF (our own make_cad_parts output) here.
-    lines = [l for l in open(path) if l.strip() and not l.startswith("#")]
-    nv, nf = map(int, lines[1].split()[:2])
-    V = np.array([list(map(float, l.split()[:3])) for l in lines[2:2 + nv]])
-    F = [list(map(int, l.split()[1:4])) for l in lines[2 + nv:2 + nv + nf]]
+    V, F = read_off(path)
     poly = vtk.vtkPolyData()
     vp = vtk.vtkPoints()
     for p in V:
@@ -82,10 +85,46 @@ def distance_to_input(path, points):
     return worst, float(np.linalg.norm(V.max(0) - V.min(0)))
 
 
-def check_part(sweep_mesh, part, folder, work):
+def read_off(path):
+    lines = [l for l in open(path) if l.strip() and not l.startswith("#")]
+    nv, nf = map(int, lines[1].split()[:2])
+    V = np.array([list(map(float, l.split()[:3])) for l in lines[2:2 + nv]])
+    F = [list(map(int, l.split()[1:4])) for l in lines[2 + nv:2 + nv + nf]]
+    return V, F
+
+
+def as_float_stl(path, offset, work):
+    """The part moved by `offset` as a binary STL of 32-bit floats, and the same triangles as an
+    OFF file of the rounded coordinates (for the checks)."""
+    V, F = read_off(path)
+    rounded = (V + offset).astype(np.float32)
+    name = os.path.splitext(os.path.basename(path))[0]
+    stl = os.path.join(work, name + ".stl")
+    with open(stl, "wb") as out:
+        out.write(b"float STL of %s" % name.encode() + b" " * (80 - 13 - len(name)))
+        out.write(struct.pack("<I", len(F)))
+        for t in F:
+            out.write(struct.pack("<3f", 0, 0, 0))
+            for v in t:
+                out.write(struct.pack("<3f", *rounded[v]))
+            out.write(struct.pack("<H", 0))
+    off = os.path.join(work, name + "_rounded.off")
+    with open(off, "w") as out:
+        out.write("OFF\n%d %d 0\n" % (len(V), len(F)))
+        for p in rounded.astype(float):
+            out.write("%r %r %r\n" % tuple(p))
+        for t in F:
+            out.write("3 %d %d %d\n" % tuple(t))
+    return stl, off
+
+
+def check_part(sweep_mesh, part, folder, work, float_stl_offset=None):
     path = os.path.join(folder, part["file"])
+    mesh_input = path
+    if float_stl_offset is not None:
+        mesh_input, path = as_float_stl(path, float_stl_offset, work)
     out = os.path.join(work, part["name"] + ".vtu")
-    run = subprocess.run([sweep_mesh, path, "-o", out, "--quiet"], capture_output=True, text=True, timeout=600)
+    run = subprocess.run([sweep_mesh, mesh_input, "-o", out, "--quiet"], capture_output=True, text=True, timeout=600)
     message = run.stderr.strip()
     problems = []
     if not part["sweepable"]:
@@ -122,6 +161,8 @@ def main():
     ap.add_argument("--sweep-mesh", required=True)
     ap.add_argument("--parts", default=PARTS)
     ap.add_argument("--only", default="")
+    ap.add_argument("--float-stl", type=float, default=None, metavar="OFFSET",
+                    help="mesh each part moved by OFFSET and written as a float binary STL")
     args = ap.parse_args()
     parts = json.load(open(os.path.join(args.parts, "parts.json")))
     if args.only:
@@ -130,7 +171,7 @@ def main():
     failed = 0
     with tempfile.TemporaryDirectory() as work:
         for part in parts:
-            text, problems = check_part(args.sweep_mesh, part, args.parts, work)
+            text, problems = check_part(args.sweep_mesh, part, args.parts, work, args.float_stl)
             failed += bool(problems)
             print("%-18s %s %s" % (part["name"], "FAIL" if problems else "ok  ", text))
             for p in problems:

@@ -83,11 +83,27 @@ double annular_correspondence_shift(const std::vector<Eigen::Vector2d>& source_u
   for(const auto& p : source_uv) spread += (p - centroid).squaredNorm();
   spread = std::sqrt(spread / double(n));
   if(!(median - values[best] > 0.02 * spread)) return closest_shift;
-  // Refine around the best sample.
-  double best_shift = double(best) / double(samples), best_value = values[best];
+  // A loop with a symmetry (a rounded rectangle turned by half a turn is the same loop) has
+  // several shifts that fit equally well, and rounding noise alone would choose among them: the
+  // same slab, its vertices rounded to floats, was swept half a turn twisted (54 inverted
+  // hexahedra). Of the local minima within 5 % of the contrast of the best, the one nearest
+  // the closest correspondence in space is taken.
+  const auto cyclic_distance = [](double a, double b) { return std::abs(a - b - std::round(a - b)); };
+  const double equally_good = values[best] + 0.05 * (median - values[best]);
+  std::size_t chosen = best;
+  for(std::size_t i = 0; i < samples; ++i)
+  {
+    const double before = values[(i + samples - 1) % samples], after = values[(i + 1) % samples];
+    if(values[i] > equally_good || values[i] > before || values[i] > after) continue;
+    if(cyclic_distance(double(i) / double(samples), closest_shift) <
+       cyclic_distance(double(chosen) / double(samples), closest_shift))
+      chosen = i;
+  }
+  // Refine around the chosen sample.
+  double best_shift = double(chosen) / double(samples), best_value = values[chosen];
   for(int i = -20; i <= 20; ++i)
   {
-    const double shift = (double(best) + i / 20.) / double(samples);
+    const double shift = (double(chosen) + i / 20.) / double(samples);
     const double value = misfit(shift);
     if(value < best_value) { best_value = value; best_shift = shift; }
   }
