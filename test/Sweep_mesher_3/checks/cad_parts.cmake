@@ -10,10 +10,13 @@ if(TARGET sweep_mesh)
   set_tests_properties(cad_parts PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()
 
-# cad_parts_float_stl: the same parts written as binary STL of 32-bit floats, as a CAD system
-# exports them (coordinates rounded to 6e-8 of their size), with the same expectations.
+# cad_parts_float_stl and cad_parts_float_stl_far: the same parts written as binary STL of 32-bit
+# floats, as a CAD system exports them, at the origin (coordinates rounded to 6e-8 of their size)
+# and 100 along every axis (1.5e-6 of the part), with the same expectations.
 if(TARGET sweep_mesh)
   add_test(NAME cad_parts_float_stl
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/cad_parts.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --float-stl 0)
-  set_tests_properties(cad_parts_float_stl PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+  add_test(NAME cad_parts_float_stl_far
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/cad_parts.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --float-stl 100)
+  set_tests_properties(cad_parts_float_stl cad_parts_float_stl_far PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

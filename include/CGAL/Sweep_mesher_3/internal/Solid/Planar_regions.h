@@ -7,8 +7,8 @@
 // sharp edges do not show them: a planar cap that meets its side through a tangent fillet, or
 // at a shallow angle (the side of a strongly twisted loft leans over the cap). Region growing
 // from the largest triangles: a neighbour joins when its normal is within `max_angle` of the
-// seed's and its vertices lie on the seed's plane; a region large enough, and smaller than the
-// sharp-edge patch it lies in, gets its border marked as sharp.
+// region's and its vertices lie on the region's plane (refitted as it grows); a region large
+// enough, and smaller than the sharp-edge patch it lies in, gets its border marked as sharp.
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -82,7 +82,15 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
     const std::size_t s = get(face_index, seed);
     if(region[s] >= 0 || normal[s].squaredNorm() == 0) continue;
     const int r = regions++;
-    const Eigen::Vector3d n = normal[s], origin = point(target(halfedge(seed, mesh), mesh));
+    // The plane is refitted as the region grows (area-weighted normal and centroid): the seed's
+    // own normal, rounded with its vertices, tilts by noise / its size, which carried across a
+    // whole face leaves its far end off the plane.
+    const auto centroid_of = [&](face_descriptor f) {
+      const auto h = halfedge(f, mesh);
+      return Eigen::Vector3d((point(source(h, mesh)) + point(target(h, mesh)) + point(target(next(h, mesh), mesh))) / 3);
+    };
+    Eigen::Vector3d normal_sum = area[s] * normal[s], centroid_sum = area[s] * centroid_of(seed);
+    Eigen::Vector3d n = normal[s], origin = centroid_of(seed);
     std::vector<face_descriptor> members = {seed}, stack = {seed};
     region[s] = r;
     double region_area = area[s];
@@ -101,6 +109,10 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
         if(off_plane(source(hg, mesh)) || off_plane(target(hg, mesh)) || off_plane(target(next(hg, mesh), mesh))) continue;
         region[j] = r;
         region_area += area[j];
+        normal_sum += area[j] * normal[j];
+        centroid_sum += area[j] * centroid_of(g);
+        n = normal_sum.normalized();
+        origin = centroid_sum / region_area;
         members.push_back(g);
         stack.push_back(g);
       }
