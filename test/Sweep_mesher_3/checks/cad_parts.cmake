@@ -12,11 +12,11 @@ endif()
 
 # cad_parts_float_stl and cad_parts_float_stl_far: the same parts written as binary STL of 32-bit
 # floats, as a CAD system exports them, at the origin (coordinates rounded to 6e-8 of their size)
-# and 100 along every axis (1.5e-6 of the part), with the same expectations.
+# and 1000 along every axis (1.5e-5 of a part of size 4), with the same expectations.
 if(TARGET sweep_mesh)
   add_test(NAME cad_parts_float_stl
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/cad_parts.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --float-stl 0)
   add_test(NAME cad_parts_float_stl_far
-    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/cad_parts.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --float-stl 100)
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/cad_parts.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --float-stl 1000)
   set_tests_properties(cad_parts_float_stl cad_parts_float_stl_far PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

@@ -27,11 +27,13 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace internal {
 
-// Normals within 1 degree, vertices within 1e-5 of the bounding-box diagonal of the seed's
+// Normals within 1 degree, vertices within 1e-4 of the bounding-box diagonal of the region's
 // plane: a CAD plane's triangles are coplanar to rounding, a curved face's neighbours turn by
-// far more at any triangulation that follows its curvature.
+// far more at any triangulation that follows its curvature. The rounding can be a float STL's
+// far from the origin: at 1000 sizes away it is 1.5e-5 of the part, and 1e-5 split both
+// hexagonal nuts' flat faces (at 1e-4 they mesh up to 10^4 sizes away; no bundled solid moved).
 constexpr double planar_region_max_angle = 1.0;
-constexpr double planar_region_distance = 1e-5;
+constexpr double planar_region_distance = 1e-4;
 // Regions under this fraction of the surface's area are not separated (a few coplanar
 // triangles of a curved face).
 constexpr double planar_region_min_area = 0.01;
