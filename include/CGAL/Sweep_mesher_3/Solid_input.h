@@ -37,6 +37,9 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/number_utils.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -411,6 +414,7 @@ void check_no_self_intersection(const Surface_mesh<Point_3>& solid)
 template <class Point_3>
 void measure_solid(const Surface_mesh<Point_3>& solid, Solid_input_report& report)
 {
+  typedef typename Surface_mesh<Point_3>::Vertex_index Vertex_index;
   report.number_of_vertices = solid.number_of_vertices();
   report.number_of_edges = solid.number_of_edges();
   report.number_of_faces = solid.number_of_faces();
@@ -421,23 +425,16 @@ void measure_solid(const Surface_mesh<Point_3>& solid, Solid_input_report& repor
                                    CGAL::square(box.zmax() - box.zmin()));
   // Summed about the box's centre, not the origin: far from the origin, PMP::volume() loses
   // every digit to cancellation (a unit part at 1e9 gets a volume of -87).
-  const double centre[3] = {0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())};
+  const Eigen::Vector3d centre(0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax()));
+  const auto from_centre = [&](Vertex_index v) -> Eigen::Vector3d {
+    const Point_3& p = solid.point(v);
+    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - centre;
+  };
   double six_volumes = 0;
   for(auto f : faces(solid))
   {
-    double corner[3][3];
-    int i = 0;
-    for(auto v : vertices_around_face(halfedge(f, solid), solid))
-    {
-      const Point_3& p = solid.point(v);
-      const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-      for(int k = 0; k < 3; ++k) corner[i][k] = x[k] - centre[k];
-      if(++i == 3) break;
-    }
-    const double* a = corner[0];
-    const double* b = corner[1];
-    const double* c = corner[2];
-    six_volumes += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    const auto h = halfedge(f, solid);
+    six_volumes += from_centre(source(h, solid)).dot(from_centre(target(h, solid)).cross(from_centre(target(next(h, solid), solid))));
   }
   report.volume = six_volumes / 6;
 }

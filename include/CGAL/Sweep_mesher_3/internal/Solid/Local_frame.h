@@ -26,14 +26,13 @@ namespace internal {
 // Rounded, the local coordinates are the same bit for bit, unless one lies within 1e-16 of a
 // rounding boundary: about one coordinate in 10^6 (at 2^-40, one in 4000: the bundled paper
 // example 5, 17,000 coordinates, then got another cap mesh at 1e6 than at 1). The quantum stays
-// far below the stages' tolerances (the planarity of a cap, 1e-6 of its size); 2^-28 with a
+// far below the stages' tolerances (the planarity of a cap, 1e-5 of its size); 2^-28 with a
 // planarity of 1e-9 made planar caps curved by the rounding alone.
 constexpr double local_coordinate_quantum = 1. / 4294967296.; // 2^-32
 
 class Local_frame
 {
 public:
-  Local_frame() = default;
   explicit Local_frame(const Bbox_3& box) : unit_(0)
   {
     for(int k = 0; k < 3; ++k)
@@ -97,20 +96,18 @@ template <class Mesh> Local_frame move_to_local_frame(Mesh& solid)
   Bbox_3 box;
   for(auto v : solid.vertices()) box += solid.point(v).bbox();
   Local_frame frame(box);
-  Mesh moved = solid;
-  for(auto v : moved.vertices()) moved.point(v) = frame.to_local(solid.point(v));
-  for(auto f : moved.faces())
-  {
-    const auto h = moved.halfedge(f);
-    if(CGAL::collinear(moved.point(moved.source(h)), moved.point(moved.target(h)),
-                       moved.point(moved.target(moved.next(h)))))
+  const auto flattens_a_triangle = [&] {
+    for(auto f : solid.faces())
     {
-      frame = frame.unrounded();
-      for(auto v : moved.vertices()) moved.point(v) = frame.to_local(solid.point(v));
-      break;
+      const auto h = solid.halfedge(f);
+      if(CGAL::collinear(frame.to_local(solid.point(solid.source(h))), frame.to_local(solid.point(solid.target(h))),
+                         frame.to_local(solid.point(solid.target(solid.next(h))))))
+        return true;
     }
-  }
-  solid = std::move(moved);
+    return false;
+  };
+  if(flattens_a_triangle()) frame = frame.unrounded();
+  for(auto v : solid.vertices()) solid.point(v) = frame.to_local(solid.point(v));
   return frame;
 }
 
