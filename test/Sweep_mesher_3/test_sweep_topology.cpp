@@ -405,6 +405,51 @@ void test_cylinder()
   SWEEP_CHECK(sides.patches.patches.size() == 26 && sides.bands[0].mappable_faces.size() == 24);
 }
 
+// A sliver of the triangulation, as Gmsh leaves on lofts: one side triangle of the cylinder
+// raised into a spike of 3 triangles, each at more than 40 degrees to all its neighbours. The
+// spike is merged into the side round it, which stays one annular face (without the merge it
+// was a face of its own, and the side had 3 boundary loops). A spike at the rim, bent 45 degrees
+// off the side and square to the cap, joins the side too.
+void test_triangle_islands()
+{
+  for(const bool at_rim : {false, true})
+  {
+    Mesh cylinder = prism(regular_polygon(24, 1), 2, 4);
+    Mesh::Face_index spike_base;
+    for(Mesh::Face_index f : cylinder.faces())
+    {
+      double z_min = 10, z_max = -10, r_min = 10;
+      for(auto v : CGAL::vertices_around_face(cylinder.halfedge(f), cylinder))
+      {
+        const Point& p = cylinder.point(v);
+        z_min = std::min(z_min, p.z()); z_max = std::max(z_max, p.z());
+        r_min = std::min(r_min, std::hypot(p.x(), p.y()));
+      }
+      if(r_min > 0.99 && z_max - z_min > 0.4 && (at_rim ? z_max > 1.99 : z_min > 0.49 && z_max < 1.01))
+      {
+        spike_base = f;
+        break;
+      }
+    }
+    SWEEP_CHECK(spike_base != Mesh::null_face());
+    Point centroid(0, 0, 0);
+    for(auto v : CGAL::vertices_around_face(cylinder.halfedge(spike_base), cylinder))
+      centroid = centroid + (cylinder.point(v) - CGAL::ORIGIN) / 3.;
+    const Mesh::Halfedge_index h = CGAL::Euler::add_center_vertex(cylinder.halfedge(spike_base), cylinder);
+    const double r = std::hypot(centroid.x(), centroid.y());
+    const double out = at_rim ? 0.12 : 0.5;
+    cylinder.point(cylinder.target(h)) = Point(centroid.x() * (1 + out / r), centroid.y() * (1 + out / r), centroid.z());
+    const auto patches = CGAL::Sweep_3::make_surface_patches(cylinder);
+    const Topology topo = CGAL::Sweep_3::find_sweep_topology(cylinder);
+    std::cout << "spike " << (at_rim ? "at the rim" : "inside the side") << ": " << patches.patches.size() << " faces; "
+              << topo.description << std::endl;
+    SWEEP_CHECK(patches.patches.size() == 3);
+    SWEEP_CHECK(topo.candidates.size() >= 1);
+    SWEEP_CHECK(topo.bands.size() == 1 && topo.bands[0].is_annular());
+    SWEEP_CHECK(contains(topo.description, "1 annular linking face"));
+  }
+}
+
 void test_tube()
 {
   // Hexagonal outside (6 mappable faces of 4 x 2 edges), smooth 24-gon hole (annular): two bands.
@@ -621,6 +666,7 @@ int main()
   test_box();
   test_hexagonal_prism();
   test_cylinder();
+  test_triangle_islands();
   test_tube();
   test_teardrop();
   test_refused_solids();

@@ -205,6 +205,104 @@ void prune_free_creases(const TriangleMesh& mesh, EdgeIsSharpMap is_sharp, const
   }
 }
 
+// Clusters of at most this many triangles, of patches of at most 3 each, may be merged (below).
+constexpr std::size_t max_island_triangles = 6;
+// A cluster on several faces joins the one it meets at less than this (degrees), when it meets
+// every other one at more.
+constexpr double weak_island_border = 60.;
+
+// A few triangles whose every edge is sharp: on a triangulated CAD surface, a sliver or a spike
+// of the triangulation, not a face a designer drew (measured on lofts meshed by Gmsh: single
+// triangles at 40 to 84 degrees to all their neighbours, which left the side face with extra
+// loops or logical sides, or were taken as caps). A cluster of adjacent patches of at most 3
+// triangles each, 6 in all, is merged into the patch round it when its border meets only that
+// one, or into the one patch it meets at a weak crease (every border edge with it under 60
+// degrees) when it meets all the others at strong ones (a triangle bent off a side at 45
+// degrees, square to the cap). A small face between two faces it meets alike (a chamfer strip
+// of 2 triangles, at 45 degrees to both) stays. The edges between the merged triangles and their
+// patch are no longer sharp. Returns the number of clusters merged.
+template <class TriangleMesh, class EdgeIsSharpMap, class PatchIdMap>
+std::size_t merge_triangle_islands(const TriangleMesh& mesh, EdgeIsSharpMap is_sharp, PatchIdMap patch_id,
+                                   std::size_t number_of_patches)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  std::vector<std::size_t> triangles(number_of_patches, 0);
+  for(face_descriptor f : faces(mesh)) ++triangles[get(patch_id, f)];
+  const auto is_small = [&](std::size_t p) { return triangles[p] <= 3; };
+  // Clusters of small patches (union-find over the edges between two small patches).
+  std::vector<std::size_t> root(number_of_patches);
+  for(std::size_t p = 0; p < number_of_patches; ++p) root[p] = p;
+  const auto find = [&](std::size_t p) {
+    while(root[p] != p) p = root[p] = root[root[p]];
+    return p;
+  };
+  const auto patch_of = [&](halfedge_descriptor h) { return std::size_t(get(patch_id, face(h, mesh))); };
+  for(auto e : edges(mesh))
+  {
+    const std::size_t a = patch_of(halfedge(e, mesh)), b = patch_of(opposite(halfedge(e, mesh), mesh));
+    if(a != b && is_small(a) && is_small(b)) root[find(a)] = find(b);
+  }
+  std::vector<std::size_t> cluster_triangles(number_of_patches, 0);
+  for(std::size_t p = 0; p < number_of_patches; ++p)
+    if(is_small(p)) cluster_triangles[find(p)] += triangles[p];
+  const auto normal = [&](face_descriptor f) {
+    const halfedge_descriptor h = halfedge(f, mesh);
+    const auto p = get(vpm, source(h, mesh)), q = get(vpm, target(h, mesh)), r = get(vpm, target(next(h, mesh), mesh));
+    const auto n = CGAL::cross_product(q - p, r - p);
+    const double length = std::sqrt(CGAL::to_double(n.squared_length()));
+    return std::array<double, 3>{CGAL::to_double(n.x()) / length, CGAL::to_double(n.y()) / length, CGAL::to_double(n.z()) / length};
+  };
+  // For each cluster (by its root): every patch it meets, with the largest dihedral angle there.
+  std::vector<std::vector<std::pair<std::size_t, double>>> borders(number_of_patches);
+  for(auto e : edges(mesh))
+  {
+    const halfedge_descriptor h = halfedge(e, mesh);
+    for(const auto& [in, out] : {std::make_pair(h, opposite(h, mesh)), std::make_pair(opposite(h, mesh), h)})
+    {
+      const std::size_t inside = patch_of(in), outside = patch_of(out);
+      if(!is_small(inside) || outside == inside || (is_small(outside) && find(outside) == find(inside))) continue;
+      const std::array<double, 3> a = normal(face(in, mesh)), b = normal(face(out, mesh));
+      const double angle = std::acos((std::max)(-1., (std::min)(1., a[0] * b[0] + a[1] * b[1] + a[2] * b[2]))) * 180 / std::acos(-1.);
+      auto& list = borders[find(inside)];
+      auto it = std::find_if(list.begin(), list.end(), [&](const auto& x) { return x.first == outside; });
+      if(it == list.end()) list.emplace_back(outside, angle);
+      else it->second = (std::max)(it->second, angle);
+    }
+  }
+  std::vector<std::size_t> merge_into(number_of_patches, number_of_patches);
+  std::size_t merged = 0;
+  for(std::size_t p = 0; p < number_of_patches; ++p)
+  {
+    if(!is_small(p) || find(p) != p || cluster_triangles[p] > max_island_triangles || borders[p].empty()) continue;
+    std::size_t weak = 0, into = number_of_patches;
+    for(const auto& [patch, angle] : borders[p])
+      if(angle < weak_island_border) { ++weak; into = patch; }
+    if(borders[p].size() == 1) into = borders[p][0].first;
+    else if(weak != 1) continue;
+    merge_into[p] = into;
+    ++merged;
+  }
+  if(merged == 0) return 0;
+  const auto target_of = [&](face_descriptor f) {
+    const std::size_t p = get(patch_id, f);
+    return is_small(p) ? merge_into[find(p)] : number_of_patches;
+  };
+  // The cluster's edges inside it and towards the patch it joins stop being sharp.
+  for(auto e : edges(mesh))
+  {
+    const face_descriptor f = face(halfedge(e, mesh), mesh), g = face(opposite(halfedge(e, mesh), mesh), mesh);
+    const std::size_t into_f = target_of(f), into_g = target_of(g);
+    const std::size_t pf = get(patch_id, f), pg = get(patch_id, g);
+    if((into_f < number_of_patches && (into_f == into_g || into_f == pg)) || (into_g < number_of_patches && into_g == pf))
+      put(is_sharp, e, false);
+  }
+  for(face_descriptor f : faces(mesh))
+    if(target_of(f) < number_of_patches) put(patch_id, f, target_of(f));
+  return merged;
+}
+
 // The triangles of each patch, its area and its centroid.
 template <class TriangleMesh, class PatchIdMap>
 void measure_patches(const TriangleMesh& mesh, const PatchIdMap& patch_id, std::size_t number_of_patches,
@@ -383,6 +481,7 @@ make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default
   const std::size_t number_of_patches =
     Polygon_mesh_processing::sharp_edges_segmentation(mesh, sharp_edge_angle, is_sharp, patch_id,
                                                       parameters::first_index(0)); // PMP numbers from 1 by default
+  internal::merge_triangle_islands(mesh, is_sharp, patch_id, number_of_patches);
   if(separate_planar_regions) internal::mark_planar_region_borders(mesh, is_sharp, patch_id, number_of_patches);
   Surface_patches<TriangleMesh> result = internal::surface_patches_of_sharp_edges(mesh, is_sharp, corner_angle);
   result.sharp_edge_angle = sharp_edge_angle;
