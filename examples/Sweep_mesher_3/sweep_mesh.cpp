@@ -34,7 +34,7 @@ namespace {
 const char* const usage_text =
   "usage: sweep_mesh INPUT [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--size-at x,y,z,h]... [--size-grading G]\n"
   "                  [--layers M] [--sharp-angle DEG] [--target-smoothing never|when-needed|always]\n"
-  "                  [--optimize never|when-needed|always]\n"
+  "                  [--optimize never|when-needed|always] [--band-pairing affine|closest|better]\n"
   "                  [--source-near x,y,z] [--target-near x,y,z]\n"
   "                  [--report REPORT.json] [--picture PICTURE.png [--picture-cut] [--picture-size WxH]]\n"
   "                  [--faces FACES.vtu] [--ascii] [--quiet]\n";
@@ -60,6 +60,10 @@ const char* const help_text =
   "  --optimize P          when the hexahedra's inner nodes are optimized (the minimum scaled\n"
   "                        Jacobian never decreases): never, when-needed (an inverted hexahedron or\n"
   "                        a minimum below 0.5; default) or always\n"
+  "  --band-pairing P      how the nodes of a band round a cap loop (a tube's wall) are paired\n"
+  "                        from cap to cap: affine (the shift that fits an affine map of the caps\n"
+  "                        best), closest (in space), or better (default: affine, and when its\n"
+  "                        mesh is poor, closest too, keeping the better mesh)\n"
   "  --source-near x,y,z   choose as source cap the face nearest to this point\n"
   "  --target-near x,y,z   choose as target cap the face nearest to this point\n"
   "  --report FILE.json    write the figures and the stage times as JSON\n"
@@ -115,6 +119,7 @@ struct Sweep_choices
   std::optional<Point_3> source_near, target_near;
   SW::Target_smoothing target_smoothing = SW::Target_smoothing::WHEN_NEEDED;
   SW::Mesh_optimization optimization = SW::Mesh_optimization::WHEN_NEEDED;
+  SW::Band_correspondence band_correspondence = SW::Band_correspondence::BETTER_OF_BOTH;
 };
 
 struct Options
@@ -178,6 +183,14 @@ Options parse_arguments(int argc, char** argv)
       else if(policy == "when-needed") options.sweep.target_smoothing = SW::Target_smoothing::WHEN_NEEDED;
       else if(policy == "always") options.sweep.target_smoothing = SW::Target_smoothing::ALWAYS;
       else throw Usage_error("--target-smoothing expects never, when-needed or always, not '" + policy + "'");
+    }
+    else if(arg == "--band-pairing")
+    {
+      const std::string policy = value();
+      if(policy == "affine") options.sweep.band_correspondence = SW::Band_correspondence::AFFINE_CAPS;
+      else if(policy == "closest") options.sweep.band_correspondence = SW::Band_correspondence::CLOSEST_IN_SPACE;
+      else if(policy == "better") options.sweep.band_correspondence = SW::Band_correspondence::BETTER_OF_BOTH;
+      else throw Usage_error("--band-pairing expects affine, closest or better, not '" + policy + "'");
     }
     else if(arg == "--optimize")
     {
@@ -257,6 +270,7 @@ void write_report(const std::string& filename, const Options& options, const SW:
        << "  \"source_cap_quadrilaterals\": " << sweep.source_quads << ",\n"
        << "  \"source_cap_min_scaled_jacobian\": " << sweep.source_cap_min_scaled_jacobian << ",\n"
        << "  \"source_cap_mean_scaled_jacobian\": " << sweep.source_cap_mean_scaled_jacobian << ",\n"
+       << "  \"band_correspondence\": " << json_string(sweep.band_correspondence) << ",\n"
        << "  \"target_smoothed\": " << (sweep.target_smoothing.smoothed ? "true" : "false") << ",\n"
        << "  \"target_folded_before\": " << sweep.target_smoothing.folded_before << ",\n"
        << "  \"target_outside_before\": " << sweep.target_smoothing.outside_before << ",\n"
@@ -365,6 +379,7 @@ int main(int argc, char** argv)
                                                 .target_near(c.target_near)
                                                 .target_smoothing(c.target_smoothing)
                                                 .mesh_optimization(c.optimization)
+                                                .band_correspondence(c.band_correspondence)
                                                 .validate_input(false)
                                                 .sweep_report(sweep)
                                                 .visitor(Stage_printer(stage_done)));

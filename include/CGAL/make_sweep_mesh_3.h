@@ -7,6 +7,7 @@
 
 // The package's main entry: a triangulated solid in, hexahedra out.
 
+#include <CGAL/Sweep_mesher_3/Band_correspondence.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
 #include <CGAL/Sweep_mesher_3/Solid_sweep_report.h>
@@ -53,6 +54,7 @@ Solid_sweep_settings<Point_3> solid_sweep_settings(const NamedParameters& np)
   s.target_near = choose_parameter(get_parameter(np, internal_np::target_near), s.target_near);
   s.target_smoothing = choose_parameter(get_parameter(np, internal_np::target_smoothing), s.target_smoothing);
   s.loop_misfit_correction = choose_parameter(get_parameter(np, internal_np::loop_misfit_correction), s.loop_misfit_correction);
+  s.band_correspondence = choose_parameter(get_parameter(np, internal_np::band_correspondence), s.band_correspondence);
   set_optimization(s.optimization, choose_parameter(get_parameter(np, internal_np::mesh_optimization), s.optimization));
   return s;
 }
@@ -175,6 +177,12 @@ Surface_mesh<Point_3> copy_of_solid(const TriangleMesh& tmesh, VertexPointMap vp
 ///       gives the paper's eq. (28) exactly (see `Sweep_mesher_3::set_loop_misfit_correction()`)}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{band_correspondence}
+///     \cgalParamDescription{how the source and target nodes of annular linking bands are
+///       paired (`Sweep_3::Band_correspondence`); the pairing used is in the report}
+///     \cgalParamType{`Sweep_3::Band_correspondence`}
+///     \cgalParamDefault{`Sweep_3::Band_correspondence::BETTER_OF_BOTH`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{mesh_optimization}
 ///     \cgalParamDescription{when the hexahedra are optimized after the sweep

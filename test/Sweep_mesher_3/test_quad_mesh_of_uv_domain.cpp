@@ -13,6 +13,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -187,6 +188,79 @@ Case_result check_case(const std::string& name, const Loops& loops, const Sizing
   return result;
 }
 
+// The number of quads at each vertex of `mesh`, by vertex index.
+std::vector<std::size_t> quads_at_vertices(const Mesh& mesh)
+{
+  std::vector<std::size_t> count(mesh.number_of_vertices(), 0);
+  for(Mesh::Face_index f : mesh.faces())
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) ++count[std::size_t(v)];
+  return count;
+}
+
+// Boundary nodes and the number of their quads (Paired_boundary_angles, prefers_two_quads()).
+// A square swept to a circle: with the circle's angles (pi at every node) each corner of the
+// square gets two quads of 45 degrees instead of one of 90 that would open to 180 on the
+// circle; without them, one. And a family of discs and ellipses (fixed seeds): no boundary
+// node whose angle is above 125 degrees is the corner of a single quad.
+void check_quads_per_boundary_node()
+{
+  const Bumpy_cap cap;
+  const std::vector<Point_2> square = polygon({Point_2(0, 0), Point_2(1, 0), Point_2(1, 1), Point_2(0, 1)}, {10, 10, 10, 10});
+  const std::vector<std::size_t> corners = {0, 10, 20, 30};
+  {
+    Mesh mesh;
+    SM::make_quad_mesh_of_uv_domain(mesh, Loops{square}, 0.1, cap);
+    const std::vector<std::size_t> count = quads_at_vertices(mesh);
+    for(std::size_t c : corners) SWEEP_CHECK(count[c] == 1);
+  }
+  {
+    Mesh mesh;
+    const SM::Paired_boundary_angles circle_angles{{std::vector<double>(square.size(), pi)}};
+    const SM::Quad_mesh_of_uv_domain_report report =
+      SM::make_quad_mesh_of_uv_domain(mesh, Loops{square}, [](const Point_2&) { return 0.1; }, cap, circle_angles);
+    const std::vector<std::size_t> count = quads_at_vertices(mesh);
+    for(std::size_t c : corners) SWEEP_CHECK(count[c] == 2);
+    SWEEP_CHECK(report.min_scaled_jacobian > 0.6);
+    std::cout << "square swept to a circle: corners with 2 quads, min SJ " << report.min_scaled_jacobian << std::endl;
+  }
+  // The interior angles helper: a square's corners are right angles whatever its orientation.
+  {
+    std::vector<Point_2> clockwise = square;
+    std::reverse(clockwise.begin(), clockwise.end());
+    const std::vector<std::vector<double>> angles = SM::interior_angles_of_uv_loops(Loops{clockwise, circle(0.5, 0.5, 0.2, 8, true)});
+    SWEEP_CHECK_NEAR(angles[0][clockwise.size() - 1], pi / 2, 1e-12); // node 0 of the square, now last
+    SWEEP_CHECK_NEAR(angles[0][0], pi, 1e-12);
+    SWEEP_CHECK_NEAR(angles[1][0], pi + 2 * pi / 8, 1e-12); // a hole's nodes are re-entrant
+  }
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  std::size_t single_quads_at_flat_nodes = 0, flat_nodes = 0;
+  double worst = 1;
+  for(int k = 0; k < 40; ++k)
+  {
+    const int n = 2 * (6 + int(uniform(random) * 34));
+    const double aspect = 1 + uniform(random), unevenness = 0.4 * uniform(random);
+    std::vector<Point_2> loop;
+    for(const Point_2& p : circle(0, 0, 1, n, true, unevenness)) loop.push_back(Point_2(aspect * p.x(), p.y()));
+    Mesh mesh;
+    const double h = 2 * pi * (1 + aspect) / 2 / n;
+    const SM::Quad_mesh_of_uv_domain_report report = SM::make_quad_mesh_of_uv_domain(mesh, Loops{loop}, h, cap);
+    worst = std::min(worst, report.min_scaled_jacobian);
+    const std::vector<std::size_t> count = quads_at_vertices(mesh);
+    const std::vector<double> angles = SM::interior_angles_of_uv_loops(Loops{loop})[0];
+    for(int i = 0; i < n; ++i)
+      if(angles[i] > 125 * pi / 180)
+      {
+        ++flat_nodes;
+        if(count[i] == 1) ++single_quads_at_flat_nodes;
+      }
+  }
+  std::cout << "40 discs and ellipses: " << single_quads_at_flat_nodes << " of " << flat_nodes
+            << " boundary nodes above 125 degrees are the corner of a single quad; min SJ " << worst << std::endl;
+  SWEEP_CHECK(single_quads_at_flat_nodes == 0);
+  SWEEP_CHECK(worst >= 0.5);
+}
+
 // smooth_quad_mesh_in_uv() on a 6 x 6 grid of the unit square whose interior vertices are
 // displaced (valid but distorted): border fixed, nothing inverted, the worst quad better, the
 // points lifted; the same mesh given clockwise; a triangle refused.
@@ -239,6 +313,7 @@ void check_smoother()
 int main()
 {
   check_smoother();
+  check_quads_per_boundary_node();
   // L-shaped domain with a re-entrant corner, nodes every 0.1.
   const std::vector<Point_2> l_corners = {Point_2(0, 0), Point_2(2, 0), Point_2(2, 1),
                                           Point_2(1, 1), Point_2(1, 2), Point_2(0, 2)};

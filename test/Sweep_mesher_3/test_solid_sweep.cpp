@@ -44,6 +44,7 @@ struct Choices
   SW::Target_smoothing target_smoothing = SW::Target_smoothing::WHEN_NEEDED;
   bool loop_misfit_correction = true;
   SW::Mesh_optimization optimization = SW::Mesh_optimization::WHEN_NEEDED;
+  SW::Band_correspondence band_correspondence = SW::Band_correspondence::BETTER_OF_BOTH;
 };
 
 SW::Hexahedral_mesh_3<Point_3> sweep(const Mesh& solid, const Choices& c, SW::Solid_sweep_report& report)
@@ -56,6 +57,7 @@ SW::Hexahedral_mesh_3<Point_3> sweep(const Mesh& solid, const Choices& c, SW::So
                                           .target_smoothing(c.target_smoothing)
                                           .loop_misfit_correction(c.loop_misfit_correction)
                                           .mesh_optimization(c.optimization)
+                                          .band_correspondence(c.band_correspondence)
                                           .sweep_report(report));
 }
 
@@ -292,9 +294,11 @@ int main()
   // block's from 0.652 to 0.687.
   check_solid("extruded_disc.off", 0.78);
   check_solid("toothed_prism.off", 0.68);
-  check_solid("l_shaped_prism.off", 0.98);
+  // A prism's faces are mappable: no annular band to pair, so no band correspondence.
+  SWEEP_CHECK(check_solid("l_shaped_prism.off", 0.98).band_correspondence.empty());
   check_solid("curved_cap_cylinder.off", 0.70);
-  check_solid("twisted_elliptic_loft.off", 0.71);
+  // The loft's band is paired by the caps' affine fit, and its mesh is good: no retry.
+  SWEEP_CHECK(check_solid("twisted_elliptic_loft.off", 0.71).band_correspondence == "affine caps");
   check_solid("tilted_tube.off", 0.70);
   // Since the local frame (issue 15) the block measures 0.631; moved by 1e-12 to 1e-9 of its size
   // its minimum moves by up to 0.031 (benchmark/Sweep_mesher_3/perturbation_sensitivity.py): the
@@ -347,7 +351,10 @@ int main()
 
     // Example 4 finer than the paper's size: the levels (ellipses turning into a circle) are not
     // affine images of the caps, and without the loop misfit correction the layers cross the wall
-    // (measured: 5 inverted hexahedra); with it none (measured min 0.598).
+    // (measured: 5 inverted hexahedra, with the band paired by the caps' affine fit as the paper
+    // does); with it none (measured min 0.598). Without the correction but with the default
+    // pairing, the poor mesh makes the sweep try the band paired closest in space, whose mesh
+    // has no inverted hexahedron and is kept.
     Choices fine;
     fine.element_size = 0.111;
     check_solid(paper + "rotating_ellipses.off", 0.57, fine);
@@ -355,10 +362,18 @@ int main()
     fine.optimization = SW::Mesh_optimization::NEVER; // the layers as eq. (28) makes them
     Mesh ellipses;
     SW::read_solid(paper + "rotating_ellipses.off", ellipses);
+    SW::Solid_sweep_report retried_report;
+    const SW::Quality_summary retried = SW::compute_quality_summary(sweep(ellipses, fine, retried_report));
+    std::cout << "  without the loop misfit correction, better of both pairings: " << retried.number_of_inverted
+              << " inverted, min " << retried.min_scaled_jacobian << ", " << retried_report.band_correspondence << std::endl;
+    SWEEP_CHECK(retried.number_of_inverted == 0);
+    SWEEP_CHECK(retried_report.band_correspondence == "closest in space");
+    fine.band_correspondence = SW::Band_correspondence::AFFINE_CAPS;
     SW::Solid_sweep_report plain_report;
     const SW::Quality_summary plain = SW::compute_quality_summary(sweep(ellipses, fine, plain_report));
     std::cout << "  without the loop misfit correction: " << plain.number_of_inverted << " inverted" << std::endl;
     SWEEP_CHECK(plain.number_of_inverted > 0);
+    SWEEP_CHECK(plain_report.band_correspondence == "affine caps");
   }
 
   // A solid that is not sweepable is refused with the reason.

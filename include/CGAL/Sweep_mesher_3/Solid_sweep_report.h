@@ -29,6 +29,10 @@ struct Solid_sweep_report
   std::size_t source_quads = 0;  ///< quadrilaterals of the source (and target) cap
   double source_cap_min_scaled_jacobian = 0;  ///< worst `quadrilateral_scaled_jacobian()` of the source cap
   double source_cap_mean_scaled_jacobian = 0; ///< mean of the same
+  /// how the nodes of annular linking bands were paired across them: "affine caps" (the shift
+  /// that fits an affine map of the caps best), "closest in space" (kept after a retry because
+  /// it gave the better mesh), or empty without annular bands
+  std::string band_correspondence;
   Target_smoothing_report target_smoothing;   ///< whether the target cap was smoothed, and why
   Hexahedral_optimization_report optimization; ///< whether the hexahedra were optimized, quality before and after
   /// the face (patch) of each triangle of the solid, by its index, in the segmentation that gave

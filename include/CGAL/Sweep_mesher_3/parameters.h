@@ -25,6 +25,7 @@ enum source_near_t { source_near };
 enum target_near_t { target_near };
 enum target_smoothing_t { target_smoothing };
 enum loop_misfit_correction_t { loop_misfit_correction };
+enum band_correspondence_t { band_correspondence };
 enum mesh_optimization_t { mesh_optimization };
 enum sweep_report_t { sweep_report };
 enum validate_input_t { validate_input };
@@ -65,6 +66,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_SWEEP_3_CHAINED_PARAMETER(internal_np::target_near_t, target_near)
   CGAL_SWEEP_3_CHAINED_PARAMETER(internal_np::target_smoothing_t, target_smoothing)
   CGAL_SWEEP_3_CHAINED_PARAMETER(internal_np::loop_misfit_correction_t, loop_misfit_correction)
+  CGAL_SWEEP_3_CHAINED_PARAMETER(internal_np::band_correspondence_t, band_correspondence)
   CGAL_SWEEP_3_CHAINED_PARAMETER(internal_np::mesh_optimization_t, mesh_optimization)
   CGAL_SWEEP_3_CHAINED_PARAMETER(internal_np::validate_input_t, validate_input)
   CGAL_SWEEP_3_CHAINED_PARAMETER(CGAL::internal_np::vertex_point_t, vertex_point_map)
@@ -103,6 +105,7 @@ CGAL_SWEEP_3_FIRST_PARAMETER(source_near_t, source_near)
 CGAL_SWEEP_3_FIRST_PARAMETER(target_near_t, target_near)
 CGAL_SWEEP_3_FIRST_PARAMETER(target_smoothing_t, target_smoothing)
 CGAL_SWEEP_3_FIRST_PARAMETER(loop_misfit_correction_t, loop_misfit_correction)
+CGAL_SWEEP_3_FIRST_PARAMETER(band_correspondence_t, band_correspondence)
 CGAL_SWEEP_3_FIRST_PARAMETER(mesh_optimization_t, mesh_optimization)
 CGAL_SWEEP_3_FIRST_PARAMETER(validate_input_t, validate_input)
 /// the report to fill (kept by address: it must outlive the call)

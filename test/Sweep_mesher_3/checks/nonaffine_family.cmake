@@ -2,12 +2,15 @@
 # Gmsh's OCC kernel) through sweep_mesh at its defaults, read back by VTK: exit 0, no inverted
 # hexahedron, minimum scaled Jacobian >= 0.3, mesh volume within 1 % of the CAD volume
 # (run_nonaffine_family.py --check). One case of each kind that meets these today (an ellipse
-# loft, a helical pipe, a square-to-round duct, a convex-to-concave loft, a moving hole): a
-# regression guard, not the issue's whole family (benchmark/Sweep_mesher_3/RESULTS.md has that;
-# strongly twisted star lofts still fail).
+# loft, a helical pipe, a square-to-round duct, a convex-to-concave loft, a moving hole), and
+# three that the session 8 changes made meet them: 55 (an ellipse loft whose source cap had a
+# single quad at a 156-degree node, 0.095 before), 77 (a square duct to a circle: two quads at
+# each corner, 0.124 before) and 102 (a star loft meshed after the retry with its band's nodes
+# paired closest in space, 119 inverted before). A regression guard, not the issue's whole
+# family (benchmark/Sweep_mesher_3/RESULTS.md has that; some star lofts still fail).
 if(TARGET sweep_mesh)
   add_test(NAME nonaffine_family
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
-            --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 1,4,5,8,21 --jobs 1 --check)
+            --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 1,4,5,8,21,55,77,102 --jobs 1 --check)
   set_tests_properties(nonaffine_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

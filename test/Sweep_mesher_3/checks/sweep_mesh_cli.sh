@@ -65,6 +65,9 @@ grep -q "expects x,y,z,h" "$scratch/stderr" || fail "--size-at 1,2,3: no message
 grep -q "expects never, when-needed or always" "$scratch/stderr" || fail "--target-smoothing sometimes: no message naming the choices"
 "$sweep_mesh" "$data/extruded_disc.off" --optimize sometimes > "$scratch/stderr" 2>&1; [[ $? -eq 2 ]] || fail "--optimize sometimes: exit status not 2"
 grep -q "optimize expects never, when-needed or always" "$scratch/stderr" || fail "--optimize sometimes: no message naming the choices"
+"$sweep_mesh" "$data/extruded_disc.off" --band-pairing nearest > "$scratch/stderr" 2>&1; [[ $? -eq 2 ]] || fail "--band-pairing nearest: exit status not 2"
+grep -q "band-pairing expects affine, closest or better" "$scratch/stderr" || fail "--band-pairing nearest: no message naming the choices"
+"$sweep_mesh" --help | grep -q -- "--band-pairing P" || fail "--help does not explain --band-pairing"
 "$sweep_mesh" --help | grep -q -- "--optimize P" || fail "--help does not explain --optimize"
 "$sweep_mesh" --help | grep -q -- "--sharp-angle" || fail "--help does not explain --sharp-angle"
 "$sweep_mesh" --help | grep -q -- "--size-at x,y,z,h" || fail "--help does not explain --size-at"
@@ -83,6 +86,11 @@ grep -q "outside the target cap.*the target needs smoothing" "$scratch/stderr" |
 grep -q "reoriented" "$scratch/stdout" || fail "inward_box.off: the output does not say the surface was reoriented"
 "$sweep_mesh" "$data/extruded_disc_binary.stl" -o "$scratch/disc.mesh" --report "$scratch/disc.json" --quiet
 [[ $? -eq 0 ]] || fail "extruded_disc_binary.stl: exit status not 0"
+# A tube's wall is an annular band: its pairing is in the report, the one asked for.
+"$sweep_mesh" "$data/tilted_tube.off" -o "$scratch/tube.vtu" --report "$scratch/tube.json" --band-pairing closest --quiet
+[[ $? -eq 0 ]] || fail "tilted_tube.off --band-pairing closest: exit status not 0"
+grep -q '"band_correspondence": "closest in space"' "$scratch/tube.json" || fail "tilted_tube.off --band-pairing closest: not in the report"
+grep -q '"band_correspondence": ""' "$scratch/box.json" || fail "inward_box.off: a band correspondence without an annular band"
 # Graded: small elements at a corner of the box's source cap (the paper's example 7).
 "$sweep_mesh" "$data/inward_box.off" -o "$scratch/graded.vtu" --report "$scratch/graded.json" --size 0.125 \
   --size-at 0,0,0,0.02 --size-grading 0.3 --source-near 0.5,0.5,0 --target-near 0.5,0.5,1 --quiet

@@ -19,6 +19,7 @@
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Uv_quad_mesher.h>
 
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/assertions.h>
 
 #include <algorithm>
 #include <array>
@@ -69,6 +70,20 @@ double quad_scaled_jacobian_in_uv(const Point_2& p0, const Point_2& p1, const Po
   return internal::uv_quad::scaled_jacobian(to_uv(p0), to_uv(p1), to_uv(p2), to_uv(p3));
 }
 
+/// \ingroup PkgSweepMesher3CapMeshing
+/// The interior angles, on the cap a domain is swept to, at the nodes its boundary nodes are
+/// swept to (see `make_quad_mesh_of_uv_domain()`); empty: none given.
+struct Paired_boundary_angles
+{
+  std::vector<std::vector<double>> angles; ///< `angles[k][i]`: radians, for node `i` of loop `k`
+};
+
+/// \ingroup PkgSweepMesher3CapMeshing
+/// The interior angle (radians, in (0, 2 pi)) of the uv domain bounded by `boundary_loops` (any
+/// orientation; the loop of largest area is the outer one) at each of their nodes.
+template <class Point_2>
+std::vector<std::vector<double>> interior_angles_of_uv_loops(const std::vector<std::vector<Point_2>>& boundary_loops);
+
 namespace internal {
 namespace uv_quad {
 
@@ -79,9 +94,23 @@ struct Oriented_domain
   std::vector<Uv> positions;                      // every node, in input order
   std::vector<std::size_t> loop_first_vertex;     // the input id of node 0 of each loop
   std::size_t total = 0, outer = 0;               // the number of nodes; the outer loop
+  std::vector<bool> two_quads_wanted;             // by input id: the node must not be the corner of a single quad
 };
 
 inline void quad_mesh_failure(const std::string& what) { throw Sweep_error(Error_code::INVALID_SOURCE_MESH, what); }
+
+// Whether a boundary node is better as the corner of two quads than of one, given its interior
+// angles on this cap and on the cap it is swept to: the node keeps its number of quads on both,
+// so the choice takes the worse corner (the sine of angle / quads) of the two caps. A node at
+// 156 degrees gets two corners of 78 rather than one of 156; the corner of a square swept to a
+// circle gets two of 45 (and of 90 on the circle) rather than one of 90 that opens to 180.
+inline bool prefers_two_quads(double own_angle, double paired_angle)
+{
+  const auto worst_corner = [&](double quads) {
+    return (std::min)(std::sin(own_angle / quads), std::sin(paired_angle / quads));
+  };
+  return worst_corner(2.) > worst_corner(1.);
+}
 
 template <class Point_2>
 Oriented_domain oriented_domain(const std::vector<std::vector<Point_2>>& boundary_loops)
@@ -139,6 +168,54 @@ Oriented_domain oriented_domain(const std::vector<std::vector<Point_2>>& boundar
     for(const Uv& p : input_loops[k]) positions.push_back(p);
   }
   return d;
+}
+
+// The interior angle (radians, in (0, 2 pi)) of the domain at every node of the oriented loops,
+// by input id: the domain lies to the left of each oriented loop.
+inline std::vector<double> interior_angles(const Oriented_domain& d)
+{
+  std::vector<double> angles(d.total, std::acos(-1.));
+  for(const auto& loop : d.oriented)
+    for(std::size_t j = 0; j < loop.size(); ++j)
+    {
+      const Uv here = d.positions[loop[j]];
+      const Uv in = here - d.positions[loop[(j + loop.size() - 1) % loop.size()]];
+      const Uv out = d.positions[loop[(j + 1) % loop.size()]] - here;
+      angles[loop[j]] = std::acos(-1.) - std::atan2(cross(in, out), dot(in, out));
+    }
+  return angles;
+}
+
+} // namespace uv_quad
+} // namespace internal
+
+template <class Point_2>
+std::vector<std::vector<double>> interior_angles_of_uv_loops(const std::vector<std::vector<Point_2>>& boundary_loops)
+{
+  const internal::uv_quad::Oriented_domain d = internal::uv_quad::oriented_domain(boundary_loops);
+  const std::vector<double> by_id = internal::uv_quad::interior_angles(d);
+  std::vector<std::vector<double>> angles(boundary_loops.size());
+  for(std::size_t k = 0; k < boundary_loops.size(); ++k)
+    angles[k].assign(by_id.begin() + d.loop_first_vertex[k], by_id.begin() + d.loop_first_vertex[k] + boundary_loops[k].size());
+  return angles;
+}
+
+namespace internal {
+namespace uv_quad {
+
+// Marks the nodes that prefer two quads (prefers_two_quads()), the paired angles given by loop
+// and node in input order; without them each node is paired with itself.
+inline void mark_nodes_wanting_two_quads(Oriented_domain& d, const std::vector<std::vector<double>>& paired_angles)
+{
+  const std::vector<double> own = interior_angles(d);
+  d.two_quads_wanted.assign(d.total, false);
+  for(std::size_t id = 0; id < d.total; ++id) d.two_quads_wanted[id] = prefers_two_quads(own[id], own[id]);
+  for(std::size_t k = 0; k < paired_angles.size() && k < d.loop_first_vertex.size(); ++k)
+  {
+    const std::size_t first = d.loop_first_vertex[k], n = (k + 1 < d.loop_first_vertex.size() ? d.loop_first_vertex[k + 1] : d.total) - first;
+    if(paired_angles[k].size() != n) continue;
+    for(std::size_t i = 0; i < n; ++i) d.two_quads_wanted[first + i] = prefers_two_quads(own[first + i], paired_angles[k][i]);
+  }
 }
 
 // Holes inside the outer loop, and no two fine boundary segments crossing or touching.
@@ -203,8 +280,8 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
     {
       std::size_t paths = 0;
       Quad_builder attempt =
-        internal::uv_quad::Uv_quad_mesher<Point_2, std::decay_t<decltype(size_at)>>(d.oriented, d.positions, size_at, costs,
-                                                                                  smoothing_iterations).run(paths);
+        internal::uv_quad::Uv_quad_mesher<Point_2, std::decay_t<decltype(size_at)>>(d.oriented, d.positions, d.two_quads_wanted,
+                                                                                  size_at, costs, smoothing_iterations).run(paths);
       if(!found || attempt.quality_min > best.quality_min)
       {
         best = std::move(attempt);
@@ -282,11 +359,33 @@ make_quad_mesh_of_uv_domain(Surface_mesh<Point_3>& mesh, const std::vector<std::
                             const SizingField& target_edge_length, const CapSurface& cap,
                             std::size_t smoothing_iterations = 20, const std::string& uv_property = "v:uv")
 {
+  return make_quad_mesh_of_uv_domain(mesh, boundary_loops, target_edge_length, cap, Paired_boundary_angles(),
+                                     smoothing_iterations, uv_property);
+}
+
+/// \ingroup PkgSweepMesher3CapMeshing
+/// `make_quad_mesh_of_uv_domain()` for a cap that is swept: `paired.angles[k][i]` is the
+/// interior angle (radians) of the other cap at the node that node `i` of loop `k` is swept
+/// to. A boundary node is the corner of a single quad only where that suits both caps (the
+/// smaller of the sines of angle / quads on the two caps is larger with one quad than with two,
+/// which for equal angles means at most 120 degrees); elsewhere its coarse triangles are not
+/// paired into its single quad and an ear there gets an interior point.
+/// \pre `paired.angles` is empty or has one entry per node of `boundary_loops`
+template <class Point_3, class Point_2, class SizingField, class CapSurface>
+typename std::enable_if<!std::is_arithmetic<SizingField>::value, Quad_mesh_of_uv_domain_report>::type
+make_quad_mesh_of_uv_domain(Surface_mesh<Point_3>& mesh, const std::vector<std::vector<Point_2>>& boundary_loops,
+                            const SizingField& target_edge_length, const CapSurface& cap,
+                            const Paired_boundary_angles& paired, std::size_t smoothing_iterations = 20,
+                            const std::string& uv_property = "v:uv")
+{
   using namespace internal::uv_quad;
   const auto fail = quad_mesh_failure;
   const auto size_at = [&](const Uv& p) { return double(target_edge_length(Point_2(p.u, p.v))); };
-  const Oriented_domain d = oriented_domain(boundary_loops);
+  CGAL_precondition(paired.angles.empty() || paired.angles.size() == boundary_loops.size());
+  for(std::size_t k = 0; k < paired.angles.size(); ++k) CGAL_precondition(paired.angles[k].size() == boundary_loops[k].size());
+  Oriented_domain d = oriented_domain(boundary_loops);
   check_loops_do_not_cross(d);
+  mark_nodes_wanting_two_quads(d, paired.angles);
   Quad_mesh_of_uv_domain_report report;
   report.loop_first_vertex = d.loop_first_vertex;
   const Quad_builder best = best_quad_builder<Point_2>(d, size_at, smoothing_iterations, report.number_of_parity_paths);

@@ -82,9 +82,12 @@ class Uv_quad_mesher
   typedef typename CDT::Face_handle Face_handle;
 
 public:
+  // `two_quads_wanted` (by node id, may be empty) marks the boundary nodes that must not be the
+  // corner of a single quad.
   Uv_quad_mesher(const std::vector<std::vector<std::size_t>>& oriented, std::vector<Uv> positions,
-                 const SizeAt& size_at, const Coarsening_costs& costs, std::size_t smoothing_iterations)
-    : oriented(oriented), positions(std::move(positions)), size_at(size_at), costs(costs),
+                 const std::vector<bool>& two_quads_wanted, const SizeAt& size_at, const Coarsening_costs& costs,
+                 std::size_t smoothing_iterations)
+    : oriented(oriented), positions(std::move(positions)), two_quads_wanted(two_quads_wanted), size_at(size_at), costs(costs),
       smoothing_iterations(smoothing_iterations), loop_count(oriented.size()), total(this->positions.size()),
       single_quad(loop_count == 1 && total == 4), first_interior(total)
   {}
@@ -303,8 +306,8 @@ private:
     return v->info() < first_interior ? positions[v->info()] : lattice[v->info() - first_interior];
   }
 
-  // Ears (a triangle on two boundary edges) at a boundary angle above `flat_ear_angle` would
-  // give a quad with that angle: a point is put where the ear's missing square corner is, moving
+  // Ears (a triangle on two boundary edges) at a boundary angle above `flat_ear_angle`, or at a
+  // node that wants two quads, would give a single quad with that angle: a point is put where the ear's missing square corner is, moving
   // the nearest interior point there if it is close. Returns whether a point moved or was added
   // (the domain is then triangulated again).
   bool add_points_at_flat_ears()
@@ -319,7 +322,7 @@ private:
           continue;
         const Uv A = point_of(f->vertex(i)), B = point_of(f->vertex((i + 1) % 3)), C = point_of(f->vertex((i + 2) % 3));
         const double angle = std::acos((std::max)(-1., (std::min)(1., dot(B - A, C - A) / (length(B - A) * length(C - A)))));
-        if(angle < flat_ear_angle * std::acos(-1.) / 180.) continue;
+        if(angle < flat_ear_angle * std::acos(-1.) / 180. && !wants_two_quads(f->vertex(i)->info())) continue;
         const Uv toward = 0.5 * (B + C) - A;
         if(!(length(toward) > 0)) continue;
         const double d = 0.5 * (length(B - A) + length(C - A));
@@ -442,11 +445,19 @@ private:
     return worst;
   }
 
+  bool wants_two_quads(std::size_t id) const { return id < two_quads_wanted.size() && two_quads_wanted[id]; }
+
   // Pairing of triangles into coarse quads (Blossom-quad idea): acceptable pairs share an
   // interior edge, have no flipped side and merge into a convex quad of quality at least
-  // `minimum_pair_quality`.
+  // `minimum_pair_quality`; the only two triangles at a node that wants two quads are not paired
+  // (their quad would be its single one).
   void pair_triangles()
   {
+    std::map<std::size_t, int> triangles_at_node;
+    for(Face_handle f : inside)
+      for(int i = 0; i < 3; ++i)
+        if(wants_two_quads(f->vertex(i)->info())) ++triangles_at_node[f->vertex(i)->info()];
+    const auto only_two_at = [&](std::size_t id) { return wants_two_quads(id) && triangles_at_node[id] == 2; };
     std::vector<Triangle_pair> candidate_pairs;
     for(Face_handle f : inside)
     {
@@ -458,6 +469,7 @@ private:
           continue;
         const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
         const std::size_t c = g->vertex(g->index(f))->info();
+        if(only_two_at(b) || only_two_at(d)) continue;
         const double q = merged_quad_quality(a, b, c, d);
         if(q >= minimum_pair_quality) candidate_pairs.push_back({std::size_t(f->info().index), std::size_t(g->info().index), q});
       }
@@ -581,6 +593,7 @@ private:
   // Input.
   const std::vector<std::vector<std::size_t>>& oriented;
   std::vector<Uv> positions; // the boundary nodes, then (after the triangulation) the interior points
+  const std::vector<bool>& two_quads_wanted;
   const SizeAt& size_at;
   const Coarsening_costs costs;
   const std::size_t smoothing_iterations, loop_count, total;

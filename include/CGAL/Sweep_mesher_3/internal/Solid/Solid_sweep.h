@@ -9,6 +9,7 @@
 // a stage of its own header; this one only connects them, one member function per stage.
 
 #include <CGAL/Sweep_mesher_3.h>
+#include <CGAL/Sweep_mesher_3/Band_correspondence.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Curvature_element_sizes.h>
 #include <CGAL/Sweep_mesher_3/Element_size_field.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_optimization.h>
@@ -51,6 +52,7 @@ struct Solid_sweep_settings
   double size_grading = 0.25;
   Target_smoothing target_smoothing = Target_smoothing::WHEN_NEEDED;
   bool loop_misfit_correction = true;
+  Band_correspondence band_correspondence = Band_correspondence::BETTER_OF_BOTH;
   Hexahedral_optimization_options optimization;
   double length_unit = 1; // the length of one unit of the solid's coordinates, for the report
 };
@@ -116,6 +118,114 @@ public:
     collect_face_curves();
     choose_element_size();
     choose_interval_counts();
+    // An annular band's nodes are paired across it by the shift that best fits an affine map of
+    // the caps (annular_correspondence_shift()); where the caps are no affine images of each
+    // other (lobes that move round a star loft), that shift can lean the band's columns by
+    // tens of degrees, and the pairing closest in space gives the better mesh, or the other way
+    // round (the measure is in RESULTS.md). When the first mesh is poor, the other pairing is
+    // tried and the better mesh kept.
+    const Band_correspondence policy = settings_.band_correspondence;
+    correspondence_ = policy == Band_correspondence::CLOSEST_IN_SPACE ? policy : Band_correspondence::AFFINE_CAPS;
+    if(policy != Band_correspondence::BETTER_OF_BOTH)
+    {
+      report_.band_correspondence = !has_annular_band() ? "" : policy == Band_correspondence::AFFINE_CAPS ? "affine caps" : "closest in space";
+      return sweep_with_bands();
+    }
+    return sweep_with_better_of_both_pairings();
+  }
+
+private:
+  // Band_correspondence::BETTER_OF_BOTH: the affine pairing first, the closest one when the
+  // first mesh is poor (or fails) and the pairings differ; the better mesh is kept.
+  Hexahedral_mesh_3<Point_3> sweep_with_better_of_both_pairings()
+  {
+    std::optional<Sweep_error> first_error;
+    std::optional<Hexahedral_mesh_3<Point_3>> first;
+    try
+    {
+      first = sweep_with_bands();
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() == Error_code::CANCELLED || !other_correspondence_differs_) throw;
+      first_error = e;
+    }
+    report_.band_correspondence = has_annular_band() ? "affine caps" : "";
+    const Mesh_figures first_figures = first ? figures_of(*first) : Mesh_figures();
+    if(!other_correspondence_differs_ || (first && first_figures.good_enough())) return std::move(*first);
+
+    const Solid_sweep_report first_report = report_;
+    correspondence_ = Band_correspondence::CLOSEST_IN_SPACE;
+    quiet_stages_ = true;
+    std::optional<Hexahedral_mesh_3<Point_3>> second;
+    std::string second_failure;
+    try
+    {
+      second = sweep_with_bands();
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() == Error_code::CANCELLED) throw;
+      second_failure = e.what();
+    }
+    quiet_stages_ = false;
+    const Mesh_figures second_figures = second ? figures_of(*second) : Mesh_figures();
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(4) << "annular band nodes paired closest in space instead of by the caps' affine fit: ";
+    if(second) line << "scaled Jacobian min " << second_figures.min_scaled_jacobian << ", " << second_figures.inverted << " inverted";
+    else line << "failed (" << second_failure << ")";
+    if(first) line << ", against min " << first_figures.min_scaled_jacobian << ", " << first_figures.inverted << " inverted";
+    else line << ", against a failure";
+    const bool keep_second = second && (!first || second_figures.better_than(first_figures));
+    line << (keep_second ? "; kept" : "; not kept");
+    if(!keep_second)
+    {
+      report_ = first_report;
+      if(!first) throw *first_error;
+    }
+    else report_.band_correspondence = "closest in space";
+    stage_done("retry", line.str());
+    return keep_second ? std::move(*second) : std::move(*first);
+  }
+
+  // The hexahedra's figures that decide between two sweeps of the solid.
+  struct Mesh_figures
+  {
+    double min_scaled_jacobian = -1;
+    std::size_t inverted = 0;
+    bool good_enough() const { return inverted == 0 && min_scaled_jacobian >= 0.5; }
+    bool better_than(const Mesh_figures& other) const
+    {
+      if(inverted != other.inverted) return inverted < other.inverted;
+      return min_scaled_jacobian > other.min_scaled_jacobian;
+    }
+  };
+
+  static Mesh_figures figures_of(const Hexahedral_mesh_3<Point_3>& hexahedra)
+  {
+    Mesh_figures f;
+    f.min_scaled_jacobian = 1;
+    for(double j : scaled_jacobians(hexahedra))
+    {
+      f.min_scaled_jacobian = std::min(f.min_scaled_jacobian, j);
+      if(!(j > 0)) ++f.inverted;
+    }
+    return f;
+  }
+
+  bool has_annular_band() const
+  {
+    for(const auto& band : curves_)
+      for(const Face_curves& c : band)
+        if(c.annular) return true;
+    return false;
+  }
+
+  // Steps 1 to 4 with the annular bands paired by `correspondence_`.
+  Hexahedral_mesh_3<Point_3> sweep_with_bands()
+  {
+    mesher_ = Mesher();
+    source_mesh_ = Mesh();
     add_linking_bands();
     stage_done("discretize", "element size " + std::to_string(report_.element_size) +
                                (report_.size_from_curvature ? " (lowered for the caps' curved boundaries)" : "") +
@@ -128,9 +238,14 @@ public:
     return project_and_sweep();
   }
 
-private:
   void stage_done(const std::string& stage, const std::string& summary)
   {
+    if(quiet_stages_)
+    {
+      if(visitor_.stop_requested())
+        throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor during the retry, at the stage '" + stage + "'");
+      return;
+    }
     visitor_.after_stage(stage, summary);
     if(visitor_.stop_requested())
       throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage '" + stage + "'");
@@ -327,7 +442,7 @@ private:
   // by `lean` (annular_correspondence_shift()). Annular bands keep arc-length nodes: their
   // correspondence is searched by fractions.
   typename Mesher::Linking_side annular_side(const Face_curves& c, const Patch_surface& face, std::size_t n,
-                                              std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv) const
+                                              std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv)
   {
     typename Mesher::Linking_side side{Side_surface(face, true), {}, {}, {}, {}, Level_spacing::ARC_LENGTH_CLOSED_BAND};
     const auto bottom = discretize(solid_, c.bottom, n);
@@ -348,13 +463,17 @@ private:
     std::vector<Eigen::Vector2d> source_nodes_uv;
     for(std::size_t k = 0; k < n; ++k)
       source_nodes_uv.emplace_back(CGAL::to_double(source_uv[k].x()), CGAL::to_double(source_uv[k].y()));
-    const double lean = annular_correspondence_shift(
+    const double closest = closest_correspondence_shift(bottom_points, top_polyline);
+    const double affine = annular_correspondence_shift(
       source_nodes_uv,
       [&](double f) {
         const Point_2 p = target_uv_at(f);
         return Eigen::Vector2d(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
       },
-      closest_correspondence_shift(bottom_points, top_polyline));
+      closest);
+    // Shifts closer than half a node apart pair the nodes alike.
+    if(std::abs(affine - closest - std::round(affine - closest)) > 0.5 / double(n)) other_correspondence_differs_ = true;
+    const double lean = correspondence_ == Band_correspondence::AFFINE_CAPS ? affine : closest;
     target_uv.clear();
     for(std::size_t k = 0; k <= n; ++k)
     {
@@ -439,8 +558,11 @@ private:
         uv_extent = std::max(uv_extent, std::max(std::abs(CGAL::to_double(p.x() - first.x())),
                                                  std::abs(CGAL::to_double(p.y() - first.y()))));
     const double step = 1e-5 * uv_extent;
+    // Each boundary node gets one quad or two to suit both caps (a square's corner swept to a circle).
+    const Paired_boundary_angles target_angles{interior_angles_of_uv_loops(target_loops_uv_)};
     make_quad_mesh_of_uv_domain(source_mesh_, source_loops_uv_,
-                                [&](const Point_2& p) { return size_in_uv(p, mean_ratio, step); }, *source_cap_);
+                                [&](const Point_2& p) { return size_in_uv(p, mean_ratio, step); }, *source_cap_,
+                                target_angles);
     report_.source_quads = source_mesh_.number_of_faces();
     double worst = 1, sum = 0;
     for(auto f : source_mesh_.faces())
@@ -499,6 +621,9 @@ private:
   Element_size_field_3<Point_3> size_field_;
   std::vector<std::vector<std::size_t>> counts_; // intervals of each face's cap sides, by band
   std::size_t m_ = 0;
+  Band_correspondence correspondence_ = Band_correspondence::AFFINE_CAPS;
+  bool other_correspondence_differs_ = false; // some annular band pairs its nodes otherwise closest in space
+  bool quiet_stages_ = false;                 // the retry's stages are not reported to the visitor
   Mesher mesher_;
   std::vector<std::vector<Point_2>> source_loops_uv_, target_loops_uv_;
   Mesh source_mesh_;
