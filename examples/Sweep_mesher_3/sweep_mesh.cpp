@@ -23,6 +23,7 @@
 #include <new>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -96,6 +97,20 @@ double parse_number(const std::string& option, const std::string& text)
   if(used != text.size() || !std::isfinite(value))
     throw Usage_error(option + " expects a number, not '" + text + "'");
   return value;
+}
+
+// The policy named `text`, one of `choices` (listed in this order when it is none of them).
+template <class Policy>
+Policy parse_policy(const std::string& option, const std::string& text,
+                    const std::vector<std::pair<std::string, Policy>>& choices)
+{
+  std::string names;
+  for(std::size_t i = 0; i < choices.size(); ++i)
+  {
+    if(choices[i].first == text) return choices[i].second;
+    names += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].first;
+  }
+  throw Usage_error(option + " expects " + names + ", not '" + text + "'");
 }
 
 Point_3 parse_point(const std::string& option, const std::string& text)
@@ -177,29 +192,17 @@ Options parse_arguments(int argc, char** argv)
         throw Usage_error("--sharp-angle must be between 0 and 180 degrees");
     }
     else if(arg == "--target-smoothing")
-    {
-      const std::string policy = value();
-      if(policy == "never") options.sweep.target_smoothing = SW::Target_smoothing::NEVER;
-      else if(policy == "when-needed") options.sweep.target_smoothing = SW::Target_smoothing::WHEN_NEEDED;
-      else if(policy == "always") options.sweep.target_smoothing = SW::Target_smoothing::ALWAYS;
-      else throw Usage_error("--target-smoothing expects never, when-needed or always, not '" + policy + "'");
-    }
+      options.sweep.target_smoothing = parse_policy<SW::Target_smoothing>(
+        arg, value(), {{"never", SW::Target_smoothing::NEVER}, {"when-needed", SW::Target_smoothing::WHEN_NEEDED},
+                       {"always", SW::Target_smoothing::ALWAYS}});
     else if(arg == "--band-pairing")
-    {
-      const std::string policy = value();
-      if(policy == "affine") options.sweep.band_correspondence = SW::Band_correspondence::AFFINE_CAPS;
-      else if(policy == "closest") options.sweep.band_correspondence = SW::Band_correspondence::CLOSEST_IN_SPACE;
-      else if(policy == "better") options.sweep.band_correspondence = SW::Band_correspondence::BETTER_OF_BOTH;
-      else throw Usage_error("--band-pairing expects affine, closest or better, not '" + policy + "'");
-    }
+      options.sweep.band_correspondence = parse_policy<SW::Band_correspondence>(
+        arg, value(), {{"affine", SW::Band_correspondence::AFFINE_CAPS}, {"closest", SW::Band_correspondence::CLOSEST_IN_SPACE},
+                       {"better", SW::Band_correspondence::BETTER_OF_BOTH}});
     else if(arg == "--optimize")
-    {
-      const std::string policy = value();
-      if(policy == "never") options.sweep.optimization = SW::Mesh_optimization::NEVER;
-      else if(policy == "when-needed") options.sweep.optimization = SW::Mesh_optimization::WHEN_NEEDED;
-      else if(policy == "always") options.sweep.optimization = SW::Mesh_optimization::ALWAYS;
-      else throw Usage_error("--optimize expects never, when-needed or always, not '" + policy + "'");
-    }
+      options.sweep.optimization = parse_policy<SW::Mesh_optimization>(
+        arg, value(), {{"never", SW::Mesh_optimization::NEVER}, {"when-needed", SW::Mesh_optimization::WHEN_NEEDED},
+                       {"always", SW::Mesh_optimization::ALWAYS}});
     else if(arg == "--source-near") options.sweep.source_near = parse_point(arg, value());
     else if(arg == "--target-near") options.sweep.target_near = parse_point(arg, value());
     else if(arg == "--report") options.report = value();
