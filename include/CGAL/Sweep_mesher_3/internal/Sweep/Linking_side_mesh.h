@@ -256,9 +256,57 @@ void turn_closed_level(Structured_side_grid& grid, std::size_t k, double start,
 // Moves the inner nodes along the columns and along the levels, so that their arc-length
 // fractions blend those of the four sides: the columns' level fractions blend the left and right
 // sides', the levels' column fractions blend the bottom's and the top's.
+// The worst corner of the grid's quadrilaterals: the sine of its angle, signed by the quad's own
+// normal (negative where a quad folds).
+inline double worst_side_quad_corner(const Structured_side_grid& grid)
+{
+  double worst = 1;
+  for(std::size_t k = 0; k + 1 < grid.levels; ++k)
+    for(std::size_t i = 0; i + 1 < grid.columns; ++i)
+    {
+      const Eigen::Vector3d p[4] = {grid.point(i, k), grid.point(i + 1, k), grid.point(i + 1, k + 1), grid.point(i, k + 1)};
+      const Eigen::Vector3d normal = (p[2] - p[0]).cross(p[3] - p[1]);
+      if(!(normal.norm() > 0)) return -1;
+      for(int c = 0; c < 4; ++c)
+      {
+        const Eigen::Vector3d next = p[(c + 1) % 4] - p[c], previous = p[(c + 3) % 4] - p[c];
+        const double lengths = next.norm() * previous.norm();
+        worst = std::min(worst, lengths > 0 ? next.cross(previous).dot(normal) / (lengths * normal.norm()) : -1.);
+      }
+    }
+  return worst;
+}
+
+template <class ParametricSurface, class Traits>
+void respace_grid_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits,
+                                bool closed_band, bool follow_level_below);
+
 template <class ParametricSurface, class Traits>
 void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits,
                                         bool closed_band)
+{
+  // A closed band's levels follow the level below them, then share the top's turn (below); on a
+  // thin helical pipe of 133 levels that chain drifted until the band's quadrilaterals folded
+  // (2,173 inverted hexahedra), where sharing the top's turn alone gave none; on the bundled
+  // solids the chain gives the better hexahedra on 7 of the 11 it changes (a twisted loft 0.73
+  // against 0.62). Both are made, and the one whose worst quadrilateral corner is larger is kept
+  // (the chain on a tie).
+  if(closed_band && grid.levels > 2)
+  {
+    Structured_side_grid shared_turn = grid;
+    respace_grid_by_arc_length(grid, surface, traits, true, true);
+    respace_grid_by_arc_length(shared_turn, surface, traits, true, false);
+    if(worst_side_quad_corner(shared_turn) > worst_side_quad_corner(grid)) grid = std::move(shared_turn);
+    return;
+  }
+  respace_grid_by_arc_length(grid, surface, traits, closed_band, true);
+}
+
+// The body of respace_inner_levels_by_arc_length(), with or without each level first turned to
+// the one below it.
+template <class ParametricSurface, class Traits>
+void respace_grid_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits,
+                                bool closed_band, bool follow_level_below)
 {
   const std::size_t columns = grid.columns, levels = grid.levels;
   if(columns < 3 && levels < 3) return;
@@ -280,8 +328,9 @@ void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const Parame
       const auto row = [&](std::size_t k) {
         return std::vector<Eigen::Vector3d>(grid.points.begin() + k * columns, grid.points.begin() + (k + 1) * columns);
       };
-      for(std::size_t k = 1; k + 1 < levels; ++k)
-        turn_closed_level(grid, k, best_turn_of_closed_level(grid, k, row(k - 1)), surface, traits);
+      if(follow_level_below)
+        for(std::size_t k = 1; k + 1 < levels; ++k)
+          turn_closed_level(grid, k, best_turn_of_closed_level(grid, k, row(k - 1)), surface, traits);
       const double top_turn = best_turn_of_closed_level(grid, levels - 1, row(levels - 2));
       for(std::size_t k = 1; k + 1 < levels; ++k)
       {
