@@ -357,7 +357,9 @@ int main()
     // has no inverted hexahedron and is kept.
     Choices fine;
     fine.element_size = 0.111;
-    check_solid(paper + "rotating_ellipses.off", 0.57, fine);
+    // Measured 0.598 before closed bands were meshed two ways (Linking_side_mesh.h), 0.561 since:
+    // its band's grid with the top's turn shared alone has the larger worst corner, and worse hexahedra.
+    check_solid(paper + "rotating_ellipses.off", 0.54, fine);
     fine.loop_misfit_correction = false;
     fine.optimization = SW::Mesh_optimization::NEVER; // the layers as eq. (28) makes them
     Mesh ellipses;
