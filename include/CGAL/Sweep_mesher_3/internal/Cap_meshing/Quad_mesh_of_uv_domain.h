@@ -210,12 +210,12 @@ inline void mark_nodes_wanting_two_quads(Oriented_domain& d, const std::vector<s
   const std::vector<double> own = interior_angles(d);
   d.two_quads_wanted.assign(d.total, false);
   for(std::size_t id = 0; id < d.total; ++id) d.two_quads_wanted[id] = prefers_two_quads(own[id], own[id]);
-  for(std::size_t k = 0; k < paired_angles.size() && k < d.loop_first_vertex.size(); ++k)
-  {
-    const std::size_t first = d.loop_first_vertex[k], n = (k + 1 < d.loop_first_vertex.size() ? d.loop_first_vertex[k + 1] : d.total) - first;
-    if(paired_angles[k].size() != n) continue;
-    for(std::size_t i = 0; i < n; ++i) d.two_quads_wanted[first + i] = prefers_two_quads(own[first + i], paired_angles[k][i]);
-  }
+  for(std::size_t k = 0; k < paired_angles.size(); ++k) // sizes checked by the caller's preconditions
+    for(std::size_t i = 0; i < paired_angles[k].size(); ++i)
+    {
+      const std::size_t id = d.loop_first_vertex[k] + i;
+      d.two_quads_wanted[id] = prefers_two_quads(own[id], paired_angles[k][i]);
+    }
 }
 
 // Holes inside the outer loop, and no two fine boundary segments crossing or touching.
