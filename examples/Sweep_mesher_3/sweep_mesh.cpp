@@ -1,9 +1,11 @@
-// sweep_mesh: a closed triangulated solid in (OFF, OBJ, STL, PLY), an all-hexahedral mesh out.
+// sweep_mesh: a closed triangulated solid in (OFF, OBJ, STL, PLY), an all-hexahedral mesh out;
+// several touching solids (an imprinted assembly) in, one conformal mesh out.
 //
 // Exit status: 0 success; 1 bad input or unsweepable solid (no output written); 2 bad usage;
 // 3 a mesh was produced but has inverted elements (it is written and the report says so).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/make_assembly_sweep_mesh_3.h>
 #include <CGAL/make_sweep_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Atomic_output_file.h>
@@ -33,7 +35,7 @@ namespace SW = CGAL::Sweep_3;
 namespace {
 
 const char* const usage_text =
-  "usage: sweep_mesh INPUT [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--size-at x,y,z,h]... [--size-grading G]\n"
+  "usage: sweep_mesh INPUT [INPUT ...] [-o OUTPUT.vtu|.msh|.mesh] [--size H] [--size-at x,y,z,h]... [--size-grading G]\n"
   "                  [--layers M] [--sharp-angle DEG] [--target-smoothing never|when-needed|always]\n"
   "                  [--optimize never|when-needed|always] [--band-pairing affine|closest|better]\n"
   "                  [--source-near x,y,z] [--target-near x,y,z]\n"
@@ -43,7 +45,12 @@ const char* const usage_text =
 const char* const help_text =
   "Meshes a one-to-one sweepable solid with hexahedra (Roca, Sarrate and Huerta, IMR 2004).\n"
   "\n"
-  "  INPUT                 closed triangulated surface: .off, .obj, .stl (ASCII or binary), .ply\n"
+  "  INPUT                 closed triangulated surface: .off, .obj, .stl (ASCII or binary), .ply.\n"
+  "                        Several inputs are the parts of an assembly, meshed into one conformal\n"
+  "                        mesh (BlockId k for the k-th input): they must be imprinted (touching\n"
+  "                        parts share their triangles there) and each shared surface a whole cap\n"
+  "                        of one of its parts; -o is needed, --source-near, --target-near,\n"
+  "                        --faces and --picture are not taken\n"
   "  -o OUTPUT             output mesh: .vtu (ParaView), .msh (Gmsh 4.1) or .mesh (MEDIT);\n"
   "                        default: INPUT with the extension .vtu\n"
   "  --size H              target element size (default: bounding-box diagonal / 30, or less\n"
@@ -140,6 +147,7 @@ struct Sweep_choices
 struct Options
 {
   std::string input, output, report, picture, faces;
+  std::vector<std::string> more_inputs; // the other parts of an assembly
   SW::IO::File_encoding encoding = SW::IO::File_encoding::BINARY;
   bool quiet = false, picture_cut = false;
   int picture_width = 1200, picture_height = 900;
@@ -224,9 +232,17 @@ Options parse_arguments(int argc, char** argv)
     else if(arg == "--ascii") options.encoding = SW::IO::File_encoding::ASCII;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option " + arg);
     else if(options.input.empty()) options.input = arg;
-    else throw Usage_error("more than one input: '" + options.input + "' and '" + arg + "'");
+    else options.more_inputs.push_back(arg);
   }
   if(options.input.empty()) throw Usage_error("no input file");
+  if(!options.more_inputs.empty())
+  {
+    if(options.output.empty()) throw Usage_error("an assembly (several inputs) needs -o OUTPUT");
+    if(options.sweep.source_near || options.sweep.target_near)
+      throw Usage_error("--source-near and --target-near are not taken for an assembly: its shared surfaces decide the caps");
+    if(!options.faces.empty() || !options.picture.empty())
+      throw Usage_error("--faces and --picture are not supported for an assembly yet");
+  }
   if(options.picture.empty() && (options.picture_cut || options.picture_width != 1200 || options.picture_height != 900))
     throw Usage_error("--picture-cut and --picture-size need --picture FILE.png");
 #if !SWEEP_MESHER_3_WITH_VTK
@@ -296,6 +312,154 @@ void write_report(const std::string& filename, const Options& options, const SW:
   file.commit();
 }
 
+// The figures of the hexahedra of each block (an assembly's part) and of all.
+struct Block_quality
+{
+  std::size_t hexahedra = 0, inverted = 0;
+  double min_scaled_jacobian = 1, mean_scaled_jacobian = 0;
+};
+
+std::vector<Block_quality> quality_by_block(const SW::Hexahedral_mesh_3<Point_3>& mesh, const std::vector<double>& scaled_jacobians)
+{
+  std::vector<Block_quality> blocks(mesh.number_of_blocks());
+  for(std::size_t h = 0; h < scaled_jacobians.size(); ++h)
+  {
+    Block_quality& b = blocks[mesh.block_id(h) - 1];
+    ++b.hexahedra;
+    b.min_scaled_jacobian = std::min(b.min_scaled_jacobian, scaled_jacobians[h]);
+    b.mean_scaled_jacobian += scaled_jacobians[h];
+    if(!(scaled_jacobians[h] > 0)) ++b.inverted;
+  }
+  for(Block_quality& b : blocks)
+    if(b.hexahedra > 0) b.mean_scaled_jacobian /= double(b.hexahedra);
+  return blocks;
+}
+
+void write_assembly_report(const std::string& filename, const Options& options, const SW::Assembly_sweep_report& assembly,
+                           const SW::Quality_summary& quality, const std::vector<Block_quality>& blocks, std::size_t vertices,
+                           const std::vector<std::pair<std::string, double>>& stage_seconds)
+{
+  std::vector<std::string> inputs{options.input};
+  inputs.insert(inputs.end(), options.more_inputs.begin(), options.more_inputs.end());
+  std::ostringstream json;
+  json << std::setprecision(17) << "{\n  \"inputs\": [";
+  for(std::size_t p = 0; p < inputs.size(); ++p) json << (p ? ", " : "") << json_string(inputs[p]);
+  json << "],\n  \"output\": " << json_string(options.output) << ",\n  \"meshing_order\": [";
+  for(std::size_t i = 0; i < assembly.meshing_order.size(); ++i) json << (i ? ", " : "") << assembly.meshing_order[i] + 1;
+  json << "],\n  \"parts\": [\n";
+  for(std::size_t p = 0; p < assembly.parts.size(); ++p)
+  {
+    const SW::Solid_sweep_report& sweep = assembly.parts[p];
+    const Block_quality& b = blocks[p];
+    json << "    {\"block_id\": " << p + 1 << ", \"input\": " << json_string(inputs[p])
+         << ", \"sweep\": " << json_string(sweep.description) << ", \"element_size\": " << sweep.element_size
+         << ", \"layers\": " << sweep.layers << ", \"source_cap_quadrilaterals\": " << sweep.source_quads
+         << ", \"hexahedra\": " << b.hexahedra << ", \"min_scaled_jacobian\": " << b.min_scaled_jacobian
+         << ", \"mean_scaled_jacobian\": " << b.mean_scaled_jacobian << ", \"inverted\": " << b.inverted << "}"
+         << (p + 1 < assembly.parts.size() ? "," : "") << "\n";
+  }
+  json << "  ],\n  \"interfaces\": [\n";
+  for(std::size_t k = 0; k < assembly.interfaces.size(); ++k)
+  {
+    const SW::Assembly_interface_report& i = assembly.interfaces[k];
+    json << "    {\"parts\": [" << i.first_part + 1 << ", " << i.second_part + 1 << "], \"role\": " << json_string(i.role)
+         << ", \"triangles\": " << i.triangles << ", \"quadrilaterals\": " << i.quadrilaterals << "}"
+         << (k + 1 < assembly.interfaces.size() ? "," : "") << "\n";
+  }
+  json << "  ],\n"
+       << "  \"hexahedra\": " << quality.number_of_hexahedra << ",\n"
+       << "  \"vertices\": " << vertices << ",\n"
+       << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"
+       << "  \"mean_scaled_jacobian\": " << quality.mean_scaled_jacobian << ",\n"
+       << "  \"inverted\": " << quality.number_of_inverted << ",\n"
+       << "  \"stage_seconds\": {";
+  for(std::size_t i = 0; i < stage_seconds.size(); ++i)
+    json << (i ? ", " : "") << json_string(stage_seconds[i].first) << ": " << stage_seconds[i].second;
+  json << "}\n}\n";
+  SW::IO::internal::Atomic_output_file file(filename);
+  file.stream() << json.str();
+  file.commit();
+}
+
+// Several inputs: the parts of an assembly, one conformal mesh.
+template <class StageDone>
+int mesh_assembly(const Options& options, const StageDone& stage_done, std::vector<std::pair<std::string, double>>& stage_seconds)
+{
+  std::vector<std::string> inputs{options.input};
+  inputs.insert(inputs.end(), options.more_inputs.begin(), options.more_inputs.end());
+  try
+  {
+    std::vector<CGAL::Surface_mesh<Point_3>> parts(inputs.size());
+    for(std::size_t p = 0; p < inputs.size(); ++p)
+    {
+      const SW::Solid_input_report input = SW::read_solid(inputs[p], parts[p]);
+      stage_done("read part " + std::to_string(p + 1), input.summary());
+    }
+    struct Stage_printer : SW::Default_sweep_visitor
+    {
+      const StageDone& print;
+      explicit Stage_printer(const StageDone& p) : print(p) {}
+      void after_stage(const std::string& stage, const std::string& summary) const { print(stage, summary); }
+    };
+    const Sweep_choices& c = options.sweep;
+    SW::Assembly_sweep_report assembly;
+    const SW::Hexahedral_mesh_3<Point_3> mesh =
+      CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::element_size(c.element_size)
+                                                .local_element_sizes(c.local_sizes)
+                                                .size_grading(c.size_grading)
+                                                .number_of_layers(c.layers)
+                                                .sharp_edge_angle(c.sharp_edge_angle)
+                                                .target_smoothing(c.target_smoothing)
+                                                .mesh_optimization(c.optimization)
+                                                .band_correspondence(c.band_correspondence)
+                                                .validate_input(false)
+                                                .sweep_report(assembly)
+                                                .visitor(Stage_printer(stage_done)));
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    const std::vector<double> scaled_jacobians = SW::scaled_jacobians(mesh);
+    const std::vector<Block_quality> blocks = quality_by_block(mesh, scaled_jacobians);
+    stage_done("quality", "");
+    SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}}, options.encoding);
+    stage_done("write", options.output);
+    if(!options.report.empty())
+      write_assembly_report(options.report, options, assembly, quality, blocks, mesh.number_of_vertices(), stage_seconds);
+    if(!options.quiet)
+    {
+      std::cout << "hexahedra " << quality.number_of_hexahedra << ", vertices " << mesh.number_of_vertices()
+                << std::setprecision(4) << ", scaled Jacobian min " << quality.min_scaled_jacobian << " mean "
+                << quality.mean_scaled_jacobian << ", inverted " << quality.number_of_inverted << std::endl;
+      for(std::size_t p = 0; p < blocks.size(); ++p)
+        std::cout << "  part " << p + 1 << " (BlockId " << p + 1 << "): hexahedra " << blocks[p].hexahedra
+                  << ", scaled Jacobian min " << blocks[p].min_scaled_jacobian << " mean "
+                  << blocks[p].mean_scaled_jacobian << ", inverted " << blocks[p].inverted << std::endl;
+    }
+    if(quality.number_of_inverted > 0)
+    {
+      std::cerr << "sweep_mesh: the mesh written to " << options.output << " has " << quality.number_of_inverted
+                << " inverted hexahedra" << std::endl;
+      return 3;
+    }
+    return EXIT_SUCCESS;
+  }
+  catch(const SW::Sweep_error& e)
+  {
+    std::cerr << "sweep_mesh: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  }
+  catch(const std::bad_alloc&)
+  {
+    std::cerr << "sweep_mesh: out of memory (the mesh asked for is too large for this machine: try a larger --size)" << std::endl;
+    return EXIT_FAILURE;
+  }
+  catch(const std::exception& e)
+  {
+    std::string what = e.what();
+    for(char& ch : what) if(ch == '\n' || ch == '\r') ch = ' ';
+    std::cerr << "sweep_mesh: " << what << std::endl;
+    return EXIT_FAILURE;
+  }
+}
+
 #if SWEEP_MESHER_3_WITH_VTK
 void write_picture(const Options& options, const SW::Hexahedral_mesh_3<Point_3>& mesh, std::size_t layers,
                    const std::vector<double>& scaled_jacobians, const SW::Quality_summary& quality)
@@ -340,9 +504,11 @@ int main(int argc, char** argv)
     stage_seconds.emplace_back(stage, std::chrono::duration<double>(now - clock).count());
     clock = now;
     if(!options.quiet)
-      std::cout << std::left << std::setw(22) << stage << std::right << std::fixed << std::setprecision(3)
+      std::cout << std::left << std::setw(22) << (stage.size() < 22 ? stage : stage + " ") << std::right << std::fixed << std::setprecision(3)
                 << stage_seconds.back().second << " s  " << what << std::endl;
   };
+
+  if(!options.more_inputs.empty()) return mesh_assembly(options, stage_done, stage_seconds);
 
 #if SWEEP_MESHER_3_WITH_VTK
   // Before any work: without a display nothing could be drawn, so nothing is written.

@@ -48,6 +48,8 @@ endforeach()
 if(TARGET test_solid_sweep)
   get_filename_component(sweep_paper_data ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/Sweep_mesher_3/data/paper ABSOLUTE)
   target_compile_definitions(test_solid_sweep PRIVATE SWEEP_MESHER_3_PAPER_DATA="${sweep_paper_data}/")
+  get_filename_component(sweep_assembly_data ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/Sweep_mesher_3/data/assemblies ABSOLUTE)
+  target_compile_definitions(test_solid_sweep PRIVATE SWEEP_MESHER_3_ASSEMBLY_DATA="${sweep_assembly_data}/")
 endif()
 
 # Cross-checks with independent readers (meshio, gmsh, VTK's Verdict): tests/*.cmake add them.

@@ -18,12 +18,14 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/make_assembly_sweep_mesh_3.h>
 #include <CGAL/make_sweep_mesh_3.h>
 
 #include <iostream>
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -283,9 +285,84 @@ void test_entry_parameters()
 
 } // namespace
 
+std::vector<Mesh> assembly_parts(const std::string& name, std::size_t parts)
+{
+  std::vector<Mesh> meshes(parts);
+  for(std::size_t p = 0; p < parts; ++p)
+    SW::read_solid(std::string(SWEEP_MESHER_3_ASSEMBLY_DATA) + name + "/part" + std::to_string(p + 1) + ".off", meshes[p]);
+  return meshes;
+}
+
+// make_assembly_sweep_mesh_3() on the bundled assemblies (made by make_assemblies.py with OCC's
+// fragment): one conformal mesh, nodes on shared surfaces made once, block ids per part; and the
+// refusals, with their reasons.
+void test_assemblies()
+{
+  // Two pins standing on a plate: the pins' end discs are imprinted on the plate's top, so the
+  // pins are meshed first and the plate's source cap is meshed around their quadrilaterals.
+  {
+    const std::vector<Mesh> parts = assembly_parts("pins_on_plate", 3);
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh); // the faces on the discs are inside: not boundary quads
+    SWEEP_CHECK(mesh.block_ids().size() == mesh.number_of_hexahedra() && mesh.number_of_blocks() == 3);
+    SWEEP_CHECK((report.meshing_order == std::vector<std::size_t>{1, 2, 0}));
+    SWEEP_CHECK(report.interfaces.size() == 2);
+    std::size_t interface_quads = 0;
+    for(const auto& i : report.interfaces)
+    {
+      SWEEP_CHECK(i.role == "cap imprinted on a cap" && i.first_part == 0);
+      interface_quads += i.quadrilaterals;
+    }
+    std::vector<std::size_t> per_block(3, 0);
+    for(std::size_t h = 0; h < mesh.number_of_hexahedra(); ++h) ++per_block[mesh.block_id(h) - 1];
+    SWEEP_CHECK(per_block == report.hexahedra_of_part);
+    SWEEP_CHECK(interface_quads == report.parts[1].source_quads + report.parts[2].source_quads);
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    std::cout << "  pins on a plate: " << mesh.number_of_hexahedra() << " hexahedra, min " << quality.min_scaled_jacobian
+              << ", " << interface_quads << " quadrilaterals on the discs" << std::endl;
+    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.75); // measured 0.790
+    double volume = 0;
+    for(const Mesh& part : parts) volume += CGAL::Polygon_mesh_processing::volume(part);
+    SWEEP_CHECK(std::abs(enclosed_volume(mesh) / volume - 1) < 0.01);
+  }
+  // A tube cut into three segments: annular caps shared whole ("cap of both"); each later
+  // segment starts from the earlier one's target nodes, which need not start at its own seam.
+  {
+    const std::vector<Mesh> parts = assembly_parts("segmented_tube", 3);
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    SWEEP_CHECK(report.interfaces.size() == 2 && report.interfaces[0].role == "cap of both");
+    // The three segments carry the first one's cap mesh: (layers + 1) levels of N nodes each, a
+    // shared level counted once; and no two nodes at one point.
+    std::size_t levels = 1;
+    for(const auto& part : report.parts) levels += part.layers;
+    SWEEP_CHECK(report.parts[1].source_quads == report.parts[0].source_quads &&
+                report.parts[2].source_quads == report.parts[0].source_quads);
+    SWEEP_CHECK(mesh.number_of_vertices() % levels == 0);
+    std::set<Point_3> distinct(mesh.points().begin(), mesh.points().end());
+    SWEEP_CHECK(distinct.size() == mesh.number_of_vertices());
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.7); // measured 0.730
+  }
+  // Refused, with the parts named: not imprinted; a shared face that is a linking side of one
+  // part; a part given twice (its triangles bound both on the same side).
+  {
+    const std::vector<Mesh> apart = assembly_parts("stacked_cylinders_not_imprinted", 3);
+    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(apart), "not imprinted");
+    SWEEP_CHECK(code_of_refusal([&] { CGAL::make_assembly_sweep_mesh_3(apart); }) == SW::Error_code::ASSEMBLY_MISMATCH);
+    const std::vector<Mesh> corner = assembly_parts("boxes_around_a_corner", 3);
+    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(corner), "is not one of its caps");
+    const std::vector<Mesh> twice{corner[0], corner[0]};
+    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(twice), "parts 1 and 2 overlap");
+  }
+}
+
 int main()
 {
   test_entry_parameters();
+  test_assemblies();
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse
   // fails here (measured: 0.807, 0.706, 1, 0.734, 0.729, 0.724, 0.687). The tilted tube and the

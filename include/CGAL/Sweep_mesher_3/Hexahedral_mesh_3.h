@@ -54,17 +54,32 @@ public:
 
   const Point_3& point(std::size_t v) const { return points_[v]; }
 
+  /// The block (1-based: the part's position in an assembly) of each hexahedron; empty for a
+  /// mesh of one solid, which is block 1 throughout. The writers write it (`BlockId` in VTU, a
+  /// physical volume per block in MSH, the hexahedron reference in MEDIT).
+  std::vector<std::size_t>& block_ids() { return block_ids_; }
+  const std::vector<std::size_t>& block_ids() const { return block_ids_; }
+  std::size_t block_id(std::size_t hexahedron) const { return block_ids_.empty() ? 1 : block_ids_[hexahedron]; }
+  std::size_t number_of_blocks() const
+  {
+    std::size_t blocks = 1;
+    for(std::size_t b : block_ids_) blocks = b > blocks ? b : blocks;
+    return blocks;
+  }
+
   void clear()
   {
     points_.clear();
     hexahedra_.clear();
     boundary_quads_.clear();
+    block_ids_.clear();
   }
 
 private:
   std::vector<Point_3> points_;
   std::vector<Hexahedron> hexahedra_;
   std::vector<Boundary_quad> boundary_quads_;
+  std::vector<std::size_t> block_ids_;
 };
 
 } // namespace Sweep_3

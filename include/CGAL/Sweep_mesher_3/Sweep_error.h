@@ -43,6 +43,7 @@ enum class Error_code
   PROJECTION_OUTSIDE_TARGET,    ///< a projected source node falls outside a target cap defined on a bounded domain
   FOLDED_TARGET_CAP,            ///< the projected target cap mesh folds and the target smoothing could not unfold it
   PARAMETER_OUTSIDE_DOMAIN,     ///< a surface was evaluated at a parameter outside its bounded domain
+  ASSEMBLY_MISMATCH,            ///< the parts of an assembly do not fit together as conformal sweeps (overlap, unmatched or unsupported shared surfaces)
   CANCELLED                     ///< the visitor asked to stop (`SweepMesherVisitor_3::stop_requested()`)
 };
 

@@ -72,6 +72,22 @@ grep -q "band-pairing expects affine, closest or better" "$scratch/stderr" || fa
 "$sweep_mesh" --help | grep -q -- "--sharp-angle" || fail "--help does not explain --sharp-angle"
 "$sweep_mesh" --help | grep -q -- "--size-at x,y,z,h" || fail "--help does not explain --size-at"
 
+# An assembly (several inputs): -o is needed, the cap hints and the face and picture outputs are
+# not taken; a missing part is refused naming its file, with nothing written.
+parts=$(dirname "$0")/../../../examples/Sweep_mesher_3/data/assemblies/box_tower
+"$sweep_mesh" "$parts/part1.off" "$parts/part2.off" > "$scratch/stderr" 2>&1; [[ $? -eq 2 ]] || fail "assembly without -o: exit status not 2"
+grep -q "an assembly (several inputs) needs -o OUTPUT" "$scratch/stderr" || fail "assembly without -o: message: $(cat "$scratch/stderr")"
+"$sweep_mesh" "$parts/part1.off" "$parts/part2.off" -o "$scratch/a.vtu" --source-near 0,0,0 > "$scratch/stderr" 2>&1
+[[ $? -eq 2 ]] || fail "assembly with --source-near: exit status not 2"
+grep -q "not taken for an assembly" "$scratch/stderr" || fail "assembly with --source-near: message: $(cat "$scratch/stderr")"
+"$sweep_mesh" "$parts/part1.off" "$parts/part2.off" -o "$scratch/a.vtu" --faces "$scratch/f.vtu" > /dev/null 2>&1
+[[ $? -eq 2 ]] || fail "assembly with --faces: exit status not 2"
+"$sweep_mesh" "$parts/part1.off" "$data/does_not_exist.off" -o "$scratch/a.vtu" --quiet 2> "$scratch/stderr"
+[[ $? -eq 1 ]] || fail "assembly with a missing part: exit status not 1"
+grep -q "does_not_exist.off.*no such file" "$scratch/stderr" || fail "assembly with a missing part: message: $(cat "$scratch/stderr")"
+[[ -e "$scratch/a.vtu" ]] && fail "assembly with a missing part: an output file was written"
+"$sweep_mesh" --help | grep -q -- "Several inputs are the parts of an assembly" || fail "--help does not explain assemblies"
+
 # The paper's example 5 (convex source, target with concavities) without the target smoothing:
 # refused, naming the node that leaves the target and the remedy; nothing written.
 paper=$(dirname "$0")/../../../examples/Sweep_mesher_3/data/paper

@@ -51,11 +51,11 @@ void write_MEDIT_to(std::ostream& os, const std::string& filename, const Hexahed
   if(mesh.number_of_hexahedra() > 0)
   {
     os << "\nHexahedra\n" << mesh.number_of_hexahedra() << '\n';
-    for(const auto& hexahedron : mesh.hexahedra())
+    for(std::size_t h = 0; h < mesh.number_of_hexahedra(); ++h)
     {
-      for(std::size_t v : hexahedron)
+      for(std::size_t v : mesh.hexahedra()[h])
         os << v + 1 << ' ';
-      os << "1\n";
+      os << mesh.block_id(h) << '\n'; // the part of an assembly, 1 for one solid
     }
   }
 
@@ -67,7 +67,8 @@ void write_MEDIT_to(std::ostream& os, const std::string& filename, const Hexahed
 /// Writes `mesh` in the ASCII MEDIT format (`.mesh`, `MeshVersionFormatted 2`, i.e.\ double
 /// precision coordinates): `Vertices` with reference 0, `Quadrilaterals` (the boundary
 /// quadrilaterals, outward oriented) with the `Boundary_tag` value as reference (1 source cap,
-/// 2 target cap, 3 linking sides), `Hexahedra` with reference 1. Indices are 1-based.
+/// 2 target cap, 3 linking sides), `Hexahedra` with their block id as reference (1 for one solid, the part's number in an
+/// assembly). Indices are 1-based.
 ///
 /// MEDIT lists the nodes of a hexahedron as one face, then the opposite face with node `i+4`
 /// joined to node `i`: the same order as `Hexahedral_mesh_3` (VTK_HEXAHEDRON), so the cells

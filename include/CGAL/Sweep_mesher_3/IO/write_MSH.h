@@ -135,24 +135,36 @@ void write_MSH_to(std::ostream& os, const std::string& filename,
 
   // Only groups that have elements get a name: Gmsh would otherwise report empty groups.
   // (Always text, in both encodings.)
-  os << "$PhysicalNames\n" << present_surfaces.size() + 1 << '\n';
+  // An assembly's parts are volumes 1, 2, ... (the hexahedra's block ids), each its own
+  // physical volume "part k"; one solid is the physical volume "volume".
+  const std::size_t volumes = mesh.number_of_blocks();
+  std::vector<std::vector<std::size_t>> hexahedra_of_volume(volumes);
+  for(std::size_t h = 0; h < mesh.number_of_hexahedra(); ++h) hexahedra_of_volume[mesh.block_id(h) - 1].push_back(h);
+  os << "$PhysicalNames\n" << present_surfaces.size() + volumes << '\n';
   for(int t : present_surfaces)
     os << "2 " << static_cast<int>(tags[t]) << " \"" << physical_names[t] << "\"\n";
-  os << "3 1 \"volume\"\n$EndPhysicalNames\n";
+  if(volumes == 1) os << "3 1 \"volume\"\n";
+  else
+    for(std::size_t b = 1; b <= volumes; ++b) os << "3 " << b << " \"part " << b << "\"\n";
+  os << "$EndPhysicalNames\n";
 
   internal::Msh_fields out(os, binary);
   // numPoints numCurves numSurfaces numVolumes, then per entity:
   // tag box numPhysicalTags physicalTags... numBoundingEntities boundingTags...
   os << "$Entities\n";
-  out.count(0); out.count(0); out.count(present_surfaces.size()); out.count(1); out.end_line();
+  out.count(0); out.count(0); out.count(present_surfaces.size()); out.count(volumes); out.end_line();
   for(int t : present_surfaces)
   {
     out.tag(static_cast<int>(tags[t])); out.box(surface_box[t]);
     out.count(1); out.tag(static_cast<int>(tags[t])); out.count(0); out.end_line();
   }
-  out.tag(1); out.box(volume_box); out.count(1); out.tag(1); out.count(present_surfaces.size());
-  for(int t : present_surfaces) out.tag(static_cast<int>(tags[t]));
-  out.end_line();
+  for(std::size_t b = 1; b <= volumes; ++b)
+  {
+    // Every volume is listed as bounded by every surface group: the groups are by tag, not by part.
+    out.tag(int(b)); out.box(volume_box); out.count(1); out.tag(int(b)); out.count(present_surfaces.size());
+    for(int t : present_surfaces) out.tag(static_cast<int>(tags[t]));
+    out.end_line();
+  }
   out.end_section();
   os << "$EndEntities\n";
 
@@ -174,16 +186,19 @@ void write_MSH_to(std::ostream& os, const std::string& filename,
 
   const std::size_t number_of_hexahedra = mesh.number_of_hexahedra();
   const std::size_t number_of_elements = number_of_hexahedra + mesh.boundary_quads().size();
-  const std::size_t number_of_blocks = (number_of_hexahedra > 0 ? 1 : 0) + present_surfaces.size();
+  std::size_t volume_blocks = 0;
+  for(const auto& cells : hexahedra_of_volume) volume_blocks += cells.empty() ? 0 : 1;
+  const std::size_t number_of_blocks = volume_blocks + present_surfaces.size();
   os << "$Elements\n";
   out.count(number_of_blocks); out.count(number_of_elements); out.count(number_of_elements > 0 ? 1 : 0);
   out.count(number_of_elements); out.end_line();
   const int msh_hexahedron = 5;
   const int msh_quadrangle = 3;
-  if(number_of_hexahedra > 0)
+  for(std::size_t b = 0; b < volumes; ++b)
   {
-    out.tag(3); out.tag(1); out.tag(msh_hexahedron); out.count(number_of_hexahedra); out.end_line();
-    for(std::size_t h = 0; h < number_of_hexahedra; ++h)
+    if(hexahedra_of_volume[b].empty()) continue;
+    out.tag(3); out.tag(int(b + 1)); out.tag(msh_hexahedron); out.count(hexahedra_of_volume[b].size()); out.end_line();
+    for(std::size_t h : hexahedra_of_volume[b])
     {
       out.count(h + 1);
       for(std::size_t v : mesh.hexahedra()[h]) out.count(v + 1);
@@ -214,7 +229,10 @@ void write_MSH_to(std::ostream& os, const std::string& filename,
 /// byte order, which the format's header records) or ASCII.
 ///
 /// - One discrete volume entity (tag 1, physical group 3D tag 1 "volume") holds all nodes and
-///   the hexahedra (element type 5, node order of `Hexahedral_mesh_3`, which is Gmsh's).
+///   the hexahedra (element type 5, node order of `Hexahedral_mesh_3`, which is Gmsh's). An
+///   assembly's mesh (`Hexahedral_mesh_3::block_ids()` not empty) has one volume entity and one
+///   physical volume "part k" per block k instead, each holding its hexahedra; all nodes are
+///   still classified on volume 1.
 /// - One discrete surface entity per boundary tag present in the mesh; its tag and its 2D
 ///   physical group tag are the `Boundary_tag` value: 1 "source_cap", 2 "target_cap",
 ///   3 "linking_sides". The boundary quadrilaterals (element type 3, outward oriented) go to

@@ -107,6 +107,11 @@ void write_VTU_appended_data(std::ostream& os, const Hexahedral_mesh_3<Point_3>&
       sink.put(std::uint64_t(8 * h));
       for(double value : field.values) sink.put(value);
     }
+    if(!mesh.block_ids().empty())
+    {
+      sink.put(std::uint64_t(4 * h));
+      for(std::size_t b : mesh.block_ids()) sink.put(std::int32_t(b));
+    }
   }
   os << "\n  </AppendedData>\n";
 }
@@ -197,9 +202,10 @@ void write_VTU_to(std::ostream& os, const std::string& filename,
   }
   os << "      </Cells>\n";
 
-  if(!cell_fields.empty())
+  const bool has_blocks = !mesh.block_ids().empty();
+  if(!cell_fields.empty() || has_blocks)
   {
-    os << "      <CellData Scalars=\"" << internal::xml_escaped(cell_fields.front().name) << "\">\n";
+    os << "      <CellData Scalars=\"" << internal::xml_escaped(cell_fields.empty() ? std::string("BlockId") : cell_fields.front().name) << "\">\n";
     for(const Cell_scalar_field& field : cell_fields)
     {
       os << "        ";
@@ -212,6 +218,22 @@ void write_VTU_to(std::ostream& os, const std::string& filename,
         os.put('\n');
       }
       os << end_ascii_array;
+    }
+    if(has_blocks)
+    {
+      // An assembly's part of each hexahedron (1 + its position in the input).
+      os << "        ";
+      array("Int32", "BlockId", 1, 4 * h);
+      if(!binary)
+      {
+        for(std::size_t b : mesh.block_ids())
+        {
+          os << "          ";
+          internal::write_number(os, b);
+          os.put('\n');
+        }
+        os << end_ascii_array;
+      }
     }
     os << "      </CellData>\n";
   }
@@ -227,7 +249,8 @@ void write_VTU_to(std::ostream& os, const std::string& filename,
 /// \ingroup PkgSweepMesher3IO
 /// Writes `mesh` as a VTK XML UnstructuredGrid (`.vtu`): the hexahedra as VTK_HEXAHEDRON cells
 /// (type 12, the node order of `Hexahedral_mesh_3`), the points as doubles, and one Float64
-/// cell-data array per entry of `cell_fields`. `File_encoding::BINARY` (the default) puts the
+/// cell-data array per entry of `cell_fields`, then, for an assembly's mesh, the Int32 array
+/// `BlockId` (`Hexahedral_mesh_3::block_ids()`). `File_encoding::BINARY` (the default) puts the
 /// arrays in one raw appended block (UInt64 sizes, the machine's byte order, as VTK, ParaView and
 /// meshio read it); `File_encoding::ASCII` writes them as text in full double precision.
 /// Boundary quadrilaterals are not written (use `write_MSH()` or `write_MEDIT()` for them).

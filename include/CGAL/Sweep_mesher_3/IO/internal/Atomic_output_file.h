@@ -178,6 +178,14 @@ void check_mesh_for_output(const Hexahedral_mesh_3<Point_3>& mesh, const std::st
         throw output_error(filename, "boundary quadrilateral " + std::to_string(q) +
                                      " refers to vertex " + std::to_string(v) + " but the mesh has " +
                                      std::to_string(n) + " vertices");
+  const auto& blocks = mesh.block_ids();
+  if(!blocks.empty() && blocks.size() != mesh.number_of_hexahedra())
+    throw output_error(filename, "the mesh has " + std::to_string(blocks.size()) + " block ids for " +
+                                   std::to_string(mesh.number_of_hexahedra()) + " hexahedra");
+  for(std::size_t h = 0; h < blocks.size(); ++h)
+    if(blocks[h] == 0 || blocks[h] > std::size_t(2147483647))
+      throw output_error(filename, "hexahedron " + std::to_string(h) + " has block id " + std::to_string(blocks[h]) +
+                                     "; block ids start at 1");
 }
 
 } // namespace internal

@@ -89,26 +89,36 @@ private:
   double quantum_ = local_coordinate_quantum;
 };
 
-// The solid's local frame, and its points moved into it. When the rounding would flatten a
-// triangle (a feature near 1e-10 of the part), the points are moved unrounded.
-template <class Mesh> Local_frame move_to_local_frame(Mesh& solid)
+// The local frame of solids (an assembly's, or one solid's), and their points moved into it:
+// all in the frame of their common box, so that points two solids share stay equal. When the
+// rounding would flatten a triangle (a feature near 1e-10 of the part), the points are moved
+// unrounded.
+template <class MeshIterator> Local_frame move_to_local_frame(MeshIterator first, MeshIterator beyond)
 {
   Bbox_3 box;
-  for(auto v : solid.vertices()) box += solid.point(v).bbox();
+  for(MeshIterator solid = first; solid != beyond; ++solid)
+    for(auto v : solid->vertices()) box += solid->point(v).bbox();
   Local_frame frame(box);
   const auto flattens_a_triangle = [&] {
-    for(auto f : solid.faces())
-    {
-      const auto h = solid.halfedge(f);
-      if(CGAL::collinear(frame.to_local(solid.point(solid.source(h))), frame.to_local(solid.point(solid.target(h))),
-                         frame.to_local(solid.point(solid.target(solid.next(h))))))
-        return true;
-    }
+    for(MeshIterator solid = first; solid != beyond; ++solid)
+      for(auto f : solid->faces())
+      {
+        const auto h = solid->halfedge(f);
+        if(CGAL::collinear(frame.to_local(solid->point(solid->source(h))), frame.to_local(solid->point(solid->target(h))),
+                           frame.to_local(solid->point(solid->target(solid->next(h))))))
+          return true;
+      }
     return false;
   };
   if(flattens_a_triangle()) frame = frame.unrounded();
-  for(auto v : solid.vertices()) solid.point(v) = frame.to_local(solid.point(v));
+  for(MeshIterator solid = first; solid != beyond; ++solid)
+    for(auto v : solid->vertices()) solid->point(v) = frame.to_local(solid->point(v));
   return frame;
+}
+
+template <class Mesh> Local_frame move_to_local_frame(Mesh& solid)
+{
+  return move_to_local_frame(&solid, &solid + 1);
 }
 
 } // namespace internal

@@ -21,6 +21,7 @@
 #include <CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Annular_correspondence.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Discretized_curve.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Given_cap_mesh.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -55,6 +56,10 @@ struct Solid_sweep_settings
   Band_correspondence band_correspondence = Band_correspondence::BETTER_OF_BOTH;
   Hexahedral_optimization_options optimization;
   double length_unit = 1; // the length of one unit of the solid's coordinates, for the report
+  // Quadrilaterals that neighbours in an assembly made on parts of the source cap (see
+  // Given_cap_mesh.h): kept node for node; the rest of the cap is meshed around them.
+  std::vector<Given_cap_mesh<Point_3>> given_source_meshes;
+  double default_size_diagonal = 0; // the default size's diagonal (an assembly's); 0: the solid's
 };
 
 // A linking face's surface as the sides of a sweep query it: for a band cut along a seam,
@@ -116,6 +121,7 @@ public:
     parameterize_faces();
     stage_done("parameterize", std::to_string(2 + topology_->number_of_linking_faces()) + " faces");
     collect_face_curves();
+    match_given_source_meshes();
     choose_element_size();
     choose_interval_counts();
     // An annular band's nodes are paired across it by the shift that best fits an affine map of
@@ -133,6 +139,10 @@ public:
     }
     return sweep_with_better_of_both_pairings();
   }
+
+  // For each node of the source cap (level 0 of the mesh `run()` returns), the given mesh and
+  // its node that it is, or (-1, -1) for a node of this sweep's own.
+  const std::vector<std::pair<std::size_t, std::size_t>>& given_node_of_source_node() const { return given_node_of_source_node_; }
 
 private:
   // Band_correspondence::BETTER_OF_BOTH: the affine pairing first, the closest one when the
@@ -356,14 +366,125 @@ private:
     }
   }
 
+  static Eigen::Vector3d to_vector(const Point_3& p)
+  {
+    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+
+  double solid_diagonal() const
+  {
+    Bbox_3 box;
+    for(Vertex_index v : solid_.vertices()) box += solid_.point(v).bbox();
+    return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                     CGAL::square(box.zmax() - box.zmin()));
+  }
+
+  static Sweep_error given_mesh_error(const std::string& what)
+  {
+    return Sweep_error(Error_code::ASSEMBLY_MISMATCH, "the neighbour's quadrilaterals on the source cap " + what);
+  }
+
+  // Where the given meshes' border nodes lie on the source cap's boundary loops: each border
+  // loop of a given mesh lies all on them (the shared face reaches the cap's border) or all
+  // inside the cap (an imprint, around which the cap is meshed). A band's bottom curves that
+  // carry given nodes take them as their nodes.
+  void match_given_source_meshes()
+  {
+    given_bottoms_.assign(curves_.size(), {});
+    for(std::size_t b = 0; b < curves_.size(); ++b) given_bottoms_[b].assign(curves_[b].size(), std::nullopt);
+    imprint_loops_.clear();
+    const auto& given = settings_.given_source_meshes;
+    if(given.empty()) return;
+    const double tolerance = 1e-7 * solid_diagonal();
+    std::vector<std::vector<std::vector<Eigen::Vector3d>>> bottom(curves_.size());
+    std::vector<std::vector<std::vector<std::pair<double, Polyline_position>>>> on_curve(curves_.size());
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+      for(const Face_curves& c : curves_[b])
+      {
+        bottom[b].push_back(polyline_of(solid_, c.bottom));
+        on_curve[b].emplace_back();
+      }
+    for(std::size_t g = 0; g < given.size(); ++g)
+    {
+      const std::vector<std::vector<std::size_t>> loops = border_loops_of_quads(given[g].quads);
+      if(loops.empty()) throw given_mesh_error("have no simple border");
+      for(const std::vector<std::size_t>& loop : loops)
+      {
+        std::size_t on_border = 0;
+        for(std::size_t node : loop)
+        {
+          const Eigen::Vector3d p = to_vector(given[g].points[node]);
+          bool found = false;
+          for(std::size_t b = 0; b < curves_.size(); ++b)
+            for(std::size_t q = 0; q < curves_[b].size(); ++q)
+            {
+              const auto at = nearest_position_on_polyline(bottom[b][q], p);
+              if(at.second > tolerance) continue;
+              const std::vector<double> length = cumulative_arc_lengths(bottom[b][q]);
+              const Polyline_position& x = at.first;
+              on_curve[b][q].emplace_back((1 - x.t) * length[x.segment] + x.t * length[x.segment + 1], x);
+              found = true;
+            }
+          on_border += found ? 1 : 0;
+        }
+        if(on_border == 0) imprint_loops_.push_back({g, loop});
+        else if(on_border != loop.size())
+          throw given_mesh_error("touch the cap's boundary at " + std::to_string(on_border) + " of their " +
+                                 std::to_string(loop.size()) + " border nodes only (a shared face that reaches part of a "
+                                 "cap's border is not supported yet)");
+      }
+    }
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+    {
+      std::size_t carrying = 0;
+      for(const auto& nodes : on_curve[b]) carrying += nodes.empty() ? 0 : 1;
+      if(carrying == 0) continue;
+      if(carrying != curves_[b].size())
+        throw given_mesh_error("cover part of a boundary loop of the cap only");
+      for(std::size_t q = 0; q < curves_[b].size(); ++q)
+      {
+        auto nodes = on_curve[b][q];
+        const double total = polyline_length(bottom[b][q]);
+        const bool annular = curves_[b][q].annular;
+        if(annular)
+          for(auto& node : nodes)
+            if(node.first > total - tolerance) node = {0., Polyline_position{0, 0.}}; // the seam vertex at s = 1 is s = 0
+        std::sort(nodes.begin(), nodes.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+        std::vector<std::pair<double, Polyline_position>> distinct;
+        for(const auto& node : nodes)
+          if(distinct.empty() || node.first - distinct.back().first > tolerance) distinct.push_back(node);
+        std::vector<Polyline_position> positions;
+        for(const auto& node : distinct) positions.push_back(node.second);
+        if(annular)
+        {
+          const std::size_t n = distinct.size();
+          if(n < 3) throw given_mesh_error("have fewer than 3 nodes on a boundary loop of the cap");
+          // The band's node k is at s_0 + k / n (annular_side()): a uniform loop, as every
+          // annular band's nodes are.
+          for(std::size_t k = 0; k < n; ++k)
+            if(std::abs((distinct[k].first - distinct[0].first) / total - double(k) / double(n)) > 1e-6)
+              throw given_mesh_error("are not evenly spaced along a closed boundary loop of the cap (not supported yet)");
+          positions.push_back(positions.front());
+        }
+        else
+        {
+          if(distinct.size() < 2 || distinct.front().first > tolerance || distinct.back().first < total - tolerance)
+            throw given_mesh_error("have no node at a corner of the linking face " +
+                                   std::to_string(topology_->bands[b].mappable_faces[q].patch) +
+                                   " (the neighbour's face is split elsewhere than this solid's)");
+          positions.front() = Polyline_position{0, 0.};
+          positions.back() = Polyline_position{bottom[b][q].size() - 2, 1.};
+        }
+        given_bottoms_[b][q] = positions;
+      }
+    }
+  }
+
   // The size given, or the bounding-box diagonal / 30 lowered so that the chords of the caps'
   // curved boundaries lose at most `default_volume_budget` of the volume.
   void choose_element_size()
   {
-    Bbox_3 box;
-    for(Vertex_index v : solid_.vertices()) box += solid_.point(v).bbox();
-    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                      CGAL::square(box.zmax() - box.zmin()));
+    const double diagonal = settings_.default_size_diagonal > 0 ? settings_.default_size_diagonal : solid_diagonal();
     h_ = settings_.element_size > 0 ? settings_.element_size : diagonal / 30;
     if(!(settings_.element_size > 0))
     {
@@ -407,7 +528,11 @@ private:
       // Each side of a linking face gets an even number of boundary edges, so every loop is even
       // too: an odd side forces the cap's quadrilateral mesher into a parity path across the cap
       // (measured: the toothed prism at size 0.2 goes from min 0.54 / mean 0.77 to 0.82 / 0.91).
-      const std::vector<std::size_t> band_counts = even_interval_counts(lengths, 1.);
+      std::vector<std::size_t> band_counts = even_interval_counts(lengths, 1.);
+      // Sides that carry a neighbour's nodes keep them.
+      const std::size_t b = counts_.size();
+      for(std::size_t q = 0; q < band_counts.size(); ++q)
+        if(given_bottoms_[b][q]) band_counts[q] = given_bottoms_[b][q]->size() - 1;
       counts_.push_back(band_counts);
     }
     m_ = settings_.layers > 0
@@ -418,15 +543,19 @@ private:
 
   // The nodes of one mappable linking face with their parameters in the face and in the caps.
   typename Mesher::Linking_side mappable_side(const Face_curves& c, const Patch_surface& face, std::size_t n,
+                                               const std::optional<std::vector<Polyline_position>>& given_bottom,
                                                std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv) const
   {
     const auto size_at = [this](const Eigen::Vector3d& x) { return local_size(x); };
     // Harmonic parameterizations distort lengths: levels are respaced by arc length.
     typename Mesher::Linking_side side{Side_surface(face, false), {}, {}, {}, {}, Level_spacing::ARC_LENGTH};
-    const auto bottom = size_field_.is_uniform() ? discretize(solid_, c.bottom, n) : discretize(solid_, c.bottom, n, size_at);
-    // With local sizes the target side copies the source side's grading: the sweep carries
-    // the source cap's mesh to every level, so straight columns need the same fractions.
-    const auto top = size_field_.is_uniform() ? discretize(solid_, c.top, n) : discretize_like(solid_, c.top, bottom);
+    Discretized_curve<Mesh> bottom;
+    if(given_bottom) bottom = Discretized_curve<Mesh>{c.bottom, *given_bottom};
+    else bottom = size_field_.is_uniform() ? discretize(solid_, c.bottom, n) : discretize(solid_, c.bottom, n, size_at);
+    // With local sizes (or a neighbour's nodes) the target side copies the source side's
+    // grading: the sweep carries the source cap's mesh to every level, so straight columns
+    // need the same fractions.
+    const auto top = size_field_.is_uniform() && !given_bottom ? discretize(solid_, c.top, n) : discretize_like(solid_, c.top, bottom);
     const auto in_face = [&face](Vertex_index v, std::size_t) { return face.uv_of(v); };
     source_uv = bottom.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return source_cap_->uv_of(v); });
     target_uv = top.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return target_cap_->uv_of(v); });
@@ -442,14 +571,18 @@ private:
   // by `lean` (annular_correspondence_shift()). Annular bands keep arc-length nodes: their
   // correspondence is searched by fractions.
   typename Mesher::Linking_side annular_side(const Face_curves& c, const Patch_surface& face, std::size_t n,
+                                              const std::optional<std::vector<Polyline_position>>& given_bottom,
                                               std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv)
   {
     typename Mesher::Linking_side side{Side_surface(face, true), {}, {}, {}, {}, Level_spacing::ARC_LENGTH_CLOSED_BAND};
-    const auto bottom = discretize(solid_, c.bottom, n);
+    // A neighbour's nodes start anywhere on the loop (at s_0), evenly spaced; ours at the seam.
+    const auto bottom = given_bottom ? Discretized_curve<Mesh>{c.bottom, *given_bottom} : discretize(solid_, c.bottom, n);
     source_uv = bottom.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return source_cap_->uv_of(v); });
-    const auto bottom_uv = bottom.template parameters<Point_2>([&](Vertex_index v, std::size_t index) {
+    auto bottom_uv = bottom.template parameters<Point_2>([&](Vertex_index v, std::size_t index) {
       return face.uv_of(v, index + 1 == c.bottom.size() ? Seam_copy::AT_S_1 : Seam_copy::AT_S_0);
     });
+    if(given_bottom) bottom_uv.back() = Point_2(bottom_uv.front().x() + 1, bottom_uv.front().y());
+    const double s0 = given_bottom ? CGAL::to_double(bottom_uv.front().x()) : 0.;
     std::vector<Eigen::Vector3d> bottom_points;
     const std::vector<Eigen::Vector3d> bottom_polyline = polyline_of(solid_, c.bottom);
     for(std::size_t k = 0; k < n; ++k) bottom_points.push_back(point_on_polyline(bottom_polyline, bottom.nodes[k]));
@@ -473,11 +606,16 @@ private:
       closest);
     // Shifts closer than half a node apart pair the nodes alike.
     if(std::abs(affine - closest - std::round(affine - closest)) > 0.5 / double(n)) other_correspondence_differs_ = true;
-    const double lean = correspondence_ == Band_correspondence::AFFINE_CAPS ? affine : closest;
+    // Target node k at k / n + shift; node k's column leans from s_0 + k / n by `lean`.
+    // (The shortest lean for the closest pairing; the affine one within half a turn of it.
+    // With s_0 = 0 these are the shifts as found.)
+    const double closest_lean = given_bottom ? closest - s0 - std::round(closest - s0) : closest;
+    const double lean = correspondence_ != Band_correspondence::AFFINE_CAPS ? closest_lean
+                        : given_bottom ? (affine - s0) - std::round(affine - s0 - closest_lean) : affine;
     target_uv.clear();
     for(std::size_t k = 0; k <= n; ++k)
     {
-      const double f = double(k) / double(n) + lean;
+      const double f = s0 + double(k) / double(n) + lean;
       target_uv.push_back(target_uv_at(f));
       side.top.emplace_back(f, 1.);
       side.bottom.push_back(bottom_uv[k]);
@@ -487,8 +625,8 @@ private:
     for(const Point_2& p : seam)
     {
       const double t = CGAL::to_double(p.y());
-      side.left.emplace_back(t * lean, t);
-      side.right.emplace_back(1 + t * lean, t);
+      side.left.emplace_back(s0 + t * lean, t);
+      side.right.emplace_back(s0 + 1 + t * lean, t);
     }
     return side;
   }
@@ -507,8 +645,9 @@ private:
       {
         const Face_curves& c = curves_[b][q];
         std::vector<Point_2> source_uv, target_uv;
-        sides.push_back(c.annular ? annular_side(c, face_surfaces_[b][q], counts_[b][q], source_uv, target_uv)
-                                  : mappable_side(c, face_surfaces_[b][q], counts_[b][q], source_uv, target_uv));
+        const auto& given = given_bottoms_[b][q];
+        sides.push_back(c.annular ? annular_side(c, face_surfaces_[b][q], counts_[b][q], given, source_uv, target_uv)
+                                  : mappable_side(c, face_surfaces_[b][q], counts_[b][q], given, source_uv, target_uv));
         // Each side's bottom (top) but its last node, which starts the next side.
         source_loops_uv_.back().insert(source_loops_uv_.back().end(), source_uv.begin(), source_uv.end() - 1);
         target_loops_uv_.back().insert(target_loops_uv_.back().end(), target_uv.begin(), target_uv.end() - 1);
@@ -560,9 +699,13 @@ private:
     const double step = 1e-5 * uv_extent;
     // Each boundary node gets one quad or two to suit both caps (a square's corner swept to a circle).
     const Paired_boundary_angles target_angles{interior_angles_of_uv_loops(target_loops_uv_)};
-    make_quad_mesh_of_uv_domain(source_mesh_, source_loops_uv_,
-                                [&](const Point_2& p) { return size_in_uv(p, mean_ratio, step); }, *source_cap_,
-                                target_angles);
+    const auto size_at = [&](const Point_2& p) { return size_in_uv(p, mean_ratio, step); };
+    given_node_of_source_node_.clear();
+    if(settings_.given_source_meshes.empty())
+      make_quad_mesh_of_uv_domain(source_mesh_, source_loops_uv_, size_at, *source_cap_, target_angles);
+    else
+      mesh_source_cap_around_given_meshes(size_at, target_angles);
+    given_node_of_source_node_.resize(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
     report_.source_quads = source_mesh_.number_of_faces();
     double worst = 1, sum = 0;
     for(auto f : source_mesh_.faces())
@@ -576,6 +719,120 @@ private:
     }
     report_.source_cap_min_scaled_jacobian = worst;
     report_.source_cap_mean_scaled_jacobian = report_.source_quads > 0 ? sum / double(report_.source_quads) : 0.;
+  }
+
+  static double uv_area(const std::array<Point_2, 4>& q)
+  {
+    const double ax = CGAL::to_double(q[2].x() - q[0].x()), ay = CGAL::to_double(q[2].y() - q[0].y());
+    const double bx = CGAL::to_double(q[3].x() - q[1].x()), by = CGAL::to_double(q[3].y() - q[1].y());
+    return 0.5 * (ax * by - ay * bx);
+  }
+
+  // Step 1 in an assembly: the given meshes as they are, and the rest of the cap (bounded by
+  // the loops that carry no given node and by the imprints' loops) meshed around them, its
+  // nodes on the imprints being the given ones.
+  template <class SizeAt>
+  void mesh_source_cap_around_given_meshes(const SizeAt& size_at, const Paired_boundary_angles& target_angles)
+  {
+    const auto& given = settings_.given_source_meshes;
+    const double tolerance = 1e-6 * solid_diagonal();
+    std::vector<std::vector<Point_2>> given_uv(given.size());
+    for(std::size_t g = 0; g < given.size(); ++g)
+      for(const Point_3& p : given[g].points)
+      {
+        const auto at = uv_of_point_on_patch(*source_cap_, p);
+        if(at.second > tolerance)
+        {
+          std::ostringstream msg;
+          msg << "do not lie on it (a node is " << at.second / solid_diagonal() << " of the part's diagonal away)";
+          throw given_mesh_error(msg.str());
+        }
+        given_uv[g].push_back(at.first);
+      }
+    std::vector<std::vector<Point_2>> loops;
+    Paired_boundary_angles paired;
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+      if(!given_bottoms_[b].front())
+      {
+        loops.push_back(source_loops_uv_[b]);
+        paired.angles.push_back(target_angles.angles[b]);
+      }
+    const std::size_t band_loops = loops.size();
+    if(imprint_loops_.empty() && band_loops > 0 && band_loops < curves_.size())
+      throw given_mesh_error("cover some of the cap's boundary loops and leave others: they would cover a hole of the cap");
+    for(const Given_loop& imprint : imprint_loops_)
+    {
+      loops.emplace_back();
+      for(std::size_t node : imprint.nodes) loops.back().push_back(given_uv[imprint.mesh][node]);
+    }
+    if(!imprint_loops_.empty())
+    {
+      const std::vector<std::vector<double>> own = interior_angles_of_uv_loops(loops);
+      paired.angles.insert(paired.angles.end(), own.begin() + band_loops, own.end());
+    }
+    source_mesh_ = Mesh();
+    Quad_mesh_of_uv_domain_report rest;
+    if(!loops.empty()) rest = make_quad_mesh_of_uv_domain(source_mesh_, loops, size_at, *source_cap_, paired);
+    auto uv = source_mesh_.template add_property_map<Vertex_index, Point_2>("v:uv", Point_2(0, 0)).first;
+    given_node_of_source_node_.assign(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
+    std::vector<std::vector<Vertex_index>> vertex_of(given.size());
+    for(std::size_t g = 0; g < given.size(); ++g) vertex_of[g].assign(given[g].points.size(), Mesh::null_vertex());
+    for(std::size_t k = band_loops; k < loops.size(); ++k)
+    {
+      const Given_loop& imprint = imprint_loops_[k - band_loops];
+      for(std::size_t i = 0; i < imprint.nodes.size(); ++i)
+      {
+        const Vertex_index v(Vertex_index(rest.loop_first_vertex[k] + i));
+        vertex_of[imprint.mesh][imprint.nodes[i]] = v;
+        source_mesh_.point(v) = given[imprint.mesh].points[imprint.nodes[i]];
+        given_node_of_source_node_[std::size_t(v)] = {imprint.mesh, imprint.nodes[i]};
+      }
+    }
+    // The given quads turn the way the cap's own do (counterclockwise in uv when there are none).
+    double own_sign = 1;
+    for(auto f : source_mesh_.faces())
+    {
+      std::array<Point_2, 4> q;
+      std::size_t i = 0;
+      for(auto v : vertices_around_face(source_mesh_.halfedge(f), source_mesh_)) q[i++ % 4] = uv[v];
+      own_sign = uv_area(q) < 0 ? -1 : 1;
+      break;
+    }
+    for(std::size_t g = 0; g < given.size(); ++g)
+    {
+      for(std::size_t j = 0; j < given[g].points.size(); ++j)
+        if(vertex_of[g][j] == Mesh::null_vertex())
+        {
+          vertex_of[g][j] = source_mesh_.add_vertex(given[g].points[j]);
+          uv[vertex_of[g][j]] = given_uv[g][j];
+          given_node_of_source_node_.emplace_back(g, j);
+        }
+      for(std::array<std::size_t, 4> quad : given[g].quads)
+      {
+        const std::array<Point_2, 4> q{given_uv[g][quad[0]], given_uv[g][quad[1]], given_uv[g][quad[2]], given_uv[g][quad[3]]};
+        if(uv_area(q) * own_sign < 0) std::swap(quad[1], quad[3]);
+        if(source_mesh_.add_face(vertex_of[g][quad[0]], vertex_of[g][quad[1]], vertex_of[g][quad[2]], vertex_of[g][quad[3]]) ==
+           Mesh::null_face())
+          throw given_mesh_error("overlap the cap's other quadrilaterals");
+      }
+    }
+    // The quads must cover the cap: shared faces that overlap, or that are not where the cap
+    // is, show here.
+    double area = 0;
+    for(auto f : source_mesh_.faces())
+    {
+      std::array<Eigen::Vector3d, 4> x;
+      std::size_t i = 0;
+      for(auto v : vertices_around_face(source_mesh_.halfedge(f), source_mesh_)) x[i++ % 4] = to_vector(source_mesh_.point(v));
+      area += 0.5 * (x[2] - x[0]).cross(x[3] - x[1]).norm();
+    }
+    const double cap_area = topology_->patches.patches[topology_->source_patch].area;
+    if(std::abs(area - cap_area) > 0.02 * cap_area)
+    {
+      std::ostringstream msg;
+      msg << "and the cap's own cover " << area / cap_area << " of the cap's area (they overlap or leave a gap)";
+      throw given_mesh_error(msg.str());
+    }
   }
 
   // Steps 2 and 4: the paper's projection and inner layers, then the optimization.
@@ -627,6 +884,15 @@ private:
   Mesher mesher_;
   std::vector<std::vector<Point_2>> source_loops_uv_, target_loops_uv_;
   Mesh source_mesh_;
+  // A given mesh's border loop that lies inside the source cap.
+  struct Given_loop
+  {
+    std::size_t mesh;
+    std::vector<std::size_t> nodes;
+  };
+  std::vector<std::vector<std::optional<std::vector<Polyline_position>>>> given_bottoms_; // by band and face
+  std::vector<Given_loop> imprint_loops_;
+  std::vector<std::pair<std::size_t, std::size_t>> given_node_of_source_node_;
 };
 
 } // namespace internal

@@ -1,0 +1,199 @@
+#!/usr/bin/python3
+"""Assemblies for sweep_mesh's assembly mode (issue 13): several solids that touch.
+
+    /usr/bin/python3 make_assemblies.py [--out DIR]
+
+writes DIR/<assembly>/part<k>.off (k = 1, 2, ...) and DIR/assemblies.json. Each assembly is
+drawn with Gmsh's OpenCASCADE kernel as a designer would (cylinders and boxes placed to touch),
+imprinted with OCC's boolean fragment, and triangulated once by Gmsh (Frontal-Delaunay,
+curvature sizing 24 elements per 2 pi): a surface that two parts share is meshed once, so both
+parts' files have the same triangles there, as a CAD export of an imprinted and merged assembly
+has. Each part is checked (closed, oriented outward, vertex manifold, one component, volume
+within 1 % of OCC's) by the helpers of test/Sweep_mesher_3/data/solids/make_solids.py.
+
+`"imprinted": false` assemblies are the same parts triangulated one by one (no fragment): the
+touching faces then have different triangles, which sweep_mesh must refuse with its reason.
+`"supported": false` ones are imprinted but need what sweep_mesh does not do yet (a surface shared
+by linking sides); `reason_words` are words the refusal must contain.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+import gmsh
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", "..", "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "test", "Sweep_mesher_3", "data", "solids"))
+import make_solids as ms  # noqa: E402
+
+PER_2PI = 24
+
+
+def stacked_cylinders():
+    occ = gmsh.model.occ
+    occ.addCylinder(0, 0, 0, 0, 0, 0.6, 1.0)
+    occ.addCylinder(0, 0, 0.6, 0, 0, 0.5, 0.7)
+    occ.addCylinder(0, 0, 1.1, 0, 0, 0.8, 0.4)
+    return dict(description="three coaxial cylinders stacked along z, radii 1, 0.7 and 0.4: "
+                            "each end disc imprinted on the larger cylinder's top")
+
+
+def segmented_tube():
+    occ = gmsh.model.occ
+    z = 0.0
+    for length in (1.0, 0.5, 1.5):
+        outer = occ.addCylinder(0, 0, z, 0, 0, length, 1.0)
+        inner = occ.addCylinder(0, 0, z, 0, 0, length, 0.45)
+        occ.cut([(3, outer)], [(3, inner)])
+        z += length
+    return dict(description="a tube (radii 1 and 0.45) cut across into three segments of lengths 1, 0.5 "
+                            "and 1.5: annular caps shared whole")
+
+
+def pins_on_plate():
+    occ = gmsh.model.occ
+    occ.addBox(0, 0, 0, 4, 2.5, 0.5)
+    occ.addCylinder(1, 1.25, 0.5, 0, 0, 1.2, 0.45)
+    occ.addCylinder(3, 1.25, 0.5, 0, 0, 0.8, 0.3)
+    return dict(description="a 4 x 2.5 x 0.5 plate with two pins standing on it (radii 0.45 and 0.3): "
+                            "two discs imprinted on the plate's top")
+
+
+def box_tower():
+    occ = gmsh.model.occ
+    z = 0.0
+    for height in (0.8, 0.4, 1.2):
+        occ.addBox(0, 0, z, 2, 1, height)
+        z += height
+    return dict(description="three 2 x 1 boxes stacked (heights 0.8, 0.4, 1.2): rectangular caps shared whole")
+
+
+def boxes_in_a_row():
+    occ = gmsh.model.occ
+    for x, width in ((0, 1.0), (1.0, 0.6), (1.6, 1.4)):
+        occ.addBox(x, 0, 0, width, 1.2, 0.7)
+    return dict(description="three boxes side by side along x (widths 1, 0.6, 1.4): each shared face "
+                            "is a cap of both, swept across the row")
+
+
+def boxes_around_a_corner():
+    occ = gmsh.model.occ
+    occ.addBox(0, 0, 0, 1, 1, 1)
+    occ.addBox(1, 0, 0, 1, 1, 1)
+    occ.addBox(0, 1, 0, 1, 1, 1)
+    return dict(description="a box with neighbours on two adjacent faces (an L): one of the shared faces "
+                            "is a linking side of the corner box", supported=False,
+                reason_words=["not one of its caps", "linking sides are not supported yet"])
+
+
+ASSEMBLIES = [
+    ("stacked_cylinders", stacked_cylinders, True),
+    ("segmented_tube", segmented_tube, True),
+    ("pins_on_plate", pins_on_plate, True),
+    ("box_tower", box_tower, True),
+    ("boxes_in_a_row", boxes_in_a_row, True),
+    ("boxes_around_a_corner", boxes_around_a_corner, True),
+    ("stacked_cylinders_not_imprinted", stacked_cylinders, False),
+]
+
+
+def triangles_of_volume(volume, index_of_tag):
+    tris = []
+    for dim, s in gmsh.model.getBoundary([(3, volume)], oriented=False, recursive=False):
+        etypes, _, enodes = gmsh.model.mesh.getElements(2, abs(s))
+        for et, en in zip(etypes, enodes):
+            assert et == 2, "unexpected element type %d" % et
+            tris.extend(np.asarray(en, int).reshape(-1, 3).tolist())
+    return np.array([[index_of_tag[int(n)] for n in t] for t in tris], int)
+
+
+def build(name, builder, imprinted):
+    gmsh.clear()
+    gmsh.model.add(name)
+    info = builder()
+    occ = gmsh.model.occ
+    occ.synchronize()
+    volumes = [tag for _, tag in gmsh.model.getEntities(3)]
+    if imprinted:
+        out, _ = occ.fragment([(3, v) for v in volumes[:1]], [(3, v) for v in volumes[1:]])
+        occ.synchronize()
+        volumes = [tag for dim, tag in out if dim == 3]
+    box = [min(gmsh.model.getBoundingBox(3, v)[k] for v in volumes) for k in range(3)] + \
+          [max(gmsh.model.getBoundingBox(3, v)[k] for v in volumes) for k in range(3, 6)]
+    diag = math.dist(box[:3], box[3:])
+    gmsh.option.setNumber("Mesh.MeshSizeMax", diag / 40)
+    gmsh.option.setNumber("Mesh.MeshSizeMin", 0.0)
+    gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", PER_2PI)
+    gmsh.option.setNumber("Mesh.MeshSizeFromPoints", 0)
+    gmsh.option.setNumber("Mesh.MeshSizeExtendFromBoundary", 1)
+    gmsh.option.setNumber("Mesh.Algorithm", 6)
+    parts = []
+    if imprinted:
+        gmsh.model.mesh.generate(2)
+        tags, coords, _ = gmsh.model.mesh.getNodes()
+        coords = np.asarray(coords, float).reshape(-1, 3)
+        index_of_tag = {int(t): i for i, t in enumerate(tags)}
+        for v in volumes:
+            parts.append((v, ms.merged_outward_surface(coords, triangles_of_volume(v, index_of_tag))))
+    else:
+        # Each part on its own: a model of its own, meshed alone.
+        specs = [(v, gmsh.model.getBoundingBox(3, v)) for v in volumes]
+        for k, (v, _) in enumerate(specs):
+            gmsh.model.mesh.clear()
+            for other in volumes:
+                gmsh.model.setVisibility([(3, other)], 1 if other == v else 0, recursive=True)
+            gmsh.model.mesh.generate(2)
+            tags, coords, _ = gmsh.model.mesh.getNodes()
+            coords = np.asarray(coords, float).reshape(-1, 3)
+            index_of_tag = {int(t): i for i, t in enumerate(tags)}
+            parts.append((v, ms.merged_outward_surface(coords, triangles_of_volume(v, index_of_tag))))
+    # Parts in a fixed order: by the lowest corner of their box (z, then y, then x).
+    parts.sort(key=lambda p: tuple(round(c, 9) for c in reversed(gmsh.model.getBoundingBox(3, p[0])[:3])))
+    out = []
+    for k, (v, (V, F)) in enumerate(parts):
+        occ_volume = occ.getMass(3, v)
+        assert ms.is_closed_oriented(F), (name, k)
+        assert ms.is_vertex_manifold(F, len(V)), (name, k)
+        assert ms.components(F, len(V)) == 1, (name, k)
+        vol = ms.signed_volume(V, F)
+        assert abs(vol / occ_volume - 1) < 0.01, (name, k, vol, occ_volume)
+        out.append(dict(file="part%d.off" % (k + 1), vertices=len(V), triangles=len(F), volume=occ_volume,
+                        triangulated_volume=vol, V=V, F=F))
+    info.update(name=name, imprinted=imprinted, diagonal=diag, supported=info.get("supported", True) and imprinted)
+    if not imprinted:
+        info["reason_words"] = ["not imprinted", "share no triangle"]
+    return out, info
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default=HERE)
+    args = ap.parse_args()
+    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.option.setNumber("General.NumThreads", 1)
+    gmsh.option.setNumber("Mesh.MaxRetries", 1)
+    catalogue = []
+    for name, builder, imprinted in ASSEMBLIES:
+        parts, info = build(name, builder, imprinted)
+        folder = os.path.join(args.out, name)
+        os.makedirs(folder, exist_ok=True)
+        for p in parts:
+            ms.write_off(os.path.join(folder, p["file"]), p.pop("V"), p.pop("F"), comment=info["description"])
+        info["parts"] = parts
+        info["total_volume"] = sum(p["volume"] for p in parts)
+        catalogue.append(info)
+        print("%-34s %d parts, %s triangles" % (name, len(parts), "+".join(str(p["triangles"]) for p in parts)))
+    gmsh.finalize()
+    with open(os.path.join(args.out, "assemblies.json"), "w") as f:
+        json.dump(catalogue, f, indent=1)
+        f.write("\n")
+
+
+if __name__ == "__main__":
+    main()

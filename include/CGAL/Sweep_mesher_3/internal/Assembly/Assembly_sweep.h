@@ -1,0 +1,432 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_ASSEMBLY_ASSEMBLY_SWEEP_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_ASSEMBLY_ASSEMBLY_SWEEP_H
+
+// Several solids that touch along shared surfaces, swept one after the other into one conformal
+// mesh: a part whose cap a meshed neighbour shares takes that neighbour's quadrilaterals on it
+// as they are (Given_cap_mesh.h) and sweeps from there, so that every node on a shared surface
+// is made once. The order follows the shared surfaces: a cap imprinted on a larger cap is meshed
+// with its own part first.
+
+#include <CGAL/Sweep_mesher_3/Assembly_sweep_report.h>
+#include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Assembly/Shared_surfaces.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Solid_sweep.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Surface_patches.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+namespace internal {
+
+// A visitor that names the part before each stage of its sweep.
+template <class Visitor>
+struct Part_visitor
+{
+  Visitor& visitor;
+  std::string part;
+  void after_stage(const std::string& stage, const std::string& summary) { visitor.after_stage(part + ": " + stage, summary); }
+  bool stop_requested() const { return visitor.stop_requested(); }
+};
+
+template <class Point_3, class Visitor>
+class Assembly_sweep
+{
+  typedef Surface_mesh<Point_3> Mesh;
+  typedef typename Mesh::Face_index Face_index;
+  typedef std::array<std::size_t, 4> Quad;
+
+  // A meshed part's caps: their faces (sorted indices) and their quadrilaterals in the
+  // assembly's node numbering.
+  struct Meshed_caps
+  {
+    std::vector<std::size_t> source_faces, target_faces;
+    std::vector<Quad> source_quads, target_quads;
+  };
+
+public:
+  // `parts`: closed, outward oriented, in one frame (the assembly's local frame).
+  Assembly_sweep(const std::vector<Mesh>& parts, const Solid_sweep_settings<Point_3>& settings,
+                 Assembly_sweep_report& report, Visitor& visitor)
+    : parts_(parts), settings_(settings), report_(report), visitor_(visitor)
+  {}
+
+  Hexahedral_mesh_3<Point_3> run()
+  {
+    surfaces_ = find_shared_surfaces(parts_);
+    check_touching_parts_share_triangles();
+    classify_surfaces();
+    order_parts();
+    std::ostringstream line;
+    line << parts_.size() << " parts, " << surfaces_.size() << " shared surfaces; meshing order";
+    for(std::size_t p : report_.meshing_order) line << ' ' << p + 1;
+    stage("assembly", line.str());
+    caps_.assign(parts_.size(), Meshed_caps());
+    report_.parts.assign(parts_.size(), Solid_sweep_report());
+    report_.hexahedra_of_part.assign(parts_.size(), 0);
+    for(std::size_t p : report_.meshing_order) sweep_part(p);
+    return merged_mesh();
+  }
+
+private:
+  void stage(const std::string& name, const std::string& summary)
+  {
+    visitor_.after_stage(name, summary);
+    if(visitor_.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage '" + name + "'");
+  }
+
+  static std::string part_name(std::size_t p) { return "part " + std::to_string(p + 1); }
+
+  static double diagonal_of(const Bbox_3& box)
+  {
+    return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                     CGAL::square(box.zmax() - box.zmin()));
+  }
+
+  // Touching parts that share no triangle are not imprinted: each part triangulated on its own
+  // leaves the touching faces with different triangles, and no conformal mesh can follow them.
+  void check_touching_parts_share_triangles() const
+  {
+    typedef typename Kernel_traits<Point_3>::Kernel K;
+    typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+    typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+    std::set<std::pair<std::size_t, std::size_t>> sharing;
+    for(const Shared_surface& s : surfaces_) sharing.insert({s.first_part, s.second_part});
+    std::vector<Bbox_3> boxes;
+    Bbox_3 all;
+    for(const Mesh& part : parts_)
+    {
+      Bbox_3 box;
+      for(auto v : part.vertices()) box += part.point(v).bbox();
+      boxes.push_back(box);
+      all += box;
+    }
+    const double tolerance = 1e-9 * diagonal_of(all);
+    for(std::size_t j = 0; j < parts_.size(); ++j)
+    {
+      std::optional<Tree> tree;
+      for(std::size_t i = 0; i < parts_.size(); ++i)
+      {
+        if(i == j || sharing.count({(std::min)(i, j), (std::max)(i, j)})) continue;
+        const Bbox_3 grown(boxes[j].xmin() - tolerance, boxes[j].ymin() - tolerance, boxes[j].zmin() - tolerance,
+                           boxes[j].xmax() + tolerance, boxes[j].ymax() + tolerance, boxes[j].zmax() + tolerance);
+        if(!CGAL::do_overlap(boxes[i], grown)) continue;
+        if(!tree) tree.emplace(faces(parts_[j]).first, faces(parts_[j]).second, parts_[j]);
+        // Touching along a surface, not along an edge or at a point: triangles of one part lie
+        // on the other (their centroids do).
+        std::size_t on = 0;
+        for(auto f : parts_[i].faces())
+        {
+          std::array<Point_3, 3> x;
+          std::size_t k = 0;
+          for(auto v : vertices_around_face(parts_[i].halfedge(f), parts_[i])) x[k++ % 3] = parts_[i].point(v);
+          const Point_3 c = CGAL::centroid(x[0], x[1], x[2]);
+          if(CGAL::squared_distance(tree->closest_point(c), c) <= tolerance * tolerance) ++on;
+        }
+        if(on > 0)
+          throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                            part_name(i) + " and " + part_name(j) + " touch (" + std::to_string(on) + " triangles of " +
+                              part_name(i) + " lie on the surface of " + part_name(j) +
+                              ") but share no triangle: the parts are not imprinted. Export the assembly imprinted "
+                              "and merged (a CAD kernel's fragment, or imprint and merge), so that touching faces "
+                              "have the same triangles; parts triangulated one by one are not supported yet");
+      }
+    }
+  }
+
+  // Whether the faces of `part` listed are exactly one face of its segmentation at sharp edges.
+  bool is_whole_face(std::size_t part, const std::vector<std::size_t>& faces) const
+  {
+    const auto& patches = patches_[part];
+    const std::size_t patch = patches.face_patch[faces.front()];
+    for(std::size_t f : faces)
+      if(patches.face_patch[f] != patch) return false;
+    return patches.patches[patch].faces.size() == faces.size();
+  }
+
+  // Each shared surface must be a whole face of at least one of its parts, which then goes
+  // first: the other part's cap carries it as an imprint.
+  void classify_surfaces()
+  {
+    patches_.clear();
+    for(const Mesh& part : parts_) patches_.push_back(make_surface_patches(part, settings_.sharp_edge_angle));
+    whole_in_first_.clear();
+    whole_in_second_.clear();
+    report_.interfaces.clear();
+    for(const Shared_surface& s : surfaces_)
+    {
+      const bool first = is_whole_face(s.first_part, s.first_faces), second = is_whole_face(s.second_part, s.second_faces);
+      if(!first && !second)
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                          part_name(s.first_part) + " and " + part_name(s.second_part) + " share a surface of " +
+                            std::to_string(s.first_faces.size()) + " triangles that is a whole face of neither (a face "
+                            "that ends inside faces of both parts): not supported yet; a shared surface must be a "
+                            "whole cap of at least one of the two parts");
+      whole_in_first_.push_back(first);
+      whole_in_second_.push_back(second);
+      Assembly_interface_report r;
+      r.first_part = s.first_part;
+      r.second_part = s.second_part;
+      r.triangles = s.first_faces.size();
+      r.role = first && second ? "cap of both" : "cap imprinted on a cap";
+      report_.interfaces.push_back(r);
+    }
+  }
+
+  // A part goes after every part whose whole face lies inside one of its faces; parts that
+  // share a whole face go in the order met. A cycle of imprints cannot be ordered.
+  void order_parts()
+  {
+    const std::size_t n = parts_.size();
+    std::vector<std::size_t> waiting_for(n, 0);
+    std::vector<std::vector<std::size_t>> before(n);
+    for(std::size_t k = 0; k < surfaces_.size(); ++k)
+    {
+      const Shared_surface& s = surfaces_[k];
+      if(whole_in_first_[k] == whole_in_second_[k]) continue;
+      const std::size_t earlier = whole_in_first_[k] ? s.first_part : s.second_part;
+      const std::size_t later = whole_in_first_[k] ? s.second_part : s.first_part;
+      before[earlier].push_back(later);
+      ++waiting_for[later];
+    }
+    std::vector<bool> done(n, false);
+    report_.meshing_order.clear();
+    for(std::size_t round = 0; round < n; ++round)
+    {
+      std::size_t next = n;
+      for(std::size_t p = 0; p < n && next == n; ++p)
+        if(!done[p] && waiting_for[p] == 0) next = p;
+      if(next == n)
+      {
+        std::string cycle;
+        for(std::size_t p = 0; p < n; ++p)
+          if(!done[p]) cycle += (cycle.empty() ? "" : ", ") + std::to_string(p + 1);
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                          "the caps of parts " + cycle + " are imprinted on each other in a cycle: no part can be swept first");
+      }
+      done[next] = true;
+      report_.meshing_order.push_back(next);
+      for(std::size_t later : before[next]) --waiting_for[later];
+    }
+  }
+
+  // A point on the part's triangles of a surface (the centroid of the largest), for the hints.
+  Point_3 point_on(std::size_t part, const std::vector<std::size_t>& faces) const
+  {
+    const Mesh& mesh = parts_[part];
+    double best = -1;
+    Point_3 at;
+    for(std::size_t f : faces)
+    {
+      std::array<Point_3, 3> x;
+      std::size_t i = 0;
+      for(auto v : vertices_around_face(mesh.halfedge(Face_index(f)), mesh)) x[i++ % 3] = mesh.point(v);
+      const double area = CGAL::to_double(CGAL::squared_area(x[0], x[1], x[2]));
+      if(area > best)
+      {
+        best = area;
+        at = CGAL::centroid(x[0], x[1], x[2]);
+      }
+    }
+    return at;
+  }
+
+  static std::vector<std::size_t> sorted(std::vector<std::size_t> v)
+  {
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+
+  // Part p's triangles of surface k, sorted, and the other part.
+  std::pair<std::vector<std::size_t>, std::size_t> side_of(std::size_t k, std::size_t p) const
+  {
+    const Shared_surface& s = surfaces_[k];
+    return s.first_part == p ? std::make_pair(sorted(s.first_faces), s.second_part)
+                             : std::make_pair(sorted(s.second_faces), s.first_part);
+  }
+
+  void sweep_part(std::size_t p)
+  {
+    std::vector<bool> meshed(parts_.size(), false);
+    for(std::size_t q : report_.meshing_order)
+    {
+      if(q == p) break;
+      meshed[q] = true;
+    }
+    Solid_sweep_settings<Point_3> settings = settings_;
+    settings.source_near.reset();
+    settings.target_near.reset();
+    std::vector<std::size_t> incoming, outgoing; // shared surfaces with meshed and with later parts
+    for(std::size_t k = 0; k < surfaces_.size(); ++k)
+    {
+      const Shared_surface& s = surfaces_[k];
+      if(s.first_part != p && s.second_part != p) continue;
+      (meshed[side_of(k, p).second] ? incoming : outgoing).push_back(k);
+    }
+    // The given meshes: the neighbours' caps that are the shared surfaces, node for node.
+    std::vector<std::vector<std::size_t>> given_nodes;
+    for(std::size_t k : incoming)
+    {
+      const auto other = side_of(k, side_of(k, p).second);
+      const Meshed_caps& caps = caps_[side_of(k, p).second];
+      const std::vector<Quad>* quads = other.first == caps.source_faces ? &caps.source_quads
+                                       : other.first == caps.target_faces ? &caps.target_quads : nullptr;
+      if(!quads)
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                          part_name(side_of(k, p).second) + " was swept without its face shared with " + part_name(p) +
+                            " as a cap: not supported yet");
+      Given_cap_mesh<Point_3> given;
+      std::map<std::size_t, std::size_t> local;
+      given_nodes.emplace_back();
+      for(const Quad& q : *quads)
+      {
+        Quad l;
+        for(int i = 0; i < 4; ++i)
+        {
+          const auto inserted = local.emplace(q[i], given.points.size());
+          if(inserted.second)
+          {
+            given.points.push_back(points_[q[i]]);
+            given_nodes.back().push_back(q[i]);
+          }
+          l[i] = inserted.first->second;
+        }
+        given.quads.push_back(l);
+      }
+      report_.interfaces[k].quadrilaterals = given.quads.size();
+      settings.given_source_meshes.push_back(std::move(given));
+    }
+    if(!incoming.empty()) settings.source_near = point_on(p, side_of(incoming.front(), p).first);
+    else if(!outgoing.empty()) settings.target_near = point_on(p, side_of(outgoing.front(), p).first);
+
+    Part_visitor<Visitor> visitor{visitor_, part_name(p)};
+    Solid_sweep_report& report = report_.parts[p];
+    Solid_sweep<Point_3, Part_visitor<Visitor>> sweep(parts_[p], settings, report, visitor);
+    Hexahedral_mesh_3<Point_3> hexahedra;
+    try { hexahedra = sweep.run(); }
+    catch(const Sweep_error& e)
+    {
+      throw Sweep_error(e.code(), part_name(p) + ": " + e.what());
+    }
+
+    // The shared surfaces must be where the sweep put its caps.
+    Meshed_caps& caps = caps_[p];
+    for(std::size_t f = 0; f < report.face_of_triangle.size(); ++f)
+    {
+      if(report.face_of_triangle[f] == report.source_face) caps.source_faces.push_back(f);
+      if(report.face_of_triangle[f] == report.target_face) caps.target_faces.push_back(f);
+    }
+    for(std::size_t k : incoming)
+    {
+      const auto mine = side_of(k, p).first;
+      if(!std::includes(caps.source_faces.begin(), caps.source_faces.end(), mine.begin(), mine.end()))
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                          part_name(p) + ": its face shared with " + part_name(side_of(k, p).second) +
+                            " is not on its source cap (" + report.description + ")");
+    }
+    for(std::size_t k : outgoing)
+    {
+      const auto mine = side_of(k, p).first;
+      if(mine != caps.source_faces && mine != caps.target_faces)
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                          part_name(p) + ": its face shared with " + part_name(side_of(k, p).second) +
+                            " is not one of its caps (" + report.description +
+                            "); surfaces shared by linking sides are not supported yet");
+    }
+
+    // Its nodes into the assembly's: the source cap's given nodes are the neighbours'.
+    const auto& given_of = sweep.given_node_of_source_node();
+    std::vector<std::size_t> node(hexahedra.number_of_vertices());
+    for(std::size_t i = 0; i < node.size(); ++i)
+    {
+      if(i < given_of.size() && given_of[i].first != std::size_t(-1))
+      {
+        node[i] = given_nodes[given_of[i].first][given_of[i].second];
+        continue;
+      }
+      node[i] = points_.size();
+      points_.push_back(hexahedra.point(i));
+    }
+    for(const auto& h : hexahedra.hexahedra())
+    {
+      typename Hexahedral_mesh_3<Point_3>::Hexahedron g;
+      for(int i = 0; i < 8; ++i) g[i] = node[h[i]];
+      hexahedra_.push_back(g);
+      blocks_.push_back(p + 1);
+    }
+    const std::size_t first_hexahedron = hexahedra_.size() - hexahedra.number_of_hexahedra();
+    for(auto quad : hexahedra.boundary_quads())
+    {
+      for(std::size_t& v : quad.vertices) v = node[v];
+      quad.hexahedron += first_hexahedron;
+      if(quad.tag == Boundary_tag::SOURCE_CAP) caps.source_quads.push_back(quad.vertices);
+      if(quad.tag == Boundary_tag::TARGET_CAP) caps.target_quads.push_back(quad.vertices);
+      boundary_quads_.push_back(quad);
+    }
+    report_.hexahedra_of_part[p] = hexahedra.number_of_hexahedra();
+  }
+
+  // The parts' meshes as one: the quadrilaterals met twice (one from each side of a shared
+  // surface) are inside the assembly and leave its boundary.
+  Hexahedral_mesh_3<Point_3> merged_mesh()
+  {
+    std::map<Quad, std::vector<std::size_t>> by_nodes;
+    for(std::size_t q = 0; q < boundary_quads_.size(); ++q)
+    {
+      Quad key = boundary_quads_[q].vertices;
+      std::sort(key.begin(), key.end());
+      by_nodes[key].push_back(q);
+    }
+    std::vector<bool> inside(boundary_quads_.size(), false);
+    for(const auto& entry : by_nodes)
+    {
+      if(entry.second.size() == 1) continue;
+      if(entry.second.size() > 2 || blocks_[boundary_quads_[entry.second[0]].hexahedron] ==
+                                      blocks_[boundary_quads_[entry.second[1]].hexahedron])
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH, "internal error: a boundary quadrilateral of the assembly is met "
+                                                         "more than once on one side");
+      for(std::size_t q : entry.second) inside[q] = true;
+    }
+    Hexahedral_mesh_3<Point_3> mesh;
+    mesh.points() = std::move(points_);
+    mesh.hexahedra() = std::move(hexahedra_);
+    mesh.block_ids() = std::move(blocks_);
+    for(std::size_t q = 0; q < boundary_quads_.size(); ++q)
+      if(!inside[q]) mesh.boundary_quads().push_back(boundary_quads_[q]);
+    return mesh;
+  }
+
+  const std::vector<Mesh>& parts_;
+  const Solid_sweep_settings<Point_3>& settings_;
+  Assembly_sweep_report& report_;
+  Visitor& visitor_;
+  std::vector<Shared_surface> surfaces_;
+  std::vector<Surface_patches<Mesh>> patches_;
+  std::vector<bool> whole_in_first_, whole_in_second_;
+  std::vector<Meshed_caps> caps_;
+  std::vector<Point_3> points_;
+  std::vector<typename Hexahedral_mesh_3<Point_3>::Hexahedron> hexahedra_;
+  std::vector<std::size_t> blocks_;
+  std::vector<typename Hexahedral_mesh_3<Point_3>::Boundary_quad> boundary_quads_;
+};
+
+} // namespace internal
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_ASSEMBLY_ASSEMBLY_SWEEP_H

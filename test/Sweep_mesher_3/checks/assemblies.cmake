@@ -1,0 +1,12 @@
+# assemblies: the bundled assemblies (examples/Sweep_mesher_3/data/assemblies, made by
+# make_assemblies.py with OCC's fragment) through sweep_mesh's assembly mode, read back by VTK
+# and meshio: one conformal mesh (faces shared by at most two hexahedra, the faces between parts
+# as the report counts them, no duplicate nodes, boundary on the exterior, interfaces on the
+# shared triangles), one BlockId and one MSH physical volume per part, no inverted hexahedron,
+# min scaled Jacobian >= 0.3, volume within 1 %; the assemblies that must be refused (not
+# imprinted, a face shared by a linking side) exit 1 with their reason and write nothing.
+if(TARGET sweep_mesh)
+  add_test(NAME assemblies
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh>)
+  set_tests_properties(assemblies PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()
