@@ -6,6 +6,8 @@
   (vtkMeshQuality) computed on the same cells, to 1e-9; no inverted cell.
 - solid_hexahedra.vtu (make_sweep_mesh_3 in sweep_solid): cell count and quality;
 - toothed_prism.vtu and toothed_prism.json from sweep_mesh: the report's counts against the mesh.
+- assembly_hexahedra.vtu from sweep_assembly (meshio): one BlockId per part (1, 2, 3), and VTK's
+  quality of the whole;
 - bent_rod.vtu / .msh / .mesh (meshio): the same points and hexahedra in all three files,
   and the counts the example reports (768 hexahedra, 949 vertices, 320 boundary quads).
 Exit status 1 on any mismatch.
@@ -71,6 +73,13 @@ check_quality("solid_hexahedra.vtu", 1002, 0.7)  # sweep_solid: the toothed pris
 check_quality("elliptic_loft.vtu", 2112, 0.5)
 check_quality("twisted_tube.vtu", 1280, 0.2)
 check_formats("bent_rod", 768, 949, 320)
+
+# sweep_assembly: the plate and its two pins, one mesh with a BlockId per part.
+assembly = meshio.read("assembly_hexahedra.vtu")
+blocks = np.concatenate(assembly.cell_data["BlockId"])
+check(sorted(set(blocks.tolist())) == [1, 2, 3], f"assembly_hexahedra.vtu: BlockId values {sorted(set(blocks.tolist()))}")
+check_quality("assembly_hexahedra.vtu", len(blocks), 0.7)  # measured 0.790
+print(f"assembly_hexahedra.vtu: hexahedra per BlockId {[int((blocks == b).sum()) for b in (1, 2, 3)]}")
 
 # sweep_mesh on the bundled toothed prism: its mesh and its JSON report agree.
 import json

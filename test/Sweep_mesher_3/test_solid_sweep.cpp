@@ -346,15 +346,25 @@ void test_assemblies()
     const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
     SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.7); // measured 0.730
   }
-  // Refused, with the parts named: not imprinted; a shared face that is a linking side of one
-  // part; a part given twice (its triangles bound both on the same side).
+  // A box with neighbours on two adjacent faces: the corner box, which shares the most, goes
+  // first; one neighbour starts from its target cap, the other from one of its linking sides.
+  {
+    const std::vector<Mesh> corner = assembly_parts("boxes_around_a_corner", 3);
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(corner, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    SWEEP_CHECK(report.meshing_order.front() == 0 && report.interfaces.size() == 2);
+    SWEEP_CHECK(SW::compute_quality_summary(mesh).min_scaled_jacobian > 0.99);
+  }
+  // Refused, with the parts named: not imprinted; a part that meets meshed parts on two faces;
+  // a part given twice (its triangles bound both on the same side).
   {
     const std::vector<Mesh> apart = assembly_parts("stacked_cylinders_not_imprinted", 3);
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(apart), "not imprinted");
     SWEEP_CHECK(code_of_refusal([&] { CGAL::make_assembly_sweep_mesh_3(apart); }) == SW::Error_code::ASSEMBLY_MISMATCH);
-    const std::vector<Mesh> corner = assembly_parts("boxes_around_a_corner", 3);
-    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(corner), "is not one of its caps");
-    const std::vector<Mesh> twice{corner[0], corner[0]};
+    const std::vector<Mesh> square = assembly_parts("boxes_2x2", 4);
+    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(square), "part 4 meets parts meshed before it on two of its faces");
+    const std::vector<Mesh> twice{square[0], square[0]};
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(twice), "parts 1 and 2 overlap");
   }
 }

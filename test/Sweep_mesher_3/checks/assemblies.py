@@ -211,6 +211,22 @@ def check_assembly(sweep_mesh, a, folder, work):
         counts = [physical.count(b) for b in range(1, len(files) + 1)]
         if counts != per_part:
             problems.append("MSH physical volumes hold %s hexahedra, the VTU %s" % (counts, per_part))
+    # The paper's example at about the paper's count.
+    paper = a.get("paper")
+    if paper:
+        run = subprocess.run([sweep_mesh] + files + ["-o", out, "--report", report, "--quiet"] + paper["arguments"],
+                             capture_output=True, text=True, timeout=600)
+        if run.returncode != 0:
+            problems.append("the paper's run (%s) exits %d: %s" % (" ".join(paper["arguments"]), run.returncode, run.stderr.strip()))
+        else:
+            p_points, p_cells, _, p_q = read_vtu(out)
+            if abs(len(p_cells) / paper["hexahedra"] - 1) > 0.25:
+                problems.append("the paper's run: %d hexahedra, the paper's %d" % (len(p_cells), paper["hexahedra"]))
+            if p_q.min() < MIN_SCALED_JACOBIAN:
+                problems.append("the paper's run: min scaled Jacobian %.3f" % p_q.min())
+            print("%-32s      paper's example %d (%s): %d hexahedra (the paper's %d), min scaled Jacobian %.3f, mean %.3f"
+                  % (a["name"], paper["example"], " ".join(paper["arguments"]), len(p_cells), paper["hexahedra"],
+                     p_q.min(), p_q.mean()))
     text = ("%d parts, %d hexahedra (%s), %d faces between parts, min scaled Jacobian %.3f (per part %s), mean %.3f, "
             "volume %+.2f %%, boundary within %.1e and interfaces within %.1e of the diagonal"
             % (len(files), len(cells), "+".join(map(str, per_part)), len(between), q.min(),

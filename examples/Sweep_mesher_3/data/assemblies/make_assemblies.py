@@ -13,8 +13,9 @@ within 1 % of OCC's) by the helpers of test/Sweep_mesher_3/data/solids/make_soli
 
 `"imprinted": false` assemblies are the same parts triangulated one by one (no fragment): the
 touching faces then have different triangles, which sweep_mesh must refuse with its reason.
-`"supported": false` ones are imprinted but need what sweep_mesh does not do yet (a surface shared
-by linking sides); `reason_words` are words the refusal must contain.
+`"supported": false` ones are imprinted but need what sweep_mesh does not do yet (a part that meets
+meshed neighbours on two caps, or on a cap and a linking side); `reason_words` are words the
+refusal must contain.
 """
 
 import argparse
@@ -86,9 +87,47 @@ def boxes_around_a_corner():
     occ.addBox(0, 0, 0, 1, 1, 1)
     occ.addBox(1, 0, 0, 1, 1, 1)
     occ.addBox(0, 1, 0, 1, 1, 1)
-    return dict(description="a box with neighbours on two adjacent faces (an L): one of the shared faces "
-                            "is a linking side of the corner box", supported=False,
-                reason_words=["not one of its caps", "linking sides are not supported yet"])
+    return dict(description="a box with neighbours on two adjacent faces (an L): the corner box goes first, "
+                            "each neighbour starts from the face it shares with it")
+
+
+def boxes_2x2():
+    occ = gmsh.model.occ
+    for x in (0, 1):
+        for y in (0, 1):
+            occ.addBox(x, y, 0, 1, 1, 1)
+    return dict(description="four boxes in a square: the last one meets two meshed neighbours on adjacent faces",
+                supported=False, reason_words=["on two of its faces", "given target caps and linking sides are not supported yet"])
+
+
+def gear():
+    occ = gmsh.model.occ
+    hub = occ.addCylinder(0, 0, 0, 0, 0, 0.6, 1.5)
+    bore = occ.addCylinder(0, 0, 0, 0, 0, 0.6, 0.5)
+    occ.cut([(3, hub)], [(3, bore)])
+    for k in range(12):
+        ring = occ.addCylinder(0, 0, 0, 0, 0, 0.6, 1.9)
+        inner = occ.addCylinder(0, 0, 0, 0, 0, 0.6, 1.5)
+        occ.cut([(3, ring)], [(3, inner)])
+        box = occ.addBox(0, -0.2, 0, 2.0, 0.4, 0.6)
+        tooth, _ = occ.intersect([(3, ring)], [(3, box)])
+        occ.rotate(tooth, 0, 0, 0, 0, 0, 1, 2 * math.pi * k / 12)
+    return dict(description="a spur gear in the manner of the paper's example 8: a holed hub (radii 0.5 and 1.5, "
+                            "height 0.6) with twelve teeth around it (0.4 wide, to radius 1.9); each tooth's inner "
+                            "face splits the hub's wall and is swept from there",
+                paper=dict(example=8, hexahedra=13712, arguments=["--size", "0.07"]))
+
+
+def crank():
+    occ = gmsh.model.occ
+    occ.addCylinder(0, 0, 0, 0, 0, 1.0, 0.5)
+    occ.addBox(-0.7, -0.7, 1.0, 2.9, 1.4, 0.4)
+    occ.addCylinder(1.5, 0, 1.4, 0, 0, 0.8, 0.4)
+    occ.addBox(-0.7, -0.7, 2.2, 2.9, 1.4, 0.4)
+    occ.addCylinder(0, 0, 2.6, 0, 0, 1.0, 0.5)
+    return dict(description="a crank: journal, arm, offset pin, arm, journal; each arm carries the journal's disc "
+                            "on one face and the pin's on the other", supported=False,
+                reason_words=["on two of its faces", "given target caps and linking sides are not supported yet"])
 
 
 ASSEMBLIES = [
@@ -98,6 +137,9 @@ ASSEMBLIES = [
     ("box_tower", box_tower, True),
     ("boxes_in_a_row", boxes_in_a_row, True),
     ("boxes_around_a_corner", boxes_around_a_corner, True),
+    ("boxes_2x2", boxes_2x2, True),
+    ("gear", gear, True),
+    ("crank", crank, True),
     ("stacked_cylinders_not_imprinted", stacked_cylinders, False),
 ]
 

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -51,13 +52,8 @@ class Assembly_sweep
   typedef typename Mesh::Face_index Face_index;
   typedef std::array<std::size_t, 4> Quad;
 
-  // A meshed part's caps: their faces (sorted indices) and their quadrilaterals in the
-  // assembly's node numbering.
-  struct Meshed_caps
-  {
-    std::vector<std::size_t> source_faces, target_faces;
-    std::vector<Quad> source_quads, target_quads;
-  };
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<typename Kernel_traits<Point_3>::Kernel,
+                                             CGAL::AABB_face_graph_triangle_primitive<Mesh>>> Triangle_tree;
 
 public:
   // `parts`: closed, outward oriented, in one frame (the assembly's local frame).
@@ -76,7 +72,7 @@ public:
     line << parts_.size() << " parts, " << surfaces_.size() << " shared surfaces; meshing order";
     for(std::size_t p : report_.meshing_order) line << ' ' << p + 1;
     stage("assembly", line.str());
-    caps_.assign(parts_.size(), Meshed_caps());
+    quads_of_part_.assign(parts_.size(), {});
     report_.parts.assign(parts_.size(), Solid_sweep_report());
     report_.hexahedra_of_part.assign(parts_.size(), 0);
     for(std::size_t p : report_.meshing_order) sweep_part(p);
@@ -102,9 +98,7 @@ private:
   // leaves the touching faces with different triangles, and no conformal mesh can follow them.
   void check_touching_parts_share_triangles() const
   {
-    typedef typename Kernel_traits<Point_3>::Kernel K;
-    typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
-    typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+    typedef Triangle_tree Tree;
     std::set<std::pair<std::size_t, std::size_t>> sharing;
     for(const Shared_surface& s : surfaces_) sharing.insert({s.first_part, s.second_part});
     std::vector<Bbox_3> boxes;
@@ -149,22 +143,60 @@ private:
     }
   }
 
-  // Whether the faces of `part` listed are exactly one face of its segmentation at sharp edges.
-  bool is_whole_face(std::size_t part, const std::vector<std::size_t>& faces) const
+  // Whether the faces listed are exactly one face of a segmentation.
+  bool is_whole_face(std::size_t part, const std::vector<std::size_t>& faces) const { return is_whole_face_of(patches_[part], faces); }
+  static bool is_whole_face_of(const Surface_patches<Mesh>& patches, const std::vector<std::size_t>& faces)
   {
-    const auto& patches = patches_[part];
     const std::size_t patch = patches.face_patch[faces.front()];
     for(std::size_t f : faces)
       if(patches.face_patch[f] != patch) return false;
     return patches.patches[patch].faces.size() == faces.size();
   }
 
+  static bool is_planar(const Mesh& mesh, const std::vector<Face_index>& faces)
+  {
+    std::optional<Eigen::Vector3d> first;
+    for(Face_index f : faces)
+    {
+      std::array<Eigen::Vector3d, 3> x;
+      std::size_t i = 0;
+      for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
+        x[i++ % 3] = Eigen::Vector3d(CGAL::to_double(mesh.point(v).x()), CGAL::to_double(mesh.point(v).y()),
+                                     CGAL::to_double(mesh.point(v).z()));
+      const Eigen::Vector3d n = (x[1] - x[0]).cross(x[2] - x[0]).normalized();
+      if(!first) first = n;
+      else if(n.cross(*first).norm() > 1e-6) return false;
+    }
+    return true;
+  }
+
   // Each shared surface must be a whole face of at least one of its parts, which then goes
-  // first: the other part's cap carries it as an imprint.
+  // first: the other part's cap carries it as an imprint. A shared surface inside a curved face
+  // (a tooth on a hub's wall) is a face of its own: its border splits that face, which can then
+  // be linking faces side by side; inside a planar face it stays an imprint on a cap.
   void classify_surfaces()
   {
+    feature_edges_.assign(parts_.size(), Feature_edges<Point_3>());
+    for(std::size_t p = 0; p < parts_.size(); ++p)
+    {
+      const Surface_patches<Mesh> plain = make_surface_patches(parts_[p], settings_.sharp_edge_angle);
+      for(std::size_t k = 0; k < surfaces_.size(); ++k)
+      {
+        const Shared_surface& s = surfaces_[k];
+        if(s.first_part != p && s.second_part != p) continue;
+        const std::vector<std::size_t> mine = side_of(k, p).first;
+        const std::size_t around = plain.face_patch[mine.front()];
+        if(is_whole_face_of(plain, mine) || is_planar(parts_[p], plain.patches[around].faces)) continue;
+        const std::set<std::size_t> in(mine.begin(), mine.end());
+        for(std::size_t f : mine)
+          for(auto h : halfedges_around_face(parts_[p].halfedge(Face_index(f)), parts_[p]))
+            if(!in.count(std::size_t(parts_[p].face(parts_[p].opposite(h)))))
+              feature_edges_[p].insert(parts_[p].point(parts_[p].source(h)), parts_[p].point(parts_[p].target(h)));
+      }
+    }
     patches_.clear();
-    for(const Mesh& part : parts_) patches_.push_back(make_surface_patches(part, settings_.sharp_edge_angle));
+    for(std::size_t p = 0; p < parts_.size(); ++p)
+      patches_.push_back(make_surface_patches(parts_[p], settings_.sharp_edge_angle, default_corner_angle, false, feature_edges_[p]));
     whole_in_first_.clear();
     whole_in_second_.clear();
     report_.interfaces.clear();
@@ -188,8 +220,9 @@ private:
     }
   }
 
-  // A part goes after every part whose whole face lies inside one of its faces; parts that
-  // share a whole face go in the order met. A cycle of imprints cannot be ordered.
+  // A part goes after every part whose whole face lies inside one of its faces; of the parts
+  // that may go, the one that shares the most surfaces goes first (a hub before its teeth, which
+  // then start from the hub's faces). A cycle of imprints cannot be ordered.
   void order_parts()
   {
     const std::size_t n = parts_.size();
@@ -209,8 +242,8 @@ private:
     for(std::size_t round = 0; round < n; ++round)
     {
       std::size_t next = n;
-      for(std::size_t p = 0; p < n && next == n; ++p)
-        if(!done[p] && waiting_for[p] == 0) next = p;
+      for(std::size_t p = 0; p < n; ++p)
+        if(!done[p] && waiting_for[p] == 0 && (next == n || shared_by(p) > shared_by(next))) next = p;
       if(next == n)
       {
         std::string cycle;
@@ -223,6 +256,13 @@ private:
       report_.meshing_order.push_back(next);
       for(std::size_t later : before[next]) --waiting_for[later];
     }
+  }
+
+  std::size_t shared_by(std::size_t part) const
+  {
+    std::size_t count = 0;
+    for(const Shared_surface& s : surfaces_) count += s.first_part == part || s.second_part == part ? 1 : 0;
+    return count;
   }
 
   // A point on the part's triangles of a surface (the centroid of the largest), for the hints.
@@ -260,6 +300,53 @@ private:
                              : std::make_pair(sorted(s.second_faces), s.first_part);
   }
 
+  // A meshed part's boundary quadrilaterals on its triangles `faces` (all four nodes on them),
+  // which must cover them: its sweep may have merged the face with another.
+  std::vector<Quad> quads_on_surface(std::size_t part, const std::vector<std::size_t>& faces, std::size_t for_part) const
+  {
+    const Mesh& mesh = parts_[part];
+    std::vector<Face_index> triangles;
+    double area = 0;
+    Bbox_3 box;
+    for(std::size_t f : faces)
+    {
+      triangles.push_back(Face_index(f));
+      std::array<Point_3, 3> x;
+      std::size_t i = 0;
+      for(auto v : vertices_around_face(mesh.halfedge(Face_index(f)), mesh)) x[i++ % 3] = mesh.point(v);
+      area += std::sqrt(CGAL::to_double(CGAL::squared_area(x[0], x[1], x[2])));
+      for(const Point_3& q : x) box += q.bbox();
+    }
+    const Triangle_tree tree(triangles.begin(), triangles.end(), mesh);
+    const double tolerance = 1e-7 * diagonal_of(box);
+    std::vector<Quad> on;
+    double quads_area = 0;
+    for(const Quad& q : quads_of_part_[part])
+    {
+      bool all = true;
+      for(std::size_t v : q)
+        if(CGAL::squared_distance(tree.closest_point(points_[v]), points_[v]) > tolerance * tolerance)
+        {
+          all = false;
+          break;
+        }
+      if(!all) continue;
+      on.push_back(q);
+      const auto x = [&](int i) {
+        return Eigen::Vector3d(CGAL::to_double(points_[q[i]].x()), CGAL::to_double(points_[q[i]].y()), CGAL::to_double(points_[q[i]].z()));
+      };
+      quads_area += 0.5 * (x(2) - x(0)).cross(x(3) - x(1)).norm();
+    }
+    if(on.empty() || std::abs(quads_area - area) > 0.02 * area)
+    {
+      std::ostringstream msg;
+      msg << part_name(part) << ": its quadrilaterals on the face it shares with " << part_name(for_part) << " cover "
+          << quads_area / area << " of it (its sweep did not keep that face whole)";
+      throw Sweep_error(Error_code::ASSEMBLY_MISMATCH, msg.str());
+    }
+    return on;
+  }
+
   void sweep_part(std::size_t p)
   {
     std::vector<bool> meshed(parts_.size(), false);
@@ -269,31 +356,38 @@ private:
       meshed[q] = true;
     }
     Solid_sweep_settings<Point_3> settings = settings_;
+    settings.feature_edges = feature_edges_[p];
     settings.source_near.reset();
     settings.target_near.reset();
-    std::vector<std::size_t> incoming, outgoing; // shared surfaces with meshed and with later parts
+    std::vector<std::size_t> incoming; // shared surfaces with meshed parts
     for(std::size_t k = 0; k < surfaces_.size(); ++k)
     {
       const Shared_surface& s = surfaces_[k];
       if(s.first_part != p && s.second_part != p) continue;
-      (meshed[side_of(k, p).second] ? incoming : outgoing).push_back(k);
+      if(meshed[side_of(k, p).second]) incoming.push_back(k);
     }
-    // The given meshes: the neighbours' caps that are the shared surfaces, node for node.
+    // They must all be on one face, its source cap to be.
+    for(std::size_t k : incoming)
+    {
+      const std::size_t here = patches_[p].face_patch[side_of(incoming.front(), p).first.front()];
+      const std::size_t there = patches_[p].face_patch[side_of(k, p).first.front()];
+      if(here != there)
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                          part_name(p) + " meets parts meshed before it on two of its faces (" +
+                            part_name(side_of(incoming.front(), p).second) + " on one, " + part_name(side_of(k, p).second) +
+                            " on another), but a part takes the surfaces it shares with parts meshed before it on its "
+                            "source cap only: given target caps and linking sides are not supported yet");
+    }
+    // The given meshes: the meshed neighbours' quadrilaterals on the shared surfaces (on a cap or
+    // a linking side of theirs), node for node.
     std::vector<std::vector<std::size_t>> given_nodes;
     for(std::size_t k : incoming)
     {
-      const auto other = side_of(k, side_of(k, p).second);
-      const Meshed_caps& caps = caps_[side_of(k, p).second];
-      const std::vector<Quad>* quads = other.first == caps.source_faces ? &caps.source_quads
-                                       : other.first == caps.target_faces ? &caps.target_quads : nullptr;
-      if(!quads)
-        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                          part_name(side_of(k, p).second) + " was swept without its face shared with " + part_name(p) +
-                            " as a cap: not supported yet");
+      const std::size_t other = side_of(k, p).second;
       Given_cap_mesh<Point_3> given;
       std::map<std::size_t, std::size_t> local;
       given_nodes.emplace_back();
-      for(const Quad& q : *quads)
+      for(const Quad& q : quads_on_surface(other, side_of(k, other).first, p))
       {
         Quad l;
         for(int i = 0; i < 4; ++i)
@@ -312,7 +406,6 @@ private:
       settings.given_source_meshes.push_back(std::move(given));
     }
     if(!incoming.empty()) settings.source_near = point_on(p, side_of(incoming.front(), p).first);
-    else if(!outgoing.empty()) settings.target_near = point_on(p, side_of(outgoing.front(), p).first);
 
     Part_visitor<Visitor> visitor{visitor_, part_name(p)};
     Solid_sweep_report& report = report_.parts[p];
@@ -324,29 +417,19 @@ private:
       throw Sweep_error(e.code(), part_name(p) + ": " + e.what());
     }
 
-    // The shared surfaces must be where the sweep put its caps.
-    Meshed_caps& caps = caps_[p];
+    // The surfaces shared with meshed parts must be on its source cap.
+    std::vector<std::size_t> source_faces;
     for(std::size_t f = 0; f < report.face_of_triangle.size(); ++f)
-    {
-      if(report.face_of_triangle[f] == report.source_face) caps.source_faces.push_back(f);
-      if(report.face_of_triangle[f] == report.target_face) caps.target_faces.push_back(f);
-    }
+      if(report.face_of_triangle[f] == report.source_face) source_faces.push_back(f);
     for(std::size_t k : incoming)
     {
       const auto mine = side_of(k, p).first;
-      if(!std::includes(caps.source_faces.begin(), caps.source_faces.end(), mine.begin(), mine.end()))
+      if(!std::includes(source_faces.begin(), source_faces.end(), mine.begin(), mine.end()))
         throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
                           part_name(p) + ": its face shared with " + part_name(side_of(k, p).second) +
-                            " is not on its source cap (" + report.description + ")");
-    }
-    for(std::size_t k : outgoing)
-    {
-      const auto mine = side_of(k, p).first;
-      if(mine != caps.source_faces && mine != caps.target_faces)
-        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                          part_name(p) + ": its face shared with " + part_name(side_of(k, p).second) +
-                            " is not one of its caps (" + report.description +
-                            "); surfaces shared by linking sides are not supported yet");
+                            " is not on its source cap (" + report.description + "); a part takes the surfaces it "
+                            "shares with parts meshed before it on its source cap only: given target caps and "
+                            "linking sides are not supported yet");
     }
 
     // Its nodes into the assembly's: the source cap's given nodes are the neighbours'.
@@ -374,8 +457,7 @@ private:
     {
       for(std::size_t& v : quad.vertices) v = node[v];
       quad.hexahedron += first_hexahedron;
-      if(quad.tag == Boundary_tag::SOURCE_CAP) caps.source_quads.push_back(quad.vertices);
-      if(quad.tag == Boundary_tag::TARGET_CAP) caps.target_quads.push_back(quad.vertices);
+      quads_of_part_[p].push_back(quad.vertices);
       boundary_quads_.push_back(quad);
     }
     report_.hexahedra_of_part[p] = hexahedra.number_of_hexahedra();
@@ -417,8 +499,9 @@ private:
   Visitor& visitor_;
   std::vector<Shared_surface> surfaces_;
   std::vector<Surface_patches<Mesh>> patches_;
+  std::vector<Feature_edges<Point_3>> feature_edges_;
   std::vector<bool> whole_in_first_, whole_in_second_;
-  std::vector<Meshed_caps> caps_;
+  std::vector<std::vector<Quad>> quads_of_part_; // each meshed part's boundary quadrilaterals
   std::vector<Point_3> points_;
   std::vector<typename Hexahedral_mesh_3<Point_3>::Hexahedron> hexahedra_;
   std::vector<std::size_t> blocks_;

@@ -60,6 +60,7 @@ struct Solid_sweep_settings
   // Given_cap_mesh.h): kept node for node; the rest of the cap is meshed around them.
   std::vector<Given_cap_mesh<Point_3>> given_source_meshes;
   double default_size_diagonal = 0; // the default size's diagonal (an assembly's); 0: the solid's
+  Feature_edges<Point_3> feature_edges; // faces split here too (an assembly's shared surfaces)
 };
 
 // A linking face's surface as the sides of a sweep query it: for a band cut along a seam,
@@ -280,12 +281,14 @@ private:
     options.sharp_edge_angle = settings_.sharp_edge_angle;
     options.source_near = settings_.source_near;
     options.target_near = settings_.target_near;
+    options.feature_edges = settings_.feature_edges;
     try { topology_.emplace(find_sweep_topology(solid_, options)); }
     catch(const Sweep_error& e)
     {
       // What the recognition saw is most wanted when it found no sweep: the faces at sharp edges.
       if(e.code() == Error_code::NOT_SWEEPABLE)
-        report_.face_of_triangle = make_surface_patches(solid_, settings_.sharp_edge_angle).face_patch;
+        report_.face_of_triangle =
+          make_surface_patches(solid_, settings_.sharp_edge_angle, default_corner_angle, false, settings_.feature_edges).face_patch;
       throw;
     }
     report_.description = topology_->description;

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -453,6 +454,29 @@ Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh&
 } // namespace internal
 
 /// \ingroup PkgSweepMesher3Solid
+/// Edges that split faces whatever their dihedral angle, by their end points: the borders of the
+/// surfaces that a part of an assembly shares with another (`CGAL::make_assembly_sweep_mesh_3()`).
+template <class Point_3>
+class Feature_edges
+{
+public:
+  void insert(const Point_3& a, const Point_3& b) { edges_.insert(key(a, b)); }
+  bool contains(const Point_3& a, const Point_3& b) const { return edges_.count(key(a, b)) != 0; }
+  bool empty() const { return edges_.empty(); }
+
+private:
+  typedef std::array<double, 6> Key;
+  static Key key(const Point_3& a, const Point_3& b)
+  {
+    std::array<double, 3> x{CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())};
+    std::array<double, 3> y{CGAL::to_double(b.x()), CGAL::to_double(b.y()), CGAL::to_double(b.z())};
+    if(y < x) std::swap(x, y);
+    return Key{x[0], x[1], x[2], y[0], y[1], y[2]};
+  }
+  std::set<Key> edges_;
+};
+
+/// \ingroup PkgSweepMesher3Solid
 /// Splits a closed triangle mesh into patches along its sharp edges (with
 /// `CGAL::Polygon_mesh_processing::sharp_edges_segmentation()`) and computes the boundary
 /// loops, corners and logical sides of every patch.
@@ -473,14 +497,23 @@ Surface_patches<TriangleMesh> surface_patches_of_sharp_edges(const TriangleMesh&
 template <class TriangleMesh>
 Surface_patches<TriangleMesh>
 make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default_sharp_edge_angle,
-                     double corner_angle = default_corner_angle, bool separate_planar_regions = false)
+                     double corner_angle = default_corner_angle, bool separate_planar_regions = false,
+                     const Feature_edges<typename Surface_patches<TriangleMesh>::Point_3>& feature_edges = {})
 {
   CGAL_precondition(CGAL::is_closed(mesh) && CGAL::is_triangle_mesh(mesh));
   auto is_sharp = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
   auto patch_id = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
-  const std::size_t number_of_patches =
+  std::size_t number_of_patches =
     Polygon_mesh_processing::sharp_edges_segmentation(mesh, sharp_edge_angle, is_sharp, patch_id,
                                                       parameters::first_index(0)); // PMP numbers from 1 by default
+  if(!feature_edges.empty())
+  {
+    const auto vpm = get(CGAL::vertex_point, mesh);
+    for(auto e : edges(mesh))
+      if(feature_edges.contains(get(vpm, source(halfedge(e, mesh), mesh)), get(vpm, target(halfedge(e, mesh), mesh))))
+        put(is_sharp, e, true);
+    number_of_patches = Polygon_mesh_processing::connected_components(mesh, patch_id, parameters::edge_is_constrained_map(is_sharp));
+  }
   internal::merge_triangle_islands(mesh, is_sharp, patch_id, number_of_patches);
   if(separate_planar_regions) internal::mark_planar_region_borders(mesh, is_sharp, patch_id, number_of_patches);
   Surface_patches<TriangleMesh> result = internal::surface_patches_of_sharp_edges(mesh, is_sharp, corner_angle);

@@ -39,6 +39,8 @@ struct Sweep_topology_options
   std::optional<Point_3> source_near;
   /// when set, the target cap is the patch nearest to this point (`--target-near`)
   std::optional<Point_3> target_near;
+  /// edges that split faces whatever their angle (an assembly's shared surfaces' borders)
+  Feature_edges<Point_3> feature_edges;
 };
 
 /// \ingroup PkgSweepMesher3Solid

@@ -270,7 +270,7 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
                                        std::string& not_one_to_one)
 {
   typedef Surface_patches<TriangleMesh> Patches;
-  const Patches patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true);
+  const Patches patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true, options.feature_edges);
   const auto& P = patches.patches;
   std::optional<std::size_t> named_source, named_target;
   if(options.source_near) named_source = nearest_patch(mesh, patches, *options.source_near);
@@ -394,7 +394,8 @@ find_sweep_topology(const TriangleMesh& mesh,
                       Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>())
 {
   const auto patches = [&](bool separate_planar_regions) {
-    return make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, separate_planar_regions);
+    return make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, separate_planar_regions,
+                                options.feature_edges);
   };
   try { return internal::find_sweep_topology_of_patches(mesh, options, patches(false)); }
   catch(const Sweep_error& at_sharp_edges)
