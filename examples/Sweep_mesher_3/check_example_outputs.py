@@ -78,7 +78,7 @@ check_formats("bent_rod", 768, 949, 320)
 assembly = meshio.read("assembly_hexahedra.vtu")
 blocks = np.concatenate(assembly.cell_data["BlockId"])
 check(sorted(set(blocks.tolist())) == [1, 2, 3], f"assembly_hexahedra.vtu: BlockId values {sorted(set(blocks.tolist()))}")
-check_quality("assembly_hexahedra.vtu", len(blocks), 0.7)  # measured 0.790
+check_quality("assembly_hexahedra.vtu", len(blocks), 0.7)  # measured 0.749
 print(f"assembly_hexahedra.vtu: hexahedra per BlockId {[int((blocks == b).sum()) for b in (1, 2, 3)]}")
 
 # sweep_mesh on the bundled toothed prism: its mesh and its JSON report agree.

@@ -321,7 +321,9 @@ void test_assemblies()
     const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
     std::cout << "  pins on a plate: " << mesh.number_of_hexahedra() << " hexahedra, min " << quality.min_scaled_jacobian
               << ", " << interface_quads << " quadrilaterals on the discs" << std::endl;
-    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.75); // measured 0.790
+    // Measured 0.790 before the plate's cap was graded from the pins' edges, 0.749 since (the
+    // randomized pins of make_assemblies.py --family: a median of 0.489 before, 0.694 since).
+    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.72);
     double volume = 0;
     for(const Mesh& part : parts) volume += CGAL::Polygon_mesh_processing::volume(part);
     SWEEP_CHECK(std::abs(enclosed_volume(mesh) / volume - 1) < 0.01);

@@ -10,3 +10,12 @@ if(TARGET sweep_mesh)
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh>)
   set_tests_properties(assemblies PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()
+
+# assembly_family: the first 40 of the randomized family of assemblies (make_assemblies.py
+# --family: stacks of coaxial cylinders, plates with up to four pins, tubes in segments, gears of
+# 6 to 16 teeth, rows of boxes, random dimensions from fixed seeds), with the same checks.
+if(TARGET sweep_mesh)
+  add_test(NAME assembly_family
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 40)
+  set_tests_properties(assembly_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()

@@ -2,7 +2,7 @@
 """The bundled assemblies (examples/Sweep_mesher_3/data/assemblies, made by make_assemblies.py)
 through sweep_mesh's assembly mode, each checked by readers we did not write:
 
-    /usr/bin/python3 assemblies.py --sweep-mesh PATH [--data DIR] [--only NAME,...]
+    /usr/bin/python3 assemblies.py --sweep-mesh PATH [--data DIR] [--only NAME,...] [--family N]
 
 A supported assembly must exit 0 and its VTU (read by VTK, quality by Verdict) must be one
 conformal mesh: every quadrilateral face shared by at most two hexahedra; the faces between two
@@ -14,7 +14,9 @@ no inverted hexahedron, minimum scaled Jacobian at least 0.3 (the actual is prin
 volume within 1 % of the parts' sum. The MSH 4.1 output of the same run, read by meshio, has one
 physical volume per part with the same hexahedra counts. An assembly that must be refused
 (not imprinted, or not supported yet) must exit 1 with one line containing its `reason_words`
-and write nothing. Exits 1 when any assembly fails.
+and write nothing. Exits 1 when any assembly fails. With --family N the first N assemblies of
+the randomized family (make_assemblies.py --family N: stacks, pins on plates, segmented tubes,
+gears and rows of boxes with random dimensions, fixed seeds) are made and checked instead.
 """
 
 import argparse
@@ -240,7 +242,15 @@ def main():
     ap.add_argument("--sweep-mesh", required=True)
     ap.add_argument("--data", default=DATA)
     ap.add_argument("--only", default="")
+    ap.add_argument("--family", type=int, default=0, metavar="N",
+                    help="make the first N assemblies of the randomized family (make_assemblies.py --family) and check those")
     args = ap.parse_args()
+    family_dir = None
+    if args.family:
+        family_dir = tempfile.mkdtemp(prefix="assembly_family_")
+        subprocess.run([sys.executable, os.path.join(DATA, "make_assemblies.py"), "--family", str(args.family),
+                        "--out", family_dir], check=True, capture_output=True)
+        args.data = family_dir
     assemblies = json.load(open(os.path.join(args.data, "assemblies.json")))
     if args.only:
         names = args.only.split(",")
@@ -254,6 +264,9 @@ def main():
             for p in problems:
                 print("%-32s   - %s" % ("", p))
     print("%d of %d assemblies as expected" % (len(assemblies) - failed, len(assemblies)))
+    if family_dir:
+        import shutil
+        shutil.rmtree(family_dir)
     return 1 if failed else 0
 
 

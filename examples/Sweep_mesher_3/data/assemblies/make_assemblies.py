@@ -144,6 +144,89 @@ ASSEMBLIES = [
 ]
 
 
+# --------------------------------------------------------------------------
+# a randomized family (--family N): the same kinds with random dimensions
+# --------------------------------------------------------------------------
+
+def random_stack(rng):
+    occ = gmsh.model.occ
+    n = rng.randint(2, 4)
+    radii = sorted((rng.uniform(0.3, 1.0) for _ in range(n)), reverse=rng.random() < 0.5)
+    z = 0.0
+    for r in radii:
+        h = rng.uniform(0.2, 1.0)
+        occ.addCylinder(0, 0, z, 0, 0, h, r)
+        z += h
+    return dict(description="%d coaxial cylinders stacked, radii %s (monotone)" % (n, ", ".join("%.3f" % r for r in radii)))
+
+
+def random_pins(rng):
+    occ = gmsh.model.occ
+    a, b, t = rng.uniform(2, 4), rng.uniform(1.5, 3), rng.uniform(0.2, 0.6)
+    occ.addBox(0, 0, 0, a, b, t)
+    pins = []
+    for _ in range(50):
+        if len(pins) == 4:
+            break
+        r = rng.uniform(0.15, 0.5)
+        x, y = rng.uniform(r + 0.1, a - r - 0.1), rng.uniform(r + 0.1, b - r - 0.1)
+        if all(math.hypot(x - px, y - py) > r + pr + 0.1 for px, py, pr in pins):
+            pins.append((x, y, r))
+    for x, y, r in pins:
+        occ.addCylinder(x, y, t, 0, 0, rng.uniform(0.3, 1.2), r)
+    return dict(description="a %.2f x %.2f x %.2f plate with %d pins" % (a, b, t, len(pins)))
+
+
+def random_tube(rng):
+    occ = gmsh.model.occ
+    outer = rng.uniform(0.8, 1.2)
+    inner = rng.uniform(0.3, 0.7) * outer
+    z = 0.0
+    n = rng.randint(2, 4)
+    for _ in range(n):
+        length = rng.uniform(0.3, 1.5)
+        o = occ.addCylinder(0, 0, z, 0, 0, length, outer)
+        i = occ.addCylinder(0, 0, z, 0, 0, length, inner)
+        occ.cut([(3, o)], [(3, i)])
+        z += length
+    return dict(description="a tube (radii %.3f, %.3f) in %d segments" % (outer, inner, n))
+
+
+def random_gear(rng):
+    occ = gmsh.model.occ
+    teeth = rng.randint(6, 16)
+    bore, hub, tip, height = rng.uniform(0.3, 0.6), rng.uniform(1.2, 1.6), 0.0, rng.uniform(0.3, 0.8)
+    tip = hub + rng.uniform(0.2, 0.5)
+    width = rng.uniform(0.3, 0.7) * 2 * math.pi * hub / teeth
+    h = occ.addCylinder(0, 0, 0, 0, 0, height, hub)
+    b = occ.addCylinder(0, 0, 0, 0, 0, height, bore)
+    occ.cut([(3, h)], [(3, b)])
+    for k in range(teeth):
+        ring = occ.addCylinder(0, 0, 0, 0, 0, height, tip)
+        inner = occ.addCylinder(0, 0, 0, 0, 0, height, hub)
+        occ.cut([(3, ring)], [(3, inner)])
+        box = occ.addBox(0, -width / 2, 0, tip + 0.1, width, height)
+        tooth, _ = occ.intersect([(3, ring)], [(3, box)])
+        occ.rotate(tooth, 0, 0, 0, 0, 0, 1, 2 * math.pi * k / teeth)
+    return dict(description="a gear: hub %.3f-%.3f, %d teeth %.3f wide to %.3f, height %.3f" % (bore, hub, teeth, width, tip, height))
+
+
+def random_row(rng):
+    occ = gmsh.model.occ
+    n = rng.randint(2, 5)
+    depth, height = rng.uniform(0.5, 1.5), rng.uniform(0.3, 1.0)
+    x = 0.0
+    for _ in range(n):
+        w = rng.uniform(0.3, 1.2)
+        occ.addBox(x, 0, 0, w, depth, height)
+        x += w
+    return dict(description="%d boxes in a row" % n)
+
+
+FAMILY_KINDS = [("stack", random_stack), ("pins", random_pins), ("tube", random_tube), ("gear", random_gear),
+                ("row", random_row)]
+
+
 def triangles_of_volume(volume, index_of_tag):
     tris = []
     for dim, s in gmsh.model.getBoundary([(3, volume)], oriented=False, recursive=False):
@@ -215,13 +298,23 @@ def build(name, builder, imprinted):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=HERE)
+    ap.add_argument("--family", type=int, default=0, metavar="N",
+                    help="write N random assemblies instead (case k: kind k %% 5, random.Random(k))")
     args = ap.parse_args()
+    assemblies = ASSEMBLIES
+    if args.family:
+        import random
+        assemblies = []
+        for k in range(args.family):
+            kind, maker = FAMILY_KINDS[k % len(FAMILY_KINDS)]
+            rng = random.Random(k)
+            assemblies.append(("case_%03d_%s" % (k, kind), (lambda m, r: (lambda: m(r)))(maker, rng), True))
     gmsh.initialize(["-noenv"], readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.option.setNumber("General.NumThreads", 1)
     gmsh.option.setNumber("Mesh.MaxRetries", 1)
     catalogue = []
-    for name, builder, imprinted in ASSEMBLIES:
+    for name, builder, imprinted in assemblies:
         parts, info = build(name, builder, imprinted)
         folder = os.path.join(args.out, name)
         os.makedirs(folder, exist_ok=True)

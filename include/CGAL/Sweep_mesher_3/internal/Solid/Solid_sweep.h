@@ -542,6 +542,28 @@ private:
            ? settings_.layers
            : std::max<std::size_t>(1, std::size_t(std::llround(linking_length / double(linking_edges) / h_)));
     report_.layers = m_;
+    choose_ring_strip();
+  }
+
+  // A single imprint inside a round cap (a shaft's end disc on a slightly wider one) leaves a
+  // ring narrower than the cap mesher can fill well: it would squeeze two rows of quads into it
+  // (measured: 0.037 for a ring 0.007 wide at size 0.1), and every part that starts from this
+  // cap inherits them. Such a ring (narrower than 1.5 elements) gets as many nodes on its outer
+  // loop as the imprint has and one row of quads between the two.
+  void choose_ring_strip()
+  {
+    ring_strip_band_.reset();
+    if(imprint_loops_.size() != 1 || curves_.size() != 1 || curves_[0].size() != 1 || !curves_[0][0].annular ||
+       given_bottoms_[0][0])
+      return;
+    const std::vector<Eigen::Vector3d> outer = polyline_of(solid_, curves_[0][0].bottom);
+    const Given_loop& imprint = imprint_loops_.front();
+    double widest = 0;
+    for(std::size_t node : imprint.nodes)
+      widest = std::max(widest, nearest_position_on_polyline(outer, to_vector(settings_.given_source_meshes[imprint.mesh].points[node])).second);
+    if(!(widest < 1.5 * h_)) return;
+    ring_strip_band_ = 0;
+    counts_[0][0] = imprint.nodes.size();
   }
 
   // The nodes of one mappable linking face with their parameters in the face and in the caps.
@@ -724,6 +746,57 @@ private:
     report_.source_cap_mean_scaled_jacobian = report_.source_quads > 0 ? sum / double(report_.source_quads) : 0.;
   }
 
+  static double signed_area(const std::vector<Point_2>& loop)
+  {
+    double a = 0;
+    for(std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const Point_2& p = loop[i];
+      const Point_2& q = loop[(i + 1) % loop.size()];
+      a += CGAL::to_double(p.x() * q.y() - q.x() * p.y());
+    }
+    return 0.5 * a;
+  }
+
+  // One row of quads between the two loops of a narrow ring with as many nodes each
+  // (choose_ring_strip()): node i of the outer loop joined to the inner node nearest in turn,
+  // the shift that makes the pairs closest in uv. The vertices are the loops' nodes in order,
+  // as make_quad_mesh_of_uv_domain() numbers them.
+  Quad_mesh_of_uv_domain_report mesh_ring_strip(const std::vector<std::vector<Point_2>>& loops)
+  {
+    CGAL_assertion(loops.size() == 2 && loops[0].size() == loops[1].size());
+    const std::size_t n = loops[0].size();
+    auto uv = source_mesh_.template add_property_map<Vertex_index, Point_2>("v:uv", Point_2(0, 0)).first;
+    Quad_mesh_of_uv_domain_report report;
+    for(const auto& loop : loops)
+    {
+      report.loop_first_vertex.push_back(source_mesh_.number_of_vertices());
+      for(const Point_2& p : loop) uv[source_mesh_.add_vertex(source_cap_->point(p))] = p;
+    }
+    const bool same_turn = (signed_area(loops[0]) > 0) == (signed_area(loops[1]) > 0);
+    const auto inner = [&](std::size_t i, std::size_t shift) { return same_turn ? (i + shift) % n : (shift + n - i % n) % n; };
+    std::size_t best_shift = 0;
+    double best = HUGE_VAL;
+    for(std::size_t shift = 0; shift < n; ++shift)
+    {
+      double sum = 0;
+      for(std::size_t i = 0; i < n; ++i) sum += CGAL::to_double(CGAL::squared_distance(loops[0][i], loops[1][inner(i, shift)]));
+      if(sum < best) { best = sum; best_shift = shift; }
+    }
+    const auto outer_vertex = [&](std::size_t i) { return Vertex_index(i % n); };
+    const auto inner_vertex = [&](std::size_t i) { return Vertex_index(n + inner(i, best_shift)); };
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      std::array<Vertex_index, 4> q{outer_vertex(i), outer_vertex(i + 1), inner_vertex(i + 1), inner_vertex(i)};
+      const std::array<Point_2, 4> corners{uv[q[0]], uv[q[1]], uv[q[2]], uv[q[3]]};
+      if(uv_area(corners) < 0) std::swap(q[1], q[3]);
+      if(source_mesh_.add_face(q[0], q[1], q[2], q[3]) == Mesh::null_face())
+        throw given_mesh_error("leave a ring whose quads could not be joined");
+    }
+    report.number_of_quads = n;
+    return report;
+  }
+
   static double uv_area(const std::array<Point_2, 4>& q)
   {
     const double ax = CGAL::to_double(q[2].x() - q[0].x()), ay = CGAL::to_double(q[2].y() - q[0].y());
@@ -775,7 +848,8 @@ private:
     }
     source_mesh_ = Mesh();
     Quad_mesh_of_uv_domain_report rest;
-    if(!loops.empty()) rest = make_quad_mesh_of_uv_domain(source_mesh_, loops, size_at, *source_cap_, paired);
+    if(ring_strip_band_) rest = mesh_ring_strip(loops);
+    else if(!loops.empty()) rest = make_quad_mesh_of_uv_domain(source_mesh_, loops, size_at, *source_cap_, paired);
     auto uv = source_mesh_.template add_property_map<Vertex_index, Point_2>("v:uv", Point_2(0, 0)).first;
     given_node_of_source_node_.assign(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
     std::vector<std::vector<Vertex_index>> vertex_of(given.size());
@@ -895,6 +969,7 @@ private:
   };
   std::vector<std::vector<std::optional<std::vector<Polyline_position>>>> given_bottoms_; // by band and face
   std::vector<Given_loop> imprint_loops_;
+  std::optional<std::size_t> ring_strip_band_; // the band whose ring to the imprint is one row of quads
   std::vector<std::pair<std::size_t, std::size_t>> given_node_of_source_node_;
 };
 
