@@ -273,6 +273,41 @@ std::string json_string(const std::string& s)
   return out.str();
 }
 
+// The figures every report ends with; the file is then written atomically.
+void finish_report(const std::string& filename, std::ostringstream& json, const SW::Quality_summary& quality,
+                   std::size_t vertices, const std::vector<std::pair<std::string, double>>& stage_seconds)
+{
+  json << "  \"hexahedra\": " << quality.number_of_hexahedra << ",\n"
+       << "  \"vertices\": " << vertices << ",\n"
+       << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"
+       << "  \"mean_scaled_jacobian\": " << quality.mean_scaled_jacobian << ",\n"
+       << "  \"inverted\": " << quality.number_of_inverted << ",\n"
+       << "  \"stage_seconds\": {";
+  for(std::size_t i = 0; i < stage_seconds.size(); ++i)
+    json << (i ? ", " : "") << json_string(stage_seconds[i].first) << ": " << stage_seconds[i].second;
+  json << "}\n}\n";
+  SW::IO::internal::Atomic_output_file file(filename);
+  file.stream() << json.str();
+  file.commit();
+}
+
+// 0, or 3 for a mesh written with inverted hexahedra (said on the error stream).
+int exit_status(const Options& options, const SW::Quality_summary& quality)
+{
+  if(quality.number_of_inverted == 0) return EXIT_SUCCESS;
+  std::cerr << "sweep_mesh: the mesh written to " << options.output << " has " << quality.number_of_inverted
+            << " inverted hexahedra" << std::endl;
+  return 3;
+}
+
+// The summary line of a mesh.
+void print_summary(const SW::Quality_summary& quality, std::size_t vertices)
+{
+  std::cout << "hexahedra " << quality.number_of_hexahedra << ", vertices " << vertices << std::setprecision(4)
+            << ", scaled Jacobian min " << quality.min_scaled_jacobian << " mean " << quality.mean_scaled_jacobian
+            << ", inverted " << quality.number_of_inverted << std::endl;
+}
+
 void write_report(const std::string& filename, const Options& options, const SW::Solid_sweep_report& sweep,
                   const SW::Quality_summary& quality, std::size_t vertices,
                   const std::vector<std::pair<std::string, double>>& stage_seconds)
@@ -297,19 +332,8 @@ void write_report(const std::string& filename, const Options& options, const SW:
        << "  \"min_scaled_jacobian_before_optimization\": " << sweep.optimization.min_before << ",\n"
        << "  \"inverted_before_optimization\": " << sweep.optimization.inverted_before << ",\n"
        << "  \"optimization_node_moves\": " << sweep.optimization.moved_nodes << ",\n"
-       << "  \"optimization_seconds\": " << sweep.optimization.seconds << ",\n"
-       << "  \"hexahedra\": " << quality.number_of_hexahedra << ",\n"
-       << "  \"vertices\": " << vertices << ",\n"
-       << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"
-       << "  \"mean_scaled_jacobian\": " << quality.mean_scaled_jacobian << ",\n"
-       << "  \"inverted\": " << quality.number_of_inverted << ",\n"
-       << "  \"stage_seconds\": {";
-  for(std::size_t i = 0; i < stage_seconds.size(); ++i)
-    json << (i ? ", " : "") << json_string(stage_seconds[i].first) << ": " << stage_seconds[i].second;
-  json << "}\n}\n";
-  SW::IO::internal::Atomic_output_file file(filename);
-  file.stream() << json.str();
-  file.commit();
+       << "  \"optimization_seconds\": " << sweep.optimization.seconds << ",\n";
+  finish_report(filename, json, quality, vertices, stage_seconds);
 }
 
 // The figures of the hexahedra of each block (an assembly's part) and of all.
@@ -366,19 +390,8 @@ void write_assembly_report(const std::string& filename, const Options& options, 
          << ", \"triangles\": " << i.triangles << ", \"quadrilaterals\": " << i.quadrilaterals << "}"
          << (k + 1 < assembly.interfaces.size() ? "," : "") << "\n";
   }
-  json << "  ],\n"
-       << "  \"hexahedra\": " << quality.number_of_hexahedra << ",\n"
-       << "  \"vertices\": " << vertices << ",\n"
-       << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"
-       << "  \"mean_scaled_jacobian\": " << quality.mean_scaled_jacobian << ",\n"
-       << "  \"inverted\": " << quality.number_of_inverted << ",\n"
-       << "  \"stage_seconds\": {";
-  for(std::size_t i = 0; i < stage_seconds.size(); ++i)
-    json << (i ? ", " : "") << json_string(stage_seconds[i].first) << ": " << stage_seconds[i].second;
-  json << "}\n}\n";
-  SW::IO::internal::Atomic_output_file file(filename);
-  file.stream() << json.str();
-  file.commit();
+  json << "  ],\n";
+  finish_report(filename, json, quality, vertices, stage_seconds);
 }
 
 // Several inputs: the parts of an assembly, one conformal mesh.
@@ -425,21 +438,13 @@ int mesh_assembly(const Options& options, const StageDone& stage_done, std::vect
       write_assembly_report(options.report, options, assembly, quality, blocks, mesh.number_of_vertices(), stage_seconds);
     if(!options.quiet)
     {
-      std::cout << "hexahedra " << quality.number_of_hexahedra << ", vertices " << mesh.number_of_vertices()
-                << std::setprecision(4) << ", scaled Jacobian min " << quality.min_scaled_jacobian << " mean "
-                << quality.mean_scaled_jacobian << ", inverted " << quality.number_of_inverted << std::endl;
+      print_summary(quality, mesh.number_of_vertices());
       for(std::size_t p = 0; p < blocks.size(); ++p)
         std::cout << "  part " << p + 1 << " (BlockId " << p + 1 << "): hexahedra " << blocks[p].hexahedra
                   << ", scaled Jacobian min " << blocks[p].min_scaled_jacobian << " mean "
                   << blocks[p].mean_scaled_jacobian << ", inverted " << blocks[p].inverted << std::endl;
     }
-    if(quality.number_of_inverted > 0)
-    {
-      std::cerr << "sweep_mesh: the mesh written to " << options.output << " has " << quality.number_of_inverted
-                << " inverted hexahedra" << std::endl;
-      return 3;
-    }
-    return EXIT_SUCCESS;
+    return exit_status(options, quality);
   }
   catch(const SW::Sweep_error& e)
   {
@@ -590,22 +595,14 @@ int main(int argc, char** argv)
     if(!options.report.empty()) write_report(options.report, options, sweep, quality, mesh.number_of_vertices(), stage_seconds);
     if(!options.quiet)
     {
-      std::cout << "hexahedra " << quality.number_of_hexahedra << ", vertices " << mesh.number_of_vertices()
-                << std::setprecision(4) << ", scaled Jacobian min " << quality.min_scaled_jacobian << " mean "
-                << quality.mean_scaled_jacobian << ", inverted " << quality.number_of_inverted << std::endl;
+      print_summary(quality, mesh.number_of_vertices());
     }
     if(!picture_failure.empty())
     {
       std::cerr << "sweep_mesh: " << options.picture << ": " << picture_failure << std::endl;
       return EXIT_FAILURE;
     }
-    if(quality.number_of_inverted > 0)
-    {
-      std::cerr << "sweep_mesh: the mesh written to " << options.output << " has " << quality.number_of_inverted
-                << " inverted hexahedra" << std::endl;
-      return 3;
-    }
-    return EXIT_SUCCESS;
+    return exit_status(options, quality);
   }
   catch(const SW::Sweep_error& e)
   {

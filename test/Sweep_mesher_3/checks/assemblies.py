@@ -40,22 +40,12 @@ DISTINCT = 1e-9
 
 sys.path.insert(0, os.path.normpath(os.path.join(HERE, "..", "..", "..", "benchmark", "Sweep_mesher_3")))
 from benchmark_common import HEX_FACES, hexahedra_volume  # noqa: E402
-from cad_parts import read_off  # noqa: E402
+from cad_parts import read_off, read_vtu_grid  # noqa: E402
 
 
 def read_vtu(path):
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    grid = reader.GetOutput()
-    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
-    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 8)
+    grid, points, cells, q = read_vtu_grid(path)
     blocks = vtk_to_numpy(grid.GetCellData().GetArray("BlockId")).astype(int)
-    quality = vtk.vtkMeshQuality()
-    quality.SetInputData(grid)
-    quality.SetHexQualityMeasureToScaledJacobian()
-    quality.Update()
-    q = vtk_to_numpy(quality.GetOutput().GetCellData().GetArray("Quality"))
     return points, cells, blocks, q
 
 

@@ -39,6 +39,11 @@ sys.path.insert(0, os.path.normpath(os.path.join(HERE, "..", "..", "..", "benchm
 from benchmark_common import HEX_FACES, hexahedra_volume  # noqa: E402
 
 def read_vtu(path):
+    return read_vtu_grid(path)[1:]
+
+
+def read_vtu_grid(path):
+    """VTK's grid of a VTU file of hexahedra, its points, its cells and Verdict's scaled Jacobians."""
     reader = vtk.vtkXMLUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
@@ -50,7 +55,7 @@ def read_vtu(path):
     quality.SetHexQualityMeasureToScaledJacobian()
     quality.Update()
     q = vtk_to_numpy(quality.GetOutput().GetCellData().GetArray("Quality"))
-    return points, cells, q
+    return grid, points, cells, q
 
 
 def boundary_nodes(cells):
