@@ -96,19 +96,33 @@ if(BUILD_TESTING AND TEST execution___of__sweep_mesh)
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py picture_surface.png
               --width 640 --height 480 --no-cut
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    # An assembly (the plate and its pins), its boundary colored by part.
+    set(sweep_pins ${CMAKE_CURRENT_SOURCE_DIR}/data/assemblies/pins_on_plate)
+    add_test(NAME sweep_mesh_picture_assembly
+      COMMAND ${SWEEP_MESHER_3_XVFB_RUN} -a -e /dev/stderr $<TARGET_FILE:sweep_mesh>
+              ${sweep_pins}/part1.off ${sweep_pins}/part2.off ${sweep_pins}/part3.off
+              -o picture_assembly.vtu --picture picture_assembly.png --picture-size 640x480 --quiet
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
+    add_test(NAME sweep_mesh_picture_assembly_readback
+      COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py picture_assembly.png
+              --width 640 --height 480 --blocks
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     add_test(NAME sweep_mesh_picture_without_display
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-display
               $<TARGET_FILE:sweep_mesh> ${sweep_test_solids}/l_shaped_prism.off
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/__exec_test_dir)
     # xvfb-run -a picks a free display by its lock file: two at once can pick the same one.
-    set_tests_properties(sweep_mesh_picture sweep_mesh_picture_surface PROPERTIES RESOURCE_LOCK xvfb_run)
+    set_tests_properties(sweep_mesh_picture sweep_mesh_picture_surface sweep_mesh_picture_assembly PROPERTIES RESOURCE_LOCK xvfb_run)
+    set_tests_properties(sweep_mesh_picture_assembly PROPERTIES FIXTURES_SETUP sweep_mesh_picture_assembly_file)
+    set_tests_properties(sweep_mesh_picture_assembly_readback PROPERTIES FIXTURES_REQUIRED "sweep_mesh_picture_assembly_file")
     set_tests_properties(sweep_mesh_picture PROPERTIES FIXTURES_SETUP sweep_mesh_picture_file)
     set_tests_properties(sweep_mesh_picture_readback PROPERTIES FIXTURES_REQUIRED "sweep_mesh_picture_file")
     set_tests_properties(sweep_mesh_picture_surface PROPERTIES FIXTURES_SETUP sweep_mesh_picture_surface_file)
     set_tests_properties(sweep_mesh_picture_surface_readback PROPERTIES
       FIXTURES_REQUIRED "sweep_mesh_picture_surface_file")
     set(sweep_picture_tests sweep_mesh_picture sweep_mesh_picture_readback sweep_mesh_picture_surface
-      sweep_mesh_picture_surface_readback sweep_mesh_picture_without_display)
+      sweep_mesh_picture_surface_readback sweep_mesh_picture_assembly sweep_mesh_picture_assembly_readback
+      sweep_mesh_picture_without_display)
   else()
     add_test(NAME sweep_mesh_picture_needs_vtk
       COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_picture.py --without-vtk

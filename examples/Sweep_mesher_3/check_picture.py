@@ -3,9 +3,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Checks of sweep_mesh --picture, with VTK's own PNG reader (independent of the writer's code).
 
-  check_picture.py PICTURE.png [--width W --height H] [--no-cut]
+  check_picture.py PICTURE.png [--width W --height H] [--no-cut | --blocks]
       the picture has the size asked, is not blank, and (unless --no-cut) has colored pixels
-      from the scaled Jacobian view; no temporary file is left next to it
+      from the scaled Jacobian view (with --blocks: from an assembly's parts, colored by part);
+      no temporary file is left next to it
   check_picture.py --without-display SWEEP_MESH INPUT
       without DISPLAY, sweep_mesh --picture exits non-zero with a clear message, writes nothing
   check_picture.py --without-vtk SWEEP_MESH INPUT
@@ -38,7 +39,7 @@ def read_png(filename):
     return width, height, pixels[:, :, :3].astype(np.int32)
 
 
-def check_png(filename, width, height, cut):
+def check_png(filename, width, height, cut, what="scaled Jacobian view"):
     if not os.path.isfile(filename):
         fail(f"no picture {filename}")
     leftovers = glob.glob(glob.escape(filename) + ".tmp*")
@@ -53,7 +54,7 @@ def check_png(filename, width, height, cut):
     # Grey surface, black edges and text have equal channels; the scaled Jacobian colors do not.
     colored = (rgb.max(axis=2) - rgb.min(axis=2) > 60).mean()
     if cut and colored < 0.005:
-        fail(f"only {100 * colored:.3f}% colored pixels: no scaled Jacobian view")
+        fail(f"only {100 * colored:.3f}% colored pixels: no {what}")
     if not cut and colored > 0.001:
         fail(f"{100 * colored:.3f}% colored pixels in a picture without the cut view")
     print(f"{filename}: {w}x{h}, {100 * not_white:.1f}% drawn, {100 * colored:.2f}% colored, "
@@ -87,11 +88,14 @@ def main(argv):
         check_refusal(argv[1], argv[2], dict(os.environ), 2,
                       "--picture needs a build with -DSWEEP_MESHER_3_WITH_VTK=ON", "without_vtk")
     elif argv and not argv[0].startswith("--"):
-        width, height, cut = 1200, 900, True
+        width, height, cut, what = 1200, 900, True, "scaled Jacobian view"
         rest = argv[1:]
         while rest:
             if rest[0] == "--no-cut":
                 cut = False
+                rest = rest[1:]
+            elif rest[0] == "--blocks":
+                what = "colors of the parts"
                 rest = rest[1:]
             elif rest[0] in ("--width", "--height") and len(rest) >= 2:
                 if rest[0] == "--width":
@@ -101,7 +105,7 @@ def main(argv):
                 rest = rest[2:]
             else:
                 fail(f"unknown argument {rest[0]}")
-        check_png(argv[0], width, height, cut)
+        check_png(argv[0], width, height, cut, what)
     else:
         print(__doc__, file=sys.stderr)
         sys.exit(2)

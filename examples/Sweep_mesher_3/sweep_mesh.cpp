@@ -50,7 +50,7 @@ const char* const help_text =
   "                        mesh (BlockId k for the k-th input): they must be imprinted (touching\n"
   "                        parts share their triangles there) and each shared surface a whole cap\n"
   "                        of one of its parts; -o is needed, --source-near, --target-near,\n"
-  "                        --faces and --picture are not taken\n"
+  "                        --faces and --picture-cut are not taken (--picture colors by part)\n"
   "  -o OUTPUT             output mesh: .vtu (ParaView), .msh (Gmsh 4.1) or .mesh (MEDIT);\n"
   "                        default: INPUT with the extension .vtu\n"
   "  --size H              target element size (default: bounding-box diagonal / 30, or less\n"
@@ -240,8 +240,8 @@ Options parse_arguments(int argc, char** argv)
     if(options.output.empty()) throw Usage_error("an assembly (several inputs) needs -o OUTPUT");
     if(options.sweep.source_near || options.sweep.target_near)
       throw Usage_error("--source-near and --target-near are not taken for an assembly: its shared surfaces decide the caps");
-    if(!options.faces.empty() || !options.picture.empty())
-      throw Usage_error("--faces and --picture are not supported for an assembly yet");
+    if(!options.faces.empty() || options.picture_cut)
+      throw Usage_error("--faces and --picture-cut are not supported for an assembly yet");
   }
   if(options.picture.empty() && (options.picture_cut || options.picture_width != 1200 || options.picture_height != 900))
     throw Usage_error("--picture-cut and --picture-size need --picture FILE.png");
@@ -394,6 +394,26 @@ void write_assembly_report(const std::string& filename, const Options& options, 
   finish_report(filename, json, quality, vertices, stage_seconds);
 }
 
+#if SWEEP_MESHER_3_WITH_VTK
+// The assembly's boundary colored by part.
+void write_assembly_picture(const Options& options, const SW::Hexahedral_mesh_3<Point_3>& mesh, const SW::Quality_summary& quality)
+{
+  namespace P = Sweep_mesher_3_picture;
+  std::vector<std::array<double, 3>> points;
+  points.reserve(mesh.number_of_vertices());
+  for(const Point_3& p : mesh.points()) points.push_back({p.x(), p.y(), p.z()});
+  P::Hex_mesh_picture_options picture;
+  picture.width = options.picture_width;
+  picture.height = options.picture_height;
+  picture.cell_blocks = mesh.block_ids();
+  std::ostringstream title;
+  title << mesh.number_of_blocks() << " parts: " << quality.number_of_hexahedra << " hexahedra, scaled Jacobian min "
+        << std::fixed << std::setprecision(2) << quality.min_scaled_jacobian << " mean " << quality.mean_scaled_jacobian;
+  picture.title = title.str();
+  P::write_hex_mesh_picture(options.picture, points, mesh.hexahedra(), {}, {}, picture);
+}
+#endif
+
 // Several inputs: the parts of an assembly, one conformal mesh.
 template <class StageDone>
 int mesh_assembly(const Options& options, const StageDone& stage_done, std::vector<std::pair<std::string, double>>& stage_seconds)
@@ -434,6 +454,18 @@ int mesh_assembly(const Options& options, const StageDone& stage_done, std::vect
     stage_done("quality", "");
     SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}}, options.encoding);
     stage_done("write", options.output);
+    std::string picture_failure; // the mesh and the report stay even if the picture fails
+#if SWEEP_MESHER_3_WITH_VTK
+    if(!options.picture.empty())
+    {
+      try
+      {
+        write_assembly_picture(options, mesh, quality);
+        stage_done("picture", options.picture);
+      }
+      catch(const Sweep_mesher_3_picture::Picture_error& e) { picture_failure = e.what(); }
+    }
+#endif
     if(!options.report.empty())
       write_assembly_report(options.report, options, assembly, quality, blocks, mesh.number_of_vertices(), stage_seconds);
     if(!options.quiet)
@@ -443,6 +475,11 @@ int mesh_assembly(const Options& options, const StageDone& stage_done, std::vect
         std::cout << "  part " << p + 1 << " (BlockId " << p + 1 << "): hexahedra " << blocks[p].hexahedra
                   << ", scaled Jacobian min " << blocks[p].min_scaled_jacobian << " mean "
                   << blocks[p].mean_scaled_jacobian << ", inverted " << blocks[p].inverted << std::endl;
+    }
+    if(!picture_failure.empty())
+    {
+      std::cerr << "sweep_mesh: " << options.picture << ": " << picture_failure << std::endl;
+      return EXIT_FAILURE;
     }
     return exit_status(options, quality);
   }
@@ -513,8 +550,6 @@ int main(int argc, char** argv)
                 << stage_seconds.back().second << " s  " << what << std::endl;
   };
 
-  if(!options.more_inputs.empty()) return mesh_assembly(options, stage_done, stage_seconds);
-
 #if SWEEP_MESHER_3_WITH_VTK
   // Before any work: without a display nothing could be drawn, so nothing is written.
   try { if(!options.picture.empty()) Sweep_mesher_3_picture::check_picture_display(); }
@@ -524,6 +559,7 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 #endif
+  if(!options.more_inputs.empty()) return mesh_assembly(options, stage_done, stage_seconds);
 
   try
   {

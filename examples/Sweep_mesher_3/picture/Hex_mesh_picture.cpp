@@ -14,6 +14,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIdList.h>
+#include <vtkIntArray.h>
 #include <vtkLookupTable.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
@@ -124,6 +125,28 @@ vtkSmartPointer<vtkActor> surface_actor(vtkPolyData* faces, int edge_width)
   p->SetEdgeColor(0.12, 0.12, 0.16);
   p->SetLineWidth(float(edge_width));
   return actor;
+}
+
+// An assembly's parts in distinct light colors (a fixed palette, repeated beyond its size).
+void color_by_block(vtkActor* actor, const std::vector<std::size_t>& cell_blocks)
+{
+  static const double palette[][3] = {{0.55, 0.71, 0.90}, {0.97, 0.71, 0.47}, {0.60, 0.85, 0.56}, {0.94, 0.60, 0.62},
+                                      {0.77, 0.69, 0.88}, {0.80, 0.68, 0.58}, {0.95, 0.75, 0.88}, {0.85, 0.85, 0.55},
+                                      {0.55, 0.85, 0.85}, {0.99, 0.85, 0.45}, {0.70, 0.70, 0.70}, {0.65, 0.80, 0.65}};
+  const std::size_t colors = sizeof(palette) / sizeof(palette[0]);
+  std::size_t blocks = 1;
+  for(std::size_t b : cell_blocks) blocks = std::max(blocks, b);
+  vtkNew<vtkLookupTable> table;
+  table->SetNumberOfTableValues(vtkIdType(blocks));
+  table->SetTableRange(1, double(blocks));
+  for(std::size_t b = 0; b < blocks; ++b)
+    table->SetTableValue(vtkIdType(b), palette[b % colors][0], palette[b % colors][1], palette[b % colors][2], 1.0);
+  table->Build();
+  vtkMapper* mapper = actor->GetMapper();
+  mapper->ScalarVisibilityOn();
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetLookupTable(table);
+  mapper->SetScalarRange(1, double(blocks));
 }
 
 vtkSmartPointer<vtkTextActor> text_actor(const std::string& text, int size, double x, double y, bool top)
@@ -321,7 +344,17 @@ void write_hex_mesh_picture(const std::string& png_filename,
 
   std::vector<std::size_t> all(hexahedra.size());
   for(std::size_t c = 0; c < all.size(); ++c) all[c] = c;
-  const vtkSmartPointer<vtkPolyData> boundary = outer_faces(make_grid(vtk_points, hexahedra, all));
+  const vtkSmartPointer<vtkUnstructuredGrid> whole = make_grid(vtk_points, hexahedra, all);
+  if(!options.cell_blocks.empty())
+  {
+    if(options.cell_blocks.size() != hexahedra.size()) throw Picture_error("the block colors need one block per hexahedron");
+    vtkNew<vtkIntArray> blocks;
+    blocks->SetName("BlockId");
+    blocks->SetNumberOfValues(vtkIdType(hexahedra.size()));
+    for(std::size_t c = 0; c < hexahedra.size(); ++c) blocks->SetValue(vtkIdType(c), int(options.cell_blocks[c]));
+    whole->GetCellData()->SetScalars(blocks);
+  }
+  const vtkSmartPointer<vtkPolyData> boundary = outer_faces(whole);
 
   const int font = std::max(10, options.height / 36);
   const int edge_width = options.height >= 1500 ? 2 : 1;
@@ -335,6 +368,7 @@ void write_hex_mesh_picture(const std::string& png_filename,
   vtkNew<vtkRenderer> surface_view;
   surface_view->SetBackground(1, 1, 1);
   const vtkSmartPointer<vtkActor> boundary_actor = surface_actor(boundary, edge_width);
+  if(!options.cell_blocks.empty()) color_by_block(boundary_actor, options.cell_blocks);
   surface_view->AddActor(boundary_actor);
   window->AddRenderer(surface_view);
   const double view_aspect = (options.cut ? 0.5 : 1.0) * options.width / double(options.height);

@@ -22,6 +22,8 @@ struct Hex_mesh_picture_options
   int height = 900;
   bool cut = false;  // add a view of the middle layer of cells colored by scaled Jacobian
   std::string title; // one line of text at the top, e.g. "spring: 22740 hexahedra, min SJ 0.53"
+  // an assembly's block (1, 2, ...) of each hexahedron: the boundary is colored by block; empty: grey
+  std::vector<std::size_t> cell_blocks;
 };
 
 /// Thrown when no picture can be made (no X display, VTK error, PNG not written). Nothing is

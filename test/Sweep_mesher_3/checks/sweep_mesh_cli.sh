@@ -82,6 +82,8 @@ grep -q "an assembly (several inputs) needs -o OUTPUT" "$scratch/stderr" || fail
 grep -q "not taken for an assembly" "$scratch/stderr" || fail "assembly with --source-near: message: $(cat "$scratch/stderr")"
 "$sweep_mesh" "$parts/part1.off" "$parts/part2.off" -o "$scratch/a.vtu" --faces "$scratch/f.vtu" > /dev/null 2>&1
 [[ $? -eq 2 ]] || fail "assembly with --faces: exit status not 2"
+"$sweep_mesh" "$parts/part1.off" "$parts/part2.off" -o "$scratch/a.vtu" --picture "$scratch/a.png" --picture-cut > /dev/null 2>&1
+[[ $? -eq 2 ]] || fail "assembly with --picture-cut: exit status not 2"
 "$sweep_mesh" "$parts/part1.off" "$data/does_not_exist.off" -o "$scratch/a.vtu" --quiet 2> "$scratch/stderr"
 [[ $? -eq 1 ]] || fail "assembly with a missing part: exit status not 1"
 grep -q "does_not_exist.off.*no such file" "$scratch/stderr" || fail "assembly with a missing part: message: $(cat "$scratch/stderr")"
