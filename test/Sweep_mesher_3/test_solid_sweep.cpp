@@ -359,7 +359,7 @@ void test_assemblies()
     SWEEP_CHECK(SW::compute_quality_summary(mesh).min_scaled_jacobian > 0.99);
   }
   // Refused, with the parts named: not imprinted; a part that meets meshed parts on two faces;
-  // a part given twice (its triangles bound both on the same side).
+  // a part given twice (its triangles bound both on the same side); two boxes that overlap.
   {
     const std::vector<Mesh> apart = assembly_parts("stacked_cylinders_not_imprinted", 3);
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(apart), "not imprinted");
@@ -368,6 +368,8 @@ void test_assemblies()
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(square), "part 4 meets parts meshed before it on two of its faces");
     const std::vector<Mesh> twice{square[0], square[0]};
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(twice), "parts 1 and 2 overlap");
+    const std::vector<Mesh> overlapping = assembly_parts("overlapping_boxes", 2);
+    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(overlapping), "overlap");
   }
 }
 

@@ -100,6 +100,14 @@ def boxes_2x2():
                 supported=False, reason_words=["on two of its faces", "given target caps and linking sides are not supported yet"])
 
 
+def overlapping_boxes():
+    occ = gmsh.model.occ
+    occ.addBox(0, 0, 0, 1, 1, 1)
+    occ.addBox(0.5, 0.3, 0.2, 1, 1, 1)
+    return dict(description="two boxes that overlap (no face in common), each triangulated on its own",
+                supported=False, reason_words=["overlap", "are inside"])
+
+
 def gear():
     occ = gmsh.model.occ
     hub = occ.addCylinder(0, 0, 0, 0, 0, 0.6, 1.5)
@@ -141,6 +149,7 @@ ASSEMBLIES = [
     ("gear", gear, True),
     ("crank", crank, True),
     ("stacked_cylinders_not_imprinted", stacked_cylinders, False),
+    ("overlapping_boxes", overlapping_boxes, False),
 ]
 
 
@@ -291,7 +300,7 @@ def build(name, builder, imprinted):
                         triangulated_volume=vol, V=V, F=F))
     info.update(name=name, imprinted=imprinted, diagonal=diag, supported=info.get("supported", True) and imprinted)
     if not imprinted:
-        info["reason_words"] = ["not imprinted", "share no triangle"]
+        info.setdefault("reason_words", ["not imprinted", "share no triangle"])
     return out, info
 
 

@@ -19,6 +19,7 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -96,6 +97,7 @@ private:
 
   // Touching parts that share no triangle are not imprinted: each part triangulated on its own
   // leaves the touching faces with different triangles, and no conformal mesh can follow them.
+  // Parts that do not touch over an area must not overlap either.
   void check_touching_parts_share_triangles() const
   {
     typedef Triangle_tree Tree;
@@ -122,18 +124,40 @@ private:
         if(!CGAL::do_overlap(boxes[i], grown)) continue;
         if(!tree) tree.emplace(faces(parts_[j]).first, faces(parts_[j]).second, parts_[j]);
         // Touching along a surface, not along an edge or at a point: triangles of one part lie
-        // on the other (their centroids do).
+        // on the other (their corners and centroids do; a triangle that crosses the other's
+        // surface may have its centroid on it, not its corners).
         std::size_t on = 0;
+        const auto on_surface = [&](const Point_3& q) {
+          return CGAL::squared_distance(tree->closest_point(q), q) <= tolerance * tolerance;
+        };
         for(auto f : parts_[i].faces())
         {
           std::array<Point_3, 3> x;
           std::size_t k = 0;
           for(auto v : vertices_around_face(parts_[i].halfedge(f), parts_[i])) x[k++ % 3] = parts_[i].point(v);
-          const Point_3 c = CGAL::centroid(x[0], x[1], x[2]);
-          if(CGAL::squared_distance(tree->closest_point(c), c) <= tolerance * tolerance) ++on;
+          if(on_surface(CGAL::centroid(x[0], x[1], x[2])) && on_surface(x[0]) && on_surface(x[1]) && on_surface(x[2])) ++on;
         }
-        if(on > 0)
-          throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+        if(on == 0)
+        {
+          // No contact over an area: then no vertex or triangle centroid of one may be inside
+          // the other (parts that touch along an edge have theirs on the boundary).
+          const CGAL::Side_of_triangle_mesh<Mesh, typename Kernel_traits<Point_3>::Kernel, Default, Tree> inside(*tree);
+          std::size_t in = 0;
+          for(auto f : parts_[i].faces())
+          {
+            std::array<Point_3, 3> x;
+            std::size_t k = 0;
+            for(auto v : vertices_around_face(parts_[i].halfedge(f), parts_[i])) x[k++ % 3] = parts_[i].point(v);
+            for(const Point_3& q : {x[0], CGAL::centroid(x[0], x[1], x[2])})
+              if(inside(q) == CGAL::ON_BOUNDED_SIDE) ++in;
+          }
+          if(in > 0)
+            throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                              part_name(i) + " and " + part_name(j) + " overlap: " + std::to_string(in) + " points of " +
+                                part_name(i) + "'s surface are inside " + part_name(j));
+          continue;
+        }
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
                             part_name(i) + " and " + part_name(j) + " touch (" + std::to_string(on) + " triangles of " +
                               part_name(i) + " lie on the surface of " + part_name(j) +
                               ") but share no triangle: the parts are not imprinted. Export the assembly imprinted "
