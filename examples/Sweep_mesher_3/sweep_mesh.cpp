@@ -16,6 +16,7 @@
 #include "Hex_mesh_picture.h" // VTK stays in its own library; this side passes plain arrays
 #endif
 
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -394,6 +395,24 @@ void write_assembly_report(const std::string& filename, const Options& options, 
   finish_report(filename, json, quality, vertices, stage_seconds);
 }
 
+// The library names parts by their position ("part 2"); the first mention of each also gets the
+// file it was read from: "part 2 (b.off)".
+std::string with_file_names(std::string message, const std::vector<std::string>& inputs)
+{
+  for(std::size_t k = inputs.size(); k >= 1; --k)
+  {
+    const std::string name = "part " + std::to_string(k);
+    for(std::size_t at = message.find(name); at != std::string::npos; at = message.find(name, at + 1))
+    {
+      const std::size_t end = at + name.size();
+      if(end < message.size() && std::isdigit(static_cast<unsigned char>(message[end]))) continue; // "part 12"
+      message.insert(end, " (" + inputs[k - 1] + ")");
+      break;
+    }
+  }
+  return message;
+}
+
 #if SWEEP_MESHER_3_WITH_VTK
 // The assembly's boundary colored by part.
 void write_assembly_picture(const Options& options, const SW::Hexahedral_mesh_3<Point_3>& mesh, const SW::Quality_summary& quality)
@@ -485,7 +504,7 @@ int mesh_assembly(const Options& options, const StageDone& stage_done, std::vect
   }
   catch(const SW::Sweep_error& e)
   {
-    std::cerr << "sweep_mesh: " << e.what() << std::endl;
+    std::cerr << "sweep_mesh: " << with_file_names(e.what(), inputs) << std::endl;
     return EXIT_FAILURE;
   }
   catch(const std::bad_alloc&)
