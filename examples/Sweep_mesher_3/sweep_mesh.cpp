@@ -414,22 +414,36 @@ std::string with_file_names(std::string message, const std::vector<std::string>&
 }
 
 #if SWEEP_MESHER_3_WITH_VTK
+// The mesh's points as the renderer takes them.
+std::vector<std::array<double, 3>> picture_points(const SW::Hexahedral_mesh_3<Point_3>& mesh)
+{
+  std::vector<std::array<double, 3>> points;
+  points.reserve(mesh.number_of_vertices());
+  for(const Point_3& p : mesh.points()) points.push_back({p.x(), p.y(), p.z()});
+  return points;
+}
+
+// The picture's size and view, as the options ask.
+Sweep_mesher_3_picture::Hex_mesh_picture_options picture_options(const Options& options)
+{
+  Sweep_mesher_3_picture::Hex_mesh_picture_options picture;
+  picture.cut = options.picture_cut;
+  picture.width = options.picture_width;
+  picture.height = options.picture_height;
+  return picture;
+}
+
 // The assembly's boundary colored by part.
 void write_assembly_picture(const Options& options, const SW::Hexahedral_mesh_3<Point_3>& mesh, const SW::Quality_summary& quality)
 {
   namespace P = Sweep_mesher_3_picture;
-  std::vector<std::array<double, 3>> points;
-  points.reserve(mesh.number_of_vertices());
-  for(const Point_3& p : mesh.points()) points.push_back({p.x(), p.y(), p.z()});
-  P::Hex_mesh_picture_options picture;
-  picture.width = options.picture_width;
-  picture.height = options.picture_height;
+  P::Hex_mesh_picture_options picture = picture_options(options);
   picture.cell_blocks = mesh.block_ids();
   std::ostringstream title;
   title << mesh.number_of_blocks() << " parts: " << quality.number_of_hexahedra << " hexahedra, scaled Jacobian min "
         << std::fixed << std::setprecision(2) << quality.min_scaled_jacobian << " mean " << quality.mean_scaled_jacobian;
   picture.title = title.str();
-  P::write_hex_mesh_picture(options.picture, points, mesh.hexahedra(), {}, {}, picture);
+  P::write_hex_mesh_picture(options.picture, picture_points(mesh), mesh.hexahedra(), {}, {}, picture);
 }
 #endif
 
@@ -526,13 +540,8 @@ void write_picture(const Options& options, const SW::Hexahedral_mesh_3<Point_3>&
                    const std::vector<double>& scaled_jacobians, const SW::Quality_summary& quality)
 {
   namespace P = Sweep_mesher_3_picture;
-  std::vector<std::array<double, 3>> points;
-  points.reserve(mesh.number_of_vertices());
-  for(const Point_3& p : mesh.points()) points.push_back({p.x(), p.y(), p.z()});
-  P::Hex_mesh_picture_options picture;
-  picture.cut = options.picture_cut;
-  picture.width = options.picture_width;
-  picture.height = options.picture_height;
+  const std::vector<std::array<double, 3>> points = picture_points(mesh);
+  P::Hex_mesh_picture_options picture = picture_options(options);
   const std::size_t slash = options.input.find_last_of('/');
   std::ostringstream title;
   title << options.input.substr(slash == std::string::npos ? 0 : slash + 1) << ": " << quality.number_of_hexahedra
