@@ -74,6 +74,7 @@ public:
     for(std::size_t p : report_.meshing_order) line << ' ' << p + 1;
     stage("assembly", line.str());
     quads_of_part_.assign(parts_.size(), {});
+    meshed_.assign(parts_.size(), false);
     report_.parts.assign(parts_.size(), Solid_sweep_report());
     report_.hexahedra_of_part.assign(parts_.size(), 0);
     for(std::size_t p : report_.meshing_order) sweep_part(p);
@@ -201,9 +202,10 @@ private:
   void classify_surfaces()
   {
     feature_edges_.assign(parts_.size(), Feature_edges<Point_3>());
+    patches_.clear();
     for(std::size_t p = 0; p < parts_.size(); ++p)
     {
-      const Surface_patches<Mesh> plain = make_surface_patches(parts_[p], settings_.sharp_edge_angle);
+      Surface_patches<Mesh> plain = make_surface_patches(parts_[p], settings_.sharp_edge_angle);
       for(std::size_t k = 0; k < surfaces_.size(); ++k)
       {
         const Shared_surface& s = surfaces_[k];
@@ -217,10 +219,11 @@ private:
             if(!in.count(std::size_t(parts_[p].face(parts_[p].opposite(h)))))
               feature_edges_[p].insert(parts_[p].point(parts_[p].source(h)), parts_[p].point(parts_[p].target(h)));
       }
+      // Segmented again only where shared surfaces split faces.
+      patches_.push_back(feature_edges_[p].empty()
+                           ? std::move(plain)
+                           : make_surface_patches(parts_[p], settings_.sharp_edge_angle, default_corner_angle, false, feature_edges_[p]));
     }
-    patches_.clear();
-    for(std::size_t p = 0; p < parts_.size(); ++p)
-      patches_.push_back(make_surface_patches(parts_[p], settings_.sharp_edge_angle, default_corner_angle, false, feature_edges_[p]));
     whole_in_first_.clear();
     whole_in_second_.clear();
     report_.interfaces.clear();
@@ -252,9 +255,12 @@ private:
     const std::size_t n = parts_.size();
     std::vector<std::size_t> waiting_for(n, 0);
     std::vector<std::vector<std::size_t>> before(n);
+    std::vector<std::size_t> shared_by(n, 0); // the surfaces each part shares
     for(std::size_t k = 0; k < surfaces_.size(); ++k)
     {
       const Shared_surface& s = surfaces_[k];
+      ++shared_by[s.first_part];
+      ++shared_by[s.second_part];
       if(whole_in_first_[k] == whole_in_second_[k]) continue;
       const std::size_t earlier = whole_in_first_[k] ? s.first_part : s.second_part;
       const std::size_t later = whole_in_first_[k] ? s.second_part : s.first_part;
@@ -267,7 +273,7 @@ private:
     {
       std::size_t next = n;
       for(std::size_t p = 0; p < n; ++p)
-        if(!done[p] && waiting_for[p] == 0 && (next == n || shared_by(p) > shared_by(next))) next = p;
+        if(!done[p] && waiting_for[p] == 0 && (next == n || shared_by[p] > shared_by[next])) next = p;
       if(next == n)
       {
         std::string cycle;
@@ -280,13 +286,6 @@ private:
       report_.meshing_order.push_back(next);
       for(std::size_t later : before[next]) --waiting_for[later];
     }
-  }
-
-  std::size_t shared_by(std::size_t part) const
-  {
-    std::size_t count = 0;
-    for(const Shared_surface& s : surfaces_) count += s.first_part == part || s.second_part == part ? 1 : 0;
-    return count;
   }
 
   // A point on the part's triangles of a surface (the centroid of the largest), for the hints.
@@ -373,12 +372,6 @@ private:
 
   void sweep_part(std::size_t p)
   {
-    std::vector<bool> meshed(parts_.size(), false);
-    for(std::size_t q : report_.meshing_order)
-    {
-      if(q == p) break;
-      meshed[q] = true;
-    }
     Solid_sweep_settings<Point_3> settings = settings_;
     settings.feature_edges = feature_edges_[p];
     settings.source_near.reset();
@@ -388,7 +381,7 @@ private:
     {
       const Shared_surface& s = surfaces_[k];
       if(s.first_part != p && s.second_part != p) continue;
-      if(meshed[side_of(k, p).second]) incoming.push_back(k);
+      if(meshed_[side_of(k, p).second]) incoming.push_back(k);
     }
     // They must all be on one face, its source cap to be.
     for(std::size_t k : incoming)
@@ -495,6 +488,7 @@ private:
       boundary_quads_.push_back(quad);
     }
     report_.hexahedra_of_part[p] = hexahedra.number_of_hexahedra();
+    meshed_[p] = true;
   }
 
   // The parts' meshes as one: the quadrilaterals met twice (one from each side of a shared
@@ -535,6 +529,7 @@ private:
   std::vector<Surface_patches<Mesh>> patches_;
   std::vector<Feature_edges<Point_3>> feature_edges_;
   std::vector<bool> whole_in_first_, whole_in_second_;
+  std::vector<bool> meshed_; // by part: swept already
   std::vector<std::vector<Quad>> quads_of_part_; // each meshed part's boundary quadrilaterals
   std::vector<Point_3> points_;
   std::vector<typename Hexahedral_mesh_3<Point_3>::Hexahedron> hexahedra_;
