@@ -48,9 +48,10 @@ const char* const help_text =
   "\n"
   "  INPUT                 closed triangulated surface: .off, .obj, .stl (ASCII or binary), .ply.\n"
   "                        Several inputs are the parts of an assembly, meshed into one conformal\n"
-  "                        mesh (BlockId k for the k-th input): they must be imprinted (touching\n"
-  "                        parts share their triangles there) and each shared surface a whole cap\n"
-  "                        of one of its parts; -o is needed, --source-near, --target-near,\n"
+  "                        mesh (BlockId k for the k-th input): touching parts share their\n"
+  "                        triangles there, or touch over planes (then they are imprinted), and\n"
+  "                        each shared surface is a whole cap of one of its parts; -o is needed,\n"
+  "                        --source-near, --target-near,\n"
   "                        --faces and --picture-cut are not taken (--picture colors by part)\n"
   "  -o OUTPUT             output mesh: .vtu (ParaView), .msh (Gmsh 4.1) or .mesh (MEDIT);\n"
   "                        default: INPUT with the extension .vtu\n"
@@ -388,7 +389,8 @@ void write_assembly_report(const std::string& filename, const Options& options, 
   {
     const SW::Assembly_interface_report& i = assembly.interfaces[k];
     json << "    {\"parts\": [" << i.first_part + 1 << ", " << i.second_part + 1 << "], \"role\": " << json_string(i.role)
-         << ", \"triangles\": " << i.triangles << ", \"quadrilaterals\": " << i.quadrilaterals << "}"
+         << ", \"triangles\": " << i.triangles << ", \"quadrilaterals\": " << i.quadrilaterals
+         << ", \"imprinted\": " << (i.imprinted ? "true" : "false") << "}"
          << (k + 1 < assembly.interfaces.size() ? "," : "") << "\n";
   }
   json << "  ],\n";

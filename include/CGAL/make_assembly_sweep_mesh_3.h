@@ -25,14 +25,15 @@ namespace CGAL {
 /// hexahedron's block id (`Sweep_3::Hexahedral_mesh_3::block_ids()`) is 1 + its solid's position
 /// in `parts`.
 ///
-/// The solids must be imprinted: where two touch, their boundaries have the same triangles
-/// (the same three points, turned the other way round), as a CAD kernel's fragment, or imprint
-/// and merge, exports them. Supported today: each shared surface is a whole cap of at least one
+/// Where two solids touch, their boundaries have the same triangles (the same three points,
+/// turned the other way round), as a CAD kernel's fragment, or imprint and merge, exports them;
+/// or they touch over planes, each triangulated on its own: they are then imprinted first (the
+/// plane triangulated once for both, see the user manual). Supported today: each shared surface is a whole cap of at least one
 /// of its two solids (the end face of a shaft on the face of a larger one: "cap imprinted on a
 /// cap"; two shafts end to end: "cap of both"). The solid whose whole cap it is is meshed first;
 /// the other takes those quadrilaterals into its source cap as they are and meshes the rest of
 /// the cap around them. Surfaces shared by linking sides, caps imprinted on a target cap, and
-/// solids triangulated one by one (not imprinted) are refused with
+/// solids that touch along curved faces without shared triangles are refused with
 /// `Sweep_3::Error_code::ASSEMBLY_MISMATCH` and a message naming the parts.
 ///
 /// Each solid is validated as by `make_sweep_mesh_3()`, and all are meshed in the local frame
@@ -85,7 +86,7 @@ make_assembly_sweep_mesh_3(const TriangleMeshRange& parts, const NamedParameters
     for(auto v : solid.vertices()) box += solid.point(v).bbox();
   settings.default_size_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                              CGAL::square(box.zmax() - box.zmin()));
-  Sweep_3::internal::Assembly_sweep<Point_3, std::remove_reference_t<decltype(visitor)>> sweep(solids, settings, report, visitor);
+  Sweep_3::internal::Assembly_sweep<Point_3, std::remove_reference_t<decltype(visitor)>> sweep(std::move(solids), settings, report, visitor);
   Sweep_3::Hexahedral_mesh_3<Point_3> hexahedra = sweep.run();
   for(std::size_t p = 0; p < inputs.size(); ++p)
   {

@@ -25,6 +25,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -358,11 +359,12 @@ void test_assemblies()
     SWEEP_CHECK(report.meshing_order.front() == 0 && report.interfaces.size() == 2);
     SWEEP_CHECK(SW::compute_quality_summary(mesh).min_scaled_jacobian > 0.99);
   }
-  // Refused, with the parts named: not imprinted; a part that meets meshed parts on two faces;
-  // a part given twice (its triangles bound both on the same side); two boxes that overlap.
+  // Refused, with the parts named: touching along curved faces without sharing triangles; a
+  // part that meets meshed parts on two faces; a part given twice (its triangles bound both on
+  // the same side); two boxes that overlap.
   {
-    const std::vector<Mesh> apart = assembly_parts("stacked_cylinders_not_imprinted", 3);
-    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(apart), "not imprinted");
+    const std::vector<Mesh> apart = assembly_parts("gear_not_imprinted", 13);
+    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(apart), "touch along a curved surface");
     SWEEP_CHECK(code_of_refusal([&] { CGAL::make_assembly_sweep_mesh_3(apart); }) == SW::Error_code::ASSEMBLY_MISMATCH);
     const std::vector<Mesh> square = assembly_parts("boxes_2x2", 4);
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(square), "part 4 meets parts meshed before it on two of its faces");
@@ -373,10 +375,147 @@ void test_assemblies()
   }
 }
 
+// A box [lo, hi] whose faces are grids of `divisions` squares along each axis, each split in two.
+Mesh grid_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi, const std::array<int, 3>& divisions)
+{
+  std::vector<std::array<double, 3>> points;
+  std::map<std::array<int, 3>, std::size_t> index_of;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  const auto point = [&](std::array<int, 3> g) {
+    const auto found = index_of.find(g);
+    if(found != index_of.end()) return found->second;
+    std::array<double, 3> x;
+    for(int k = 0; k < 3; ++k) x[k] = g[k] == divisions[k] ? hi[k] : lo[k] + (hi[k] - lo[k]) * g[k] / divisions[k];
+    points.push_back(x);
+    return index_of[g] = points.size() - 1;
+  };
+  for(int axis = 0; axis < 3; ++axis)
+    for(int side = 0; side < 2; ++side)
+    {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3; // (u, v, axis) is right-handed
+      for(int i = 0; i < divisions[u]; ++i)
+        for(int j = 0; j < divisions[v]; ++j)
+        {
+          std::array<std::size_t, 4> c;
+          const int corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+          for(int k = 0; k < 4; ++k)
+          {
+            std::array<int, 3> g;
+            g[axis] = side * divisions[axis];
+            g[u] = i + corner[k][0];
+            g[v] = j + corner[k][1];
+            c[k] = point(g);
+          }
+          if(side == 1) triangles.insert(triangles.end(), {{c[0], c[1], c[2]}, {c[0], c[2], c[3]}});
+          else triangles.insert(triangles.end(), {{c[0], c[2], c[1]}, {c[0], c[3], c[2]}});
+        }
+    }
+  Mesh box;
+  std::vector<Mesh::Vertex_index> vertex;
+  for(const auto& x : points) vertex.push_back(box.add_vertex(Point_3(x[0], x[1], x[2])));
+  for(const auto& t : triangles) box.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]);
+  return box;
+}
+
+// Parts triangulated one by one that touch over a plane, imprinted (Imprint_parts.h): a box on a
+// box, inside its top, on all of it, or overhanging it, each with grids of its own, turned and
+// moved at random (the seeds are fixed). The shared triangles cover the overlap exactly, the
+// parts keep their volumes, and the two that a sweep supports mesh conformally.
+void test_imprinting()
+{
+  std::mt19937 random(2026);
+  const auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
+  const auto grid = [&] { return std::array<int, 3>{int(random() % 7) + 3, int(random() % 7) + 3, int(random() % 7) + 3}; };
+  const char* const kinds[] = {"inside the top", "the whole top", "overhanging"};
+  double worst_area = 0, worst_volume = 0, worst_quality = 1;
+  std::size_t meshed = 0;
+  for(int trial = 0; trial < 18; ++trial)
+  {
+    const int kind = trial % 3;
+    const double a = uniform(1, 2), b = uniform(1, 2), c = uniform(0.3, 1), h = uniform(0.3, 1);
+    std::array<double, 3> lo{0, 0, c}, hi{a, b, c + h};
+    if(kind == 0) { lo[0] = uniform(0.1, 0.4) * a; hi[0] = uniform(0.6, 0.9) * a; lo[1] = uniform(0.1, 0.4) * b; hi[1] = uniform(0.6, 0.9) * b; }
+    if(kind == 2) { lo[0] = uniform(0.3, 0.6) * a; hi[0] = a + uniform(0.3, 0.8); }
+    const double overlap = ((std::min)(hi[0], a) - lo[0]) * ((std::min)(hi[1], b) - lo[1]);
+    std::vector<Mesh> parts{grid_box({0, 0, 0}, {a, b, c}, grid()), grid_box(lo, hi, grid())};
+    // a random rotation (unit quaternion) and move
+    Eigen::Quaterniond q(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+    q.normalize();
+    const Eigen::Vector3d move(uniform(-3, 3), uniform(-3, 3), uniform(-3, 3));
+    for(Mesh& part : parts)
+      for(auto v : part.vertices())
+      {
+        const Eigen::Vector3d x = q * Eigen::Vector3d(part.point(v).x(), part.point(v).y(), part.point(v).z()) + move;
+        part.point(v) = Point_3(x.x(), x.y(), x.z());
+      }
+    const std::vector<Mesh> apart = parts;
+    std::vector<double> volumes;
+    for(const Mesh& part : parts) volumes.push_back(CGAL::Polygon_mesh_processing::volume(part));
+    const auto imprinted = SW::internal::imprint_parts(parts);
+    SWEEP_CHECK(imprinted.size() == 1);
+    const std::vector<SW::internal::Shared_surface> shared = SW::internal::find_shared_surfaces(parts);
+    SWEEP_CHECK(shared.size() == 1);
+    double area = 0;
+    for(std::size_t f : shared.front().first_faces)
+    {
+      const auto h = parts[0].halfedge(Mesh::Face_index(f));
+      area += std::sqrt(CGAL::to_double(CGAL::squared_area(parts[0].point(parts[0].source(h)), parts[0].point(parts[0].target(h)),
+                                                           parts[0].point(parts[0].target(parts[0].next(h))))));
+    }
+    worst_area = (std::max)(worst_area, std::abs(area / overlap - 1));
+    for(std::size_t p = 0; p < 2; ++p)
+    {
+      SWEEP_CHECK(CGAL::is_closed(parts[p]) && CGAL::is_valid_polygon_mesh(parts[p]));
+      worst_volume = (std::max)(worst_volume, std::abs(CGAL::Polygon_mesh_processing::volume(parts[p]) / volumes[p] - 1));
+    }
+    if(kind == 2)
+    {
+      // The overlap is a whole face of neither box: not supported yet, and said so.
+      SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(apart), "a whole face of neither");
+      continue;
+    }
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(apart, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    SWEEP_CHECK(report.interfaces.size() == 1 && report.interfaces.front().imprinted);
+    SWEEP_CHECK(report.interfaces.front().role == (kind == 0 ? "cap imprinted on a cap" : "cap of both"));
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    SWEEP_CHECK(quality.number_of_inverted == 0);
+    worst_quality = (std::min)(worst_quality, quality.min_scaled_jacobian);
+    SWEEP_CHECK(std::abs(enclosed_volume(mesh) / (volumes[0] + volumes[1]) - 1) < 1e-6);
+    ++meshed;
+    (void)kinds;
+  }
+  std::cout << "  imprinting 18 random box pairs (" << kinds[0] << ", " << kinds[1] << ", " << kinds[2]
+            << "): shared area off by at most " << worst_area << ", volumes by " << worst_volume << "; " << meshed
+            << " meshed, minimum scaled Jacobian " << worst_quality << std::endl;
+  SWEEP_CHECK(worst_area < 1e-9 && worst_volume < 1e-9 && meshed == 12);
+  SWEEP_CHECK(worst_quality > 0.5);
+
+  // The bundled stacked cylinders, each triangulated on its own (at sizes 0.8, 1 and 1.2 of the
+  // imprinted ones): imprinted, then meshed as the imprinted ones are.
+  {
+    const std::vector<Mesh> parts = assembly_parts("stacked_cylinders_not_imprinted", 3);
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    SWEEP_CHECK(report.interfaces.size() == 2 && report.interfaces[0].imprinted && report.interfaces[1].imprinted);
+    SWEEP_CHECK((report.meshing_order == std::vector<std::size_t>{2, 1, 0}));
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    std::cout << "  stacked cylinders, not imprinted: " << mesh.number_of_hexahedra() << " hexahedra, min "
+              << quality.min_scaled_jacobian << std::endl;
+    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.6);
+    double volume = 0;
+    for(const Mesh& part : parts) volume += CGAL::Polygon_mesh_processing::volume(part);
+    SWEEP_CHECK(std::abs(enclosed_volume(mesh) / volume - 1) < 0.01);
+  }
+}
+
 int main()
 {
   test_entry_parameters();
   test_assemblies();
+  test_imprinting();
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse
   // fails here (measured: 0.807, 0.706, 1, 0.734, 0.729, 0.724, 0.687). The tilted tube and the

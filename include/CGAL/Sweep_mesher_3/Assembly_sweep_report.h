@@ -19,11 +19,14 @@ struct Assembly_interface_report
 {
   std::size_t first_part = 0;  ///< 0-based position of one part in the input
   std::size_t second_part = 0; ///< the other part
-  std::size_t triangles = 0;   ///< the input triangles they share
+  std::size_t triangles = 0;   ///< the triangles they share (after imprinting, if they were)
   std::size_t quadrilaterals = 0; ///< the mesh's quadrilaterals on it, each shared by one hexahedron of each part
   /// its role: "cap of both" (a whole cap of each), "cap imprinted on a cap" (a whole cap of one
   /// part, inside a cap of the other)
   std::string role;
+  /// whether the two parts touched there without sharing triangles (triangulated one by one)
+  /// and were imprinted (refined where they touch until they did)
+  bool imprinted = false;
 };
 
 /// \ingroup PkgSweepMesher3Main

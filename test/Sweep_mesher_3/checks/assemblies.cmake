@@ -3,8 +3,10 @@
 # and meshio: one conformal mesh (faces shared by at most two hexahedra, the faces between parts
 # as the report counts them, no duplicate nodes, boundary on the exterior, interfaces on the
 # shared triangles), one BlockId and one MSH physical volume per part, no inverted hexahedron,
-# min scaled Jacobian >= 0.3, volume within 1 %; the assemblies that must be refused (not
-# imprinted, a face shared by a linking side) exit 1 with their reason and write nothing.
+# min scaled Jacobian >= 0.3, volume within 1 %; the assemblies that must be refused (curved
+# contacts not imprinted, a part meeting meshed parts on two faces, overlaps) exit 1 with their
+# reason and write nothing. The "_not_imprinted" ones are the same parts triangulated one by
+# one, which sweep_mesh imprints where they touch over planes.
 if(TARGET sweep_mesh)
   add_test(NAME assemblies
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh>)
@@ -18,4 +20,13 @@ if(TARGET sweep_mesh)
   add_test(NAME assembly_family
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 40)
   set_tests_properties(assembly_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()
+
+# assembly_family_not_imprinted: the same 40, each part triangulated on its own at a size of its
+# own (make_assemblies.py --family 40 --not-imprinted): imprinted where they touch over planes,
+# then checked the same way; the gears, whose teeth touch the hub's curved wall, are refused.
+if(TARGET sweep_mesh)
+  add_test(NAME assembly_family_not_imprinted
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 40 --not-imprinted)
+  set_tests_properties(assembly_family_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

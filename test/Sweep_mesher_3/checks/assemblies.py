@@ -2,18 +2,20 @@
 """The bundled assemblies (examples/Sweep_mesher_3/data/assemblies, made by make_assemblies.py)
 through sweep_mesh's assembly mode, each checked by readers we did not write:
 
-    /usr/bin/python3 assemblies.py --sweep-mesh PATH [--data DIR] [--only NAME,...] [--family N]
+    /usr/bin/python3 assemblies.py --sweep-mesh PATH [--data DIR] [--only NAME,...] [--family N [--not-imprinted]]
 
 A supported assembly must exit 0 and its VTU (read by VTK, quality by Verdict) must be one
 conformal mesh: every quadrilateral face shared by at most two hexahedra; the faces between two
 parts (different BlockId) as many as the report's interface quadrilaterals; no two nodes within
 1e-9 of the diagonal; every boundary node on the assembly's exterior (the parts' triangles that
 no other part shares, within 1e-6 of the diagonal, VTK's cell locator) and every node of a face
-between two parts on their shared triangles; one BlockId per part, with the report's counts;
+between two parts on their shared triangles (parts triangulated one by one: the exterior is the
+triangles that do not lie on another part, a node between two parts lies on both, and within
+1e-3 of the diagonal, what imprinting may move a curved border across its chords); one BlockId per part, with the report's counts;
 no inverted hexahedron, minimum scaled Jacobian at least 0.3 (the actual is printed); mesh
 volume within 1 % of the parts' sum. The MSH 4.1 output of the same run, read by meshio, has one
 physical volume per part with the same hexahedra counts. An assembly that must be refused
-(not imprinted, or not supported yet) must exit 1 with one line containing its `reason_words`
+(touching along curved faces without shared triangles, or not supported yet) must exit 1 with one line containing its `reason_words`
 and write nothing. Exits 1 when any assembly fails. With --family N the first N assemblies of
 the randomized family (make_assemblies.py --family N: stacks, pins on plates, segmented tubes,
 gears and rows of boxes with random dimensions, fixed seeds) are made and checked instead.
@@ -36,6 +38,7 @@ DATA = os.path.normpath(os.path.join(HERE, "..", "..", "..", "examples", "Sweep_
 MIN_SCALED_JACOBIAN = 0.3
 VOLUME_TOLERANCE = 0.01
 ON_SURFACE = 1e-6
+ON_SURFACE_NOT_IMPRINTED = 1e-3
 DISTINCT = 1e-9
 
 sys.path.insert(0, os.path.normpath(os.path.join(HERE, "..", "..", "..", "benchmark", "Sweep_mesher_3")))
@@ -148,29 +151,53 @@ def check_assembly(sweep_mesh, a, folder, work):
         problems.append("%d pairs of nodes within %.0e of the diagonal" % (pairs, DISTINCT))
 
     # The exterior: the parts' triangles that no other part has; the interfaces: the others.
+    # Parts triangulated one by one have no triangle in common: there the interfaces are the
+    # triangles that lie on another part (corners and centroid), and the nodes may lie off the
+    # input by what imprinting moves a border (to the other part's points on a curve's chords).
     soups = [read_off(f) for f in files]
-    keys = [triangle_keys(V, F) for V, F in soups]
-    seen = {}
-    for ks in keys:
-        for k in ks:
-            seen[k] = seen.get(k, 0) + 1
+    on_surface = (ON_SURFACE if a["imprinted"] else ON_SURFACE_NOT_IMPRINTED) * diagonal
     exterior, shared = [], []
-    for (V, F), ks in zip(soups, keys):
-        exterior.append((V, [t for t, k in zip(F, ks) if seen[k] == 1]))
-        shared.append((V, [t for t, k in zip(F, ks) if seen[k] == 2]))
+    if a["imprinted"]:
+        keys = [triangle_keys(V, F) for V, F in soups]
+        seen = {}
+        for ks in keys:
+            for k in ks:
+                seen[k] = seen.get(k, 0) + 1
+        for (V, F), ks in zip(soups, keys):
+            exterior.append((V, [t for t, k in zip(F, ks) if seen[k] == 1]))
+            shared.append((V, [t for t, k in zip(F, ks) if seen[k] == 2]))
+    else:
+        locators = [locator_of([soup])[0] for soup in soups]
+        for p, (V, F) in enumerate(soups):
+            touching = []
+            for t in F:
+                corners = V[list(t)]
+                probes = np.vstack([corners, corners.mean(0)])
+                touching.append(any(farthest(locators[o], probes) <= ON_SURFACE * diagonal
+                                    for o in range(len(soups)) if o != p))
+            exterior.append((V, [t for t, c in zip(F, touching) if not c]))
+            shared.append((V, [t for t, c in zip(F, touching) if c]))
     locator, _ = locator_of(exterior)
     worst = farthest(locator, points[boundary])
-    if worst > ON_SURFACE * diagonal:
+    if worst > on_surface:
         problems.append("a boundary node %.3g off the exterior (diagonal %.3g)" % (worst, diagonal))
     interface_nodes = sorted({v for k in between for v in k})
     worst_interface = 0.0
     if interface_nodes:
         if not any(F for _, F in shared):
             problems.append("faces between parts but no shared triangles")
-        else:
+        elif a["imprinted"]:
             worst_interface = farthest(locator_of(shared)[0], points[interface_nodes])
-            if worst_interface > ON_SURFACE * diagonal:
+            if worst_interface > on_surface:
                 problems.append("an interface node %.3g off the shared triangles" % worst_interface)
+        else:
+            # each node of a face between two parts on both parts' surfaces
+            for pair in sorted({tuple(sorted(block_of[k])) for k in between}):
+                nodes = sorted({v for k in between if tuple(sorted(block_of[k])) == pair for v in k})
+                for b in pair:
+                    worst_interface = max(worst_interface, farthest(locators[b - 1], points[nodes]))
+            if worst_interface > on_surface:
+                problems.append("an interface node %.3g off a part it bounds" % worst_interface)
 
     # Blocks and quality.
     present = sorted(set(blocks.tolist()))
@@ -234,12 +261,15 @@ def main():
     ap.add_argument("--only", default="")
     ap.add_argument("--family", type=int, default=0, metavar="N",
                     help="make the first N assemblies of the randomized family (make_assemblies.py --family) and check those")
+    ap.add_argument("--not-imprinted", action="store_true",
+                    help="with --family: the parts triangulated one by one (make_assemblies.py --not-imprinted)")
     args = ap.parse_args()
     family_dir = None
     if args.family:
         family_dir = tempfile.mkdtemp(prefix="assembly_family_")
         subprocess.run([sys.executable, os.path.join(DATA, "make_assemblies.py"), "--family", str(args.family),
-                        "--out", family_dir], check=True, capture_output=True)
+                        "--out", family_dir] + (["--not-imprinted"] if args.not_imprinted else []),
+                       check=True, capture_output=True)
         args.data = family_dir
     assemblies = json.load(open(os.path.join(args.data, "assemblies.json")))
     if args.only:

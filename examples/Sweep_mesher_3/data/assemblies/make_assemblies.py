@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Assemblies for sweep_mesh's assembly mode (issue 13): several solids that touch.
 
-    /usr/bin/python3 make_assemblies.py [--out DIR]
+    /usr/bin/python3 make_assemblies.py [--out DIR] [--family N [--not-imprinted]]
 
 writes DIR/<assembly>/part<k>.off (k = 1, 2, ...) and DIR/assemblies.json. Each assembly is
 drawn with Gmsh's OpenCASCADE kernel as a designer would (cylinders and boxes placed to touch),
@@ -12,10 +12,12 @@ has. Each part is checked (closed, oriented outward, vertex manifold, one compon
 within 1 % of OCC's) by the helpers of test/Sweep_mesher_3/data/solids/make_solids.py.
 
 `"imprinted": false` assemblies are the same parts triangulated one by one (no fragment): the
-touching faces then have different triangles, which sweep_mesh must refuse with its reason.
-`"supported": false` ones are imprinted but need what sweep_mesh does not do yet (a part that meets
-meshed neighbours on two caps, or on a cap and a linking side); `reason_words` are words the
-refusal must contain.
+touching faces then have different triangles and the larger face is not split where the smaller
+one sits; sweep_mesh imprints them where they touch over planes (`"tilt"`: the whole assembly
+turned first, so that the planes are not axis-aligned) and refuses curved contacts.
+`"supported": false` ones need what sweep_mesh does not do yet (a part that meets meshed
+neighbours on two caps, or on a cap and a linking side; a curved contact not imprinted);
+`reason_words` are words the refusal must contain.
 """
 
 import argparse
@@ -138,6 +140,26 @@ def crank():
                 reason_words=["on two of its faces", "given target caps and linking sides are not supported yet"])
 
 
+def tilted(builder):
+    """The assembly turned by 0.7 rad about (1, 2, 3) and moved: no plane of it is axis-aligned."""
+    info = builder()
+    occ = gmsh.model.occ
+    volumes = occ.getEntities(3)
+    occ.rotate(volumes, 0, 0, 0, 1, 2, 3, 0.7)
+    occ.translate(volumes, 0.3, -1.1, 2.4)
+    info["description"] += "; turned by 0.7 rad about (1, 2, 3)"
+    info["tilt"] = dict(axis=[1, 2, 3], angle=0.7, translation=[0.3, -1.1, 2.4])
+    return info
+
+
+def not_imprinted_curved(builder):
+    """Parts that touch along curved faces, each triangulated on its own: their chords differ."""
+    info = builder()
+    info.pop("paper", None)
+    info.update(supported=False, reason_words=["curved surface", "share no triangle"])
+    return info
+
+
 ASSEMBLIES = [
     ("stacked_cylinders", stacked_cylinders, True),
     ("segmented_tube", segmented_tube, True),
@@ -149,6 +171,13 @@ ASSEMBLIES = [
     ("gear", gear, True),
     ("crank", crank, True),
     ("stacked_cylinders_not_imprinted", stacked_cylinders, False),
+    ("segmented_tube_not_imprinted", segmented_tube, False),
+    ("pins_on_plate_not_imprinted", pins_on_plate, False),
+    ("pins_on_plate_tilted_not_imprinted", lambda: tilted(pins_on_plate), False),
+    ("box_tower_not_imprinted", box_tower, False),
+    ("boxes_in_a_row_not_imprinted", boxes_in_a_row, False),
+    ("boxes_around_a_corner_not_imprinted", boxes_around_a_corner, False),
+    ("gear_not_imprinted", lambda: not_imprinted_curved(gear), False),
     ("overlapping_boxes", overlapping_boxes, False),
 ]
 
@@ -275,9 +304,12 @@ def build(name, builder, imprinted):
         for v in volumes:
             parts.append((v, ms.merged_outward_surface(coords, triangles_of_volume(v, index_of_tag))))
     else:
-        # Each part on its own: a model of its own, meshed alone.
+        # Each part on its own, meshed alone at a size of its own (0.8, 1.0, 1.2, ... of the
+        # imprinted size), as parts exported one by one are: coincident faces get different
+        # triangles, and their borders different points.
         specs = [(v, gmsh.model.getBoundingBox(3, v)) for v in volumes]
         for k, (v, _) in enumerate(specs):
+            gmsh.option.setNumber("Mesh.MeshSizeMax", diag / 40 * (0.8 + 0.2 * (k % 3)))
             gmsh.model.mesh.clear()
             for other in volumes:
                 gmsh.model.setVisibility([(3, other)], 1 if other == v else 0, recursive=True)
@@ -298,9 +330,7 @@ def build(name, builder, imprinted):
         assert abs(vol / occ_volume - 1) < 0.01, (name, k, vol, occ_volume)
         out.append(dict(file="part%d.off" % (k + 1), vertices=len(V), triangles=len(F), volume=occ_volume,
                         triangulated_volume=vol, V=V, F=F))
-    info.update(name=name, imprinted=imprinted, diagonal=diag, supported=info.get("supported", True) and imprinted)
-    if not imprinted:
-        info.setdefault("reason_words", ["not imprinted", "share no triangle"])
+    info.update(name=name, imprinted=imprinted, diagonal=diag, supported=info.get("supported", True))
     return out, info
 
 
@@ -309,6 +339,9 @@ def main():
     ap.add_argument("--out", default=HERE)
     ap.add_argument("--family", type=int, default=0, metavar="N",
                     help="write N random assemblies instead (case k: kind k %% 5, random.Random(k))")
+    ap.add_argument("--not-imprinted", action="store_true",
+                    help="with --family: each part triangulated on its own (the gears, whose teeth touch the hub "
+                         "along its curved wall, are then to be refused)")
     args = ap.parse_args()
     assemblies = ASSEMBLIES
     if args.family:
@@ -317,7 +350,10 @@ def main():
         for k in range(args.family):
             kind, maker = FAMILY_KINDS[k % len(FAMILY_KINDS)]
             rng = random.Random(k)
-            assemblies.append(("case_%03d_%s" % (k, kind), (lambda m, r: (lambda: m(r)))(maker, rng), True))
+            build_case = (lambda m, r: (lambda: m(r)))(maker, rng)
+            if args.not_imprinted and kind == "gear":
+                build_case = (lambda b: (lambda: not_imprinted_curved(b)))(build_case)
+            assemblies.append(("case_%03d_%s" % (k, kind), build_case, not args.not_imprinted))
     gmsh.initialize(["-noenv"], readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.option.setNumber("General.NumThreads", 1)

@@ -12,6 +12,7 @@
 #include <CGAL/Sweep_mesher_3/Assembly_sweep_report.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Assembly/Imprint_parts.h>
 #include <CGAL/Sweep_mesher_3/internal/Assembly/Shared_surfaces.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Solid_sweep.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Surface_patches.h>
@@ -19,7 +20,6 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -58,16 +58,18 @@ class Assembly_sweep
 
 public:
   // `parts`: closed, outward oriented, in one frame (the assembly's local frame).
-  Assembly_sweep(const std::vector<Mesh>& parts, const Solid_sweep_settings<Point_3>& settings,
+  Assembly_sweep(std::vector<Mesh> parts, const Solid_sweep_settings<Point_3>& settings,
                  Assembly_sweep_report& report, Visitor& visitor)
-    : parts_(parts), settings_(settings), report_(report), visitor_(visitor)
+    : parts_(std::move(parts)), settings_(settings), report_(report), visitor_(visitor)
   {}
 
   Hexahedral_mesh_3<Point_3> run()
   {
+    const std::set<std::pair<std::size_t, std::size_t>> imprinted = imprint_parts(parts_);
+    if(!imprinted.empty()) stage("imprint", std::to_string(imprinted.size()) + " pairs of touching parts imprinted");
     surfaces_ = find_shared_surfaces(parts_);
-    check_touching_parts_share_triangles();
     classify_surfaces();
+    for(Assembly_interface_report& r : report_.interfaces) r.imprinted = imprinted.count({r.first_part, r.second_part}) > 0;
     order_parts();
     std::ostringstream line;
     line << parts_.size() << " parts, " << surfaces_.size() << " shared surfaces; meshing order";
@@ -94,78 +96,6 @@ private:
   {
     return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                      CGAL::square(box.zmax() - box.zmin()));
-  }
-
-  // Touching parts that share no triangle are not imprinted: each part triangulated on its own
-  // leaves the touching faces with different triangles, and no conformal mesh can follow them.
-  // Parts that do not touch over an area must not overlap either.
-  void check_touching_parts_share_triangles() const
-  {
-    typedef Triangle_tree Tree;
-    std::set<std::pair<std::size_t, std::size_t>> sharing;
-    for(const Shared_surface& s : surfaces_) sharing.insert({s.first_part, s.second_part});
-    std::vector<Bbox_3> boxes;
-    Bbox_3 all;
-    for(const Mesh& part : parts_)
-    {
-      Bbox_3 box;
-      for(auto v : part.vertices()) box += part.point(v).bbox();
-      boxes.push_back(box);
-      all += box;
-    }
-    const double tolerance = 1e-9 * diagonal_of(all);
-    for(std::size_t j = 0; j < parts_.size(); ++j)
-    {
-      std::optional<Tree> tree;
-      for(std::size_t i = 0; i < parts_.size(); ++i)
-      {
-        if(i == j || sharing.count({(std::min)(i, j), (std::max)(i, j)})) continue;
-        const Bbox_3 grown(boxes[j].xmin() - tolerance, boxes[j].ymin() - tolerance, boxes[j].zmin() - tolerance,
-                           boxes[j].xmax() + tolerance, boxes[j].ymax() + tolerance, boxes[j].zmax() + tolerance);
-        if(!CGAL::do_overlap(boxes[i], grown)) continue;
-        if(!tree) tree.emplace(faces(parts_[j]).first, faces(parts_[j]).second, parts_[j]);
-        // Touching along a surface, not along an edge or at a point: triangles of one part lie
-        // on the other (their corners and centroids do; a triangle that crosses the other's
-        // surface may have its centroid on it, not its corners).
-        std::size_t on = 0;
-        const auto on_surface = [&](const Point_3& q) {
-          return CGAL::squared_distance(tree->closest_point(q), q) <= tolerance * tolerance;
-        };
-        for(auto f : parts_[i].faces())
-        {
-          std::array<Point_3, 3> x;
-          std::size_t k = 0;
-          for(auto v : vertices_around_face(parts_[i].halfedge(f), parts_[i])) x[k++ % 3] = parts_[i].point(v);
-          if(on_surface(CGAL::centroid(x[0], x[1], x[2])) && on_surface(x[0]) && on_surface(x[1]) && on_surface(x[2])) ++on;
-        }
-        if(on == 0)
-        {
-          // No contact over an area: then no vertex or triangle centroid of one may be inside
-          // the other (parts that touch along an edge have theirs on the boundary).
-          const CGAL::Side_of_triangle_mesh<Mesh, typename Kernel_traits<Point_3>::Kernel, Default, Tree> inside(*tree);
-          std::size_t in = 0;
-          for(auto f : parts_[i].faces())
-          {
-            std::array<Point_3, 3> x;
-            std::size_t k = 0;
-            for(auto v : vertices_around_face(parts_[i].halfedge(f), parts_[i])) x[k++ % 3] = parts_[i].point(v);
-            for(const Point_3& q : {x[0], CGAL::centroid(x[0], x[1], x[2])})
-              if(inside(q) == CGAL::ON_BOUNDED_SIDE) ++in;
-          }
-          if(in > 0)
-            throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                              part_name(i) + " and " + part_name(j) + " overlap: " + std::to_string(in) + " points of " +
-                                part_name(i) + "'s surface are inside " + part_name(j));
-          continue;
-        }
-        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                            part_name(i) + " and " + part_name(j) + " touch (" + std::to_string(on) + " triangles of " +
-                              part_name(i) + " lie on the surface of " + part_name(j) +
-                              ") but share no triangle: the parts are not imprinted. Export the assembly imprinted "
-                              "and merged (a CAD kernel's fragment, or imprint and merge), so that touching faces "
-                              "have the same triangles; parts triangulated one by one are not supported yet");
-      }
-    }
   }
 
   // Whether the faces listed are exactly one face of a segmentation.
@@ -521,7 +451,7 @@ private:
     return mesh;
   }
 
-  const std::vector<Mesh>& parts_;
+  std::vector<Mesh> parts_; // imprinted where they touch
   const Solid_sweep_settings<Point_3>& settings_;
   Assembly_sweep_report& report_;
   Visitor& visitor_;
