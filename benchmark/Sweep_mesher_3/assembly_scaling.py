@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Assemblies of 10 to 1000 volumes through sweep_mesh's assembly mode: time per volume, and the
+share of the stages (reading, imprinting, ordering, the sweeps, writing), imprinted and not.
+
+    /usr/bin/python3 assembly_scaling.py --sweep-mesh PATH [--counts 10,100,1000] [--repeat 1]
+
+The assembly is a row of N unit boxes along x, each a closed triangulation whose faces are grids
+of d x d squares split in two (the same d for all: touching faces have the same triangles, as an
+imprinted export; or d = 4 and 5 alternately: each box triangulated on its own, which sweep_mesh
+imprints first), meshed at --size 0.25 (64 hexahedra per box). Prints one line per run: volumes,
+hexahedra, wall time, per volume, and the stage times that sweep_mesh's JSON report gives (summed
+over parts for the per-part stages). The ratios against N = 10 show whether a stage grows faster
+than the count. Writes nothing but temporary files.
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import tempfile
+import time
+
+
+def grid_box(x0, d):
+    """OFF text of the box [x0, x0 + 1] x [0, 1] x [0, 1], faces as d x d grids."""
+    index, points, triangles = {}, [], []
+
+    def point(g):
+        if g not in index:
+            index[g] = len(points)
+            points.append((x0 + g[0] / d, g[1] / d, g[2] / d))
+        return index[g]
+
+    for axis in range(3):
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        for side in (0, 1):
+            for i in range(d):
+                for j in range(d):
+                    c = []
+                    for a, b in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                        g = [0, 0, 0]
+                        g[axis], g[u], g[v] = side * d, i + a, j + b
+                        c.append(point(tuple(g)))
+                    if side:
+                        triangles += [(c[0], c[1], c[2]), (c[0], c[2], c[3])]
+                    else:
+                        triangles += [(c[0], c[2], c[1]), (c[0], c[3], c[2])]
+    lines = ["OFF", "%d %d 0" % (len(points), len(triangles))]
+    lines += ["%.17g %.17g %.17g" % p for p in points]
+    lines += ["3 %d %d %d" % t for t in triangles]
+    return "\n".join(lines) + "\n"
+
+
+def run(sweep_mesh, count, imprinted, work):
+    files = []
+    for k in range(count):
+        path = os.path.join(work, "box%04d.off" % k)
+        with open(path, "w") as f:
+            f.write(grid_box(k, 4 if imprinted or k % 2 == 0 else 5))
+        files.append(path)
+    report = os.path.join(work, "report.json")
+    start = time.perf_counter()
+    done = subprocess.run([sweep_mesh] + files + ["-o", os.path.join(work, "row.vtu"), "--size", "0.25",
+                                                  "--report", report, "--quiet"], capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    if done.returncode != 0:
+        raise SystemExit("sweep_mesh failed on %d boxes: %s" % (count, done.stderr.strip()))
+    rep = json.load(open(report))
+    stages = {}
+    for name, seconds in rep["stage_seconds"].items():
+        key = name.split(": ")[-1]  # "part 3: project and sweep" -> "project and sweep"
+        key = "read" if key.startswith("read part") else key
+        stages[key] = stages.get(key, 0.0) + seconds
+    return wall, rep["hexahedra"], stages
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sweep-mesh", required=True)
+    ap.add_argument("--counts", default="10,100,1000")
+    args = ap.parse_args()
+    counts = [int(c) for c in args.counts.split(",")]
+    for imprinted in (True, False):
+        base = None
+        print("%s boxes in a row:" % ("imprinted" if imprinted else "triangulated one by one (imprinted by sweep_mesh)"))
+        for count in counts:
+            with tempfile.TemporaryDirectory() as work:
+                wall, hexahedra, stages = run(args.sweep_mesh, count, imprinted, work)
+            per = wall / count
+            base = base or per
+            shown = ", ".join("%s %.3f s" % (k, v) for k, v in sorted(stages.items(), key=lambda kv: -kv[1])[:6])
+            print("  %5d volumes, %7d hexahedra: %7.2f s, %6.2f ms per volume (x%.2f of the first); %s"
+                  % (count, hexahedra, wall, 1000 * per, per / base, shown))
+
+
+if __name__ == "__main__":
+    main()
