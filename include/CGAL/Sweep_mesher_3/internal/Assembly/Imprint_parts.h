@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -61,7 +62,7 @@ class Part_imprinting
   };
 
 public:
-  explicit Part_imprinting(std::vector<Mesh>& parts) : parts_(parts)
+  explicit Part_imprinting(std::vector<Mesh>& parts) : parts_(parts), trees_(parts.size()), triangle_sets_(parts.size())
   {
     Bbox_3 all;
     for(const Mesh& part : parts_)
@@ -124,6 +125,24 @@ private:
     return x;
   }
 
+  // Each part's AABB tree and triangles, made when first asked for and again after the part is
+  // imprinted: the checks ask for them once per neighbour and round.
+  const Tree& tree_of(std::size_t p) const
+  {
+    if(!trees_[p]) trees_[p] = std::make_unique<Tree>(faces(parts_[p]).first, faces(parts_[p]).second, parts_[p]);
+    return *trees_[p];
+  }
+  const Triangle_set& triangle_set_of(std::size_t p) const
+  {
+    if(!triangle_sets_[p]) triangle_sets_[p] = triangles_of(parts_[p]);
+    return *triangle_sets_[p];
+  }
+  void changed(std::size_t p)
+  {
+    trees_[p].reset();
+    triangle_sets_[p].reset();
+  }
+
   Triangle_set triangles_of(const Mesh& mesh) const
   {
     Triangle_set keys;
@@ -142,8 +161,8 @@ private:
   {
     std::vector<std::pair<Face_index, bool>> on;
     if(!CGAL::do_overlap(grown(boxes_[i]), boxes_[j])) return on;
-    const Tree tree(faces(parts_[j]).first, faces(parts_[j]).second, parts_[j]);
-    const Triangle_set theirs = triangles_of(parts_[j]);
+    const Tree& tree = tree_of(j);
+    const Triangle_set& theirs = triangle_set_of(j);
     const auto on_surface = [&](const Point_3& q) {
       return CGAL::squared_distance(tree.closest_point(q), q) <= tolerance_ * tolerance_;
     };
@@ -220,7 +239,7 @@ private:
     for(std::size_t k = 0; k < parts_.size(); ++k)
       if(k != i && k != j && (CGAL::do_overlap(grown(boxes_[k]), boxes_[i]) || CGAL::do_overlap(grown(boxes_[k]), boxes_[j])))
       {
-        const Triangle_set theirs = triangles_of(parts_[k]);
+        const Triangle_set& theirs = triangle_set_of(k);
         third.insert(theirs.begin(), theirs.end());
       }
     std::array<std::vector<Soup_triangle>, 2> soups;
@@ -268,6 +287,8 @@ private:
                                                          "that is not a closed manifold");
     parts_[i] = std::move(*a);
     parts_[j] = std::move(*b);
+    changed(i);
+    changed(j);
   }
 
   template <class World>
@@ -320,7 +341,7 @@ private:
   // it: their triangles face each other a fraction of their size apart without touching.
   void check_no_close_contact(std::size_t i, std::size_t j) const
   {
-    const Tree tree(faces(parts_[j]).first, faces(parts_[j]).second, parts_[j]);
+    const Tree& tree = tree_of(j);
     std::size_t close = 0;
     for(Face_index f : parts_[i].faces())
     {
@@ -358,7 +379,7 @@ private:
   // edge have theirs on the boundary).
   void check_no_overlap(std::size_t i, std::size_t j) const
   {
-    const Tree tree(faces(parts_[j]).first, faces(parts_[j]).second, parts_[j]);
+    const Tree& tree = tree_of(j);
     const CGAL::Side_of_triangle_mesh<Mesh, Kernel, Default, Tree> inside(tree);
     std::size_t in = 0;
     for(Face_index f : parts_[i].faces())
@@ -374,6 +395,8 @@ private:
   }
 
   std::vector<Mesh>& parts_;
+  mutable std::vector<std::unique_ptr<Tree>> trees_;
+  mutable std::vector<std::optional<Triangle_set>> triangle_sets_;
   std::vector<Bbox_3> boxes_;
   std::vector<std::pair<std::size_t, std::size_t>> candidates_;
   double diagonal_ = 0;

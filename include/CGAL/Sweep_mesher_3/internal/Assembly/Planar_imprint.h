@@ -111,13 +111,18 @@ inline bool imprint_plane_faces(std::array<std::vector<planar_imprint::Triangle>
     }
   if(plane[0].empty() || plane[1].empty()) return false;
 
-  const auto border_of = [](const std::vector<Triangle>& triangles) {
-    std::set<std::pair<Key, Key>> directed;
+  // The border edges of a set of triangles, each the way round its triangle turns.
+  const auto directed_border_of = [](const std::vector<Triangle>& triangles) {
+    std::set<std::pair<Key, Key>> directed, border;
     for(const Triangle& t : triangles)
       for(std::size_t k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
-    std::vector<Edge> border;
     for(const auto& [a, b] : directed)
-      if(!directed.count({b, a})) border.push_back(edge_of(a, b));
+      if(!directed.count({b, a})) border.insert({a, b});
+    return border;
+  };
+  const auto border_of = [&](const std::vector<Triangle>& triangles) {
+    std::vector<Edge> border;
+    for(const auto& [a, b] : directed_border_of(triangles)) border.push_back(edge_of(a, b));
     std::sort(border.begin(), border.end());
     border.erase(std::unique(border.begin(), border.end()), border.end());
     return border;
@@ -155,15 +160,11 @@ inline bool imprint_plane_faces(std::array<std::vector<planar_imprint::Triangle>
   // corners are made one only within the snap distance.
   const auto corners_of = [&](const std::vector<Triangle>& triangles) {
     std::map<Key, std::vector<Key>> in, out;
-    std::set<std::pair<Key, Key>> directed;
-    for(const Triangle& t : triangles)
-      for(std::size_t k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
-    for(const auto& [a, b] : directed)
-      if(!directed.count({b, a}))
-      {
-        out[a].push_back(b);
-        in[b].push_back(a);
-      }
+    for(const auto& [a, b] : directed_border_of(triangles))
+    {
+      out[a].push_back(b);
+      in[b].push_back(a);
+    }
     std::set<Key> corners;
     for(const auto& [p, next] : out)
     {
@@ -284,16 +285,10 @@ inline bool imprint_plane_faces(std::array<std::vector<planar_imprint::Triangle>
     }
     turn[side] = turns_of(neighbours[side], corners_of(plane[side]));
   }
-  // Each border edge the way round that has its part's plane faces on the left.
-  std::array<std::set<std::pair<Key, Key>>, 2> left_of;
-  for(int side = 0; side < 2; ++side)
-  {
-    std::set<std::pair<Key, Key>> directed;
-    for(const Triangle& t : plane[side])
-      for(std::size_t k = 0; k < 3; ++k) directed.insert(side == 0 ? std::make_pair(t[k], t[(k + 1) % 3]) : std::make_pair(t[(k + 1) % 3], t[k]));
-    for(const auto& [a, b] : directed)
-      if(!directed.count({b, a})) left_of[side].insert({a, b});
-  }
+  // Each border edge the way round that has its part's plane faces on the left (the second
+  // part's turn clockwise).
+  std::array<std::set<std::pair<Key, Key>>, 2> left_of{directed_border_of(plane[0]), {}};
+  for(const auto& [a, b] : directed_border_of(plane[1])) left_of[1].insert({b, a});
   border_length[1] = lengths_of(border[1]);
 
   // New points on border edges, by the edge and its parameter: the other border's points on
