@@ -12,6 +12,7 @@ option(SWEEP_MESHER_3_BUILD_EXAMPLES "Build the examples and the sweep_mesh prog
 option(SWEEP_MESHER_3_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(SWEEP_MESHER_3_WITH_VTK "sweep_mesh --picture: offscreen PNG pictures with VTK 9 (libvtk9-dev)" OFF)
 option(BUILD_TESTING "Build the test suite (CGAL test harness)" OFF)
+option(SWEEP_MESHER_3_WITH_TBB "Run the parallel stages of the examples and tests with TBB (libtbb-dev)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -21,6 +22,16 @@ endif()
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
+# The package's parallel stages use TBB when the program links CGAL::TBB_support (as CGAL's own
+# parallel algorithms do); the examples, the tests and sweep_mesh link it unless this is OFF.
+if(SWEEP_MESHER_3_WITH_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  if(NOT TARGET CGAL::TBB_support)
+    message(FATAL_ERROR "SWEEP_MESHER_3_WITH_TBB=ON needs TBB (Debian: apt-get install libtbb-dev, or "
+      "bash scripts/install_dependencies.sh); -DSWEEP_MESHER_3_WITH_TBB=OFF builds one-thread programs")
+  endif()
+endif()
 
 add_library(Sweep_mesher_3 INTERFACE)
 add_library(CGAL::Sweep_mesher_3 ALIAS Sweep_mesher_3)

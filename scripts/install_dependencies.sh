@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages the build, the tests and the examples need, if missing.
 set -euo pipefail
 # clang and its runtime libraries: the AddressSanitizer/UBSan and libFuzzer builds of run_sanitizers.sh
-needed=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev ccache clang libclang-rt-14-dev
+needed=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libtbb-dev ccache clang libclang-rt-14-dev
         python3 python3-numpy python3-meshio python3-vtk9 python3-gmsh gmsh)
 for option in "$@"; do
   case "$option" in

@@ -1,16 +1,17 @@
 #!/usr/bin/python3
-"""How sweep_mesh's cost grows with the mesh: the paper's spring from 10^4 to 10^6 hexahedra.
+"""How sweep_mesh's cost grows with the mesh: the paper's spring from 10^4 to 10^7 hexahedra.
 
     /usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py [--build DIR] [--repeat N]
+        [--targets 1e4,1e5,...] [--threads 1,2]
 
 The same input (examples/Sweep_mesher_3/data/paper/spring.off, 17,800 triangles) is meshed at
-element sizes chosen for about 10^4, 3x10^4, 10^5, 3x10^5 and 10^6 hexahedra (one correction of
-the size after a first run). Each run is its own process: the stage times come from its JSON
-report (best of --repeat runs), the peak resident memory from GNU time (`/usr/bin/time -f %M`,
-the largest of the runs). Time per hexahedron is also given relative to the smallest run of the
-same invocation, the baseline. The output mesh goes to a temporary directory (VTU, ASCII,
-full precision: its writing is a stage of its own). The table replaces the "sweep_mesh scaling" section of
-benchmark/Sweep_mesher_3/RESULTS.md.
+element sizes chosen for about --targets hexahedra (one correction of the size after a first
+run), with each --threads count (sweep_mesh --threads). Each run is its own process: the stage
+times come from its JSON report (best of --repeat runs), the peak resident memory from GNU time
+(`/usr/bin/time -f %M`, the largest of the runs). Time per hexahedron is also given relative to
+the smallest run with the same thread count, the baseline. The output mesh goes to a temporary
+directory (VTU, binary: its writing is a stage of its own). The table replaces the "sweep_mesh
+scaling" section of benchmark/Sweep_mesher_3/RESULTS.md.
 """
 
 import argparse
@@ -28,22 +29,23 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 MARKER = "<!-- section: sweep_mesh scaling -->"
 SPRING = os.path.join(ROOT, "examples", "Sweep_mesher_3", "data", "paper", "spring.off")
-TARGETS = [1e4, 3e4, 1e5, 3e5, 1e6]
+TARGETS = "1e4,3e4,1e5,3e5,1e6,3e6,1e7"
 
 
-def run(sweep_mesh, size, out_dir):
+def run(sweep_mesh, size, out_dir, threads=1):
     report = os.path.join(out_dir, "spring.json")
-    command = ["/usr/bin/time", "-f", "%M", sweep_mesh, SPRING, "--size", "%.6g" % size,
+    command = ["/usr/bin/time", "-f", "%M", sweep_mesh, SPRING, "--size", "%.6g" % size, "--threads", str(threads),
                "-o", os.path.join(out_dir, "spring.vtu"), "--report", report, "--quiet"]
     done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, check=True)
     with open(report) as f:
         r = json.load(f)
     r["peak_kib"] = int(done.stderr.strip().splitlines()[-1])
+    r["file_bytes"] = os.path.getsize(os.path.join(out_dir, "spring.vtu"))
     return r
 
 
-def measure(sweep_mesh, size, out_dir, repeat):
-    runs = [run(sweep_mesh, size, out_dir) for _ in range(repeat)]
+def measure(sweep_mesh, size, out_dir, repeat, threads):
+    runs = [run(sweep_mesh, size, out_dir, threads) for _ in range(repeat)]
     best = min(runs, key=lambda r: sum(r["stage_seconds"].values()))
     best["peak_kib"] = max(r["peak_kib"] for r in runs)
     best["size"] = size
@@ -61,55 +63,70 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[1])
     parser.add_argument("--build", default=os.path.join(ROOT, "build-bench"), help="Release build directory")
     parser.add_argument("--repeat", type=int, default=3, help="runs per size (best time, largest memory)")
+    parser.add_argument("--targets", default=TARGETS, help="hexahedra counts aimed at, comma separated")
+    parser.add_argument("--threads", default="1,2", help="thread counts, comma separated")
     args = parser.parse_args()
+    targets = [float(t) for t in args.targets.split(",")]
+    thread_counts = [int(t) for t in args.threads.split(",")]
     build_release_target(ROOT, args.build, "sweep_mesh")
     sweep_mesh = os.path.join(args.build, "examples", "Sweep_mesher_3", "sweep_mesh")
 
     rows = []
     with tempfile.TemporaryDirectory() as out_dir:
-        for target in TARGETS:
+        for target in targets:
             size = 0.048 * (22740.0 / target) ** (1.0 / 3.0)  # the paper's example 1 at size 0.048
-            first = run(sweep_mesh, size, out_dir)
+            first = run(sweep_mesh, size, out_dir, thread_counts[-1])
             size *= (first["hexahedra"] / target) ** (1.0 / 3.0)
-            rows.append(measure(sweep_mesh, size, out_dir, args.repeat))
-            print("size %.5f: %d hexahedra, %.3f s, %d KiB" % (
-                size, rows[-1]["hexahedra"], sum(rows[-1]["stage_seconds"].values()), rows[-1]["peak_kib"]), flush=True)
+            for threads in thread_counts:
+                rows.append(measure(sweep_mesh, size, out_dir, args.repeat, threads))
+                print("size %.5f, %d threads: %d hexahedra, %.3f s, %d KiB" % (
+                    size, threads, rows[-1]["hexahedra"], sum(rows[-1]["stage_seconds"].values()),
+                    rows[-1]["peak_kib"]), flush=True)
 
     stages = list(rows[0]["stage_seconds"].keys())
-    base = rows[0]
-    base_per_hex = sum(base["stage_seconds"].values()) / base["hexahedra"]
-    header = ["Hexahedra", "Size", "Layers x cap quads"] + ["%s (s)" % s for s in stages] + \
-             ["Total (s)", "us / hex", "vs baseline", "Peak RSS (MiB)", "Peak B / hex", "Min SJ"]
+    header = ["Hexahedra", "Threads", "Size", "Layers x cap quads"] + ["%s (s)" % s for s in stages] + \
+             ["Total (s)", "us / hex", "vs baseline", "Peak RSS (MiB)", "Peak B / hex", "VTU (MB)", "Min SJ"]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    base_per_hex = {}
     for r in rows:
         total = sum(r["stage_seconds"].values())
+        base_per_hex.setdefault(r["threads"], total / r["hexahedra"])
         lines.append("| " + " | ".join(
-            ["%d" % r["hexahedra"], "%.4f" % r["size"], "%d x %d" % (r["layers"], r["source_cap_quadrilaterals"])]
-            + ["%.3f" % r["stage_seconds"][s] for s in stages]
-            + ["%.2f" % total, "%.2f" % (1e6 * total / r["hexahedra"]), "%.2f" % (total / r["hexahedra"] / base_per_hex),
+            ["%d" % r["hexahedra"], "%d" % r["threads"], "%.4f" % r["size"],
+             "%d x %d" % (r["layers"], r["source_cap_quadrilaterals"])]
+            + ["%.3f" % r["stage_seconds"].get(s, 0.0) for s in stages]
+            + ["%.2f" % total, "%.2f" % (1e6 * total / r["hexahedra"]),
+               "%.2f" % (total / r["hexahedra"] / base_per_hex[r["threads"]]),
                "%.1f" % (r["peak_kib"] / 1024.0), "%.0f" % (r["peak_kib"] * 1024.0 / r["hexahedra"]),
-               "%.3f" % r["min_scaled_jacobian"]]) + " |")
-    hexes = [r["hexahedra"] for r in rows]
-    meshing = [sum(v for k, v in r["stage_seconds"].items() if k not in ("read and validate", "parameterize", "find sweep"))
-               for r in rows]
-    totals = [sum(r["stage_seconds"].values()) for r in rows]
-    largest = rows[-1]
-    verdict = ("Aim (10^6 hexahedra end to end in under 10 s, under 200 B of peak memory per hexahedron, "
-               "linear growth): largest run %d hexahedra in %.2f s, %.0f B/hex peak; growth exponent "
-               "(log-log slope of time against hexahedra) %.2f end to end, %.2f for the stages after "
-               "parameterization (discretize, cap, project and sweep, quality, write), %.2f for peak memory."
-               % (largest["hexahedra"], totals[-1], largest["peak_kib"] * 1024.0 / largest["hexahedra"],
-                  slope(hexes, totals), slope(hexes, meshing), slope(hexes, [r["peak_kib"] for r in rows])))
+               "%.0f" % (r["file_bytes"] / 1e6), "%.3f" % r["min_scaled_jacobian"]]) + " |")
+    verdicts = []
+    for threads in thread_counts:
+        mine = [r for r in rows if r["threads"] == threads]
+        hexes = [r["hexahedra"] for r in mine]
+        meshing = [sum(v for k, v in r["stage_seconds"].items() if k not in ("read and validate", "parameterize", "find sweep"))
+                   for r in mine]
+        totals = [sum(r["stage_seconds"].values()) for r in mine]
+        largest = mine[-1]
+        verdicts.append(
+            "%d thread%s: largest run %d hexahedra in %.2f s end to end, %.0f B/hex peak; growth exponent "
+            "(log-log slope of time against hexahedra) %.2f end to end, %.2f for the stages after "
+            "parameterization (discretize, cap, project and sweep, quality, write), %.2f for peak memory."
+            % (threads, "" if threads == 1 else "s", largest["hexahedra"], totals[-1],
+               largest["peak_kib"] * 1024.0 / largest["hexahedra"],
+               slope(hexes, totals), slope(hexes, meshing), slope(hexes, [r["peak_kib"] for r in mine])))
     print("\n".join(lines))
-    print(verdict)
+    print("\n".join(verdicts))
     replace_results_section(os.path.join(HERE, "RESULTS.md"), MARKER, [
-        MARKER, "## sweep_mesh scaling on the spring (10^4 to 10^6 hexahedra)", "",
-        "`/usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py --repeat %d` (Release build, "
-        "one process per run; times: best of %d, from sweep_mesh's JSON report; peak RSS: largest of the "
-        "runs, GNU time). Input: the paper's spring, `examples/Sweep_mesher_3/data/paper/spring.off`; "
-        "\"vs baseline\" is the time per hexahedron relative to the smallest run of the same invocation. "
-        "The fixed cost (reading and validating 17,800 triangles, parameterizing the 3 faces) does not "
-        "grow with the mesh." % (args.repeat, args.repeat), "", machine_line(), ""] + lines + ["", verdict, ""])
+        MARKER, "## sweep_mesh scaling on the spring (10^4 to 10^7 hexahedra, one and two threads)", "",
+        "`/usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py --repeat %d --targets %s --threads %s` "
+        "(Release build with TBB, one process per run; times: best of %d, from sweep_mesh's JSON report; "
+        "peak RSS: largest of the runs, GNU time; output binary VTU). Input: the paper's spring, "
+        "`examples/Sweep_mesher_3/data/paper/spring.off`; \"vs baseline\" is the time per hexahedron "
+        "relative to the smallest run with the same thread count. The fixed cost (reading and validating "
+        "17,800 triangles, parameterizing the 3 faces) does not grow with the mesh. The meshes written "
+        "with one and with two threads are byte for byte the same."
+        % (args.repeat, args.targets, args.threads, args.repeat), "", machine_line(), ""]
+        + lines + [""] + ["- " + v for v in verdicts] + [""])
     return 0
 
 

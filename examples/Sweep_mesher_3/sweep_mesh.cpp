@@ -16,6 +16,10 @@
 #include "Hex_mesh_picture.h" // VTK stays in its own library; this side passes plain arrays
 #endif
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
@@ -41,7 +45,7 @@ const char* const usage_text =
   "                  [--optimize never|when-needed|always] [--band-pairing affine|closest|better]\n"
   "                  [--source-near x,y,z] [--target-near x,y,z]\n"
   "                  [--report REPORT.json] [--picture PICTURE.png [--picture-cut] [--picture-size WxH]]\n"
-  "                  [--faces FACES.vtu] [--ascii] [--quiet]\n";
+  "                  [--faces FACES.vtu] [--ascii] [--threads N] [--quiet]\n";
 
 const char* const help_text =
   "Meshes a one-to-one sweepable solid with hexahedra (Roca, Sarrate and Huerta, IMR 2004).\n"
@@ -86,6 +90,8 @@ const char* const help_text =
   "                        -DSWEEP_MESHER_3_WITH_VTK=ON and an X display: xvfb-run -a)\n"
   "  --picture-cut         add a view of the middle layer colored by scaled Jacobian\n"
   "  --picture-size WxH    the picture's size in pixels (default 1200x900)\n"
+  "  --threads N           run the parallel stages on N threads (default: all cores; the mesh\n"
+  "                        is the same for any N)\n"
   "  --quiet               print nothing but errors\n"
   "  --help                this text\n"
   "\n"
@@ -152,6 +158,7 @@ struct Options
   std::vector<std::string> more_inputs; // the other parts of an assembly
   SW::IO::File_encoding encoding = SW::IO::File_encoding::BINARY;
   bool quiet = false, picture_cut = false;
+  std::size_t threads = 0; // 0: TBB's default, every core
   int picture_width = 1200, picture_height = 900;
   Sweep_choices sweep;
 };
@@ -230,6 +237,14 @@ Options parse_arguments(int argc, char** argv)
       options.picture_width = int(w);
       options.picture_height = int(h);
     }
+    else if(arg == "--threads")
+    {
+      const std::string text = value();
+      const double n = parse_number(arg, text);
+      if(!(n >= 1 && n <= 1024) || n != std::floor(n))
+        throw Usage_error("--threads expects an integer from 1 to 1024, not '" + text + "'");
+      options.threads = std::size_t(n);
+    }
     else if(arg == "--quiet") options.quiet = true;
     else if(arg == "--ascii") options.encoding = SW::IO::File_encoding::ASCII;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option " + arg);
@@ -275,6 +290,16 @@ std::string json_string(const std::string& s)
   return out.str();
 }
 
+// The threads the parallel stages may use (1 without TBB).
+std::size_t worker_threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+#else
+  return 1;
+#endif
+}
+
 // The figures every report ends with; the file is then written atomically.
 void finish_report(const std::string& filename, std::ostringstream& json, const SW::Quality_summary& quality,
                    std::size_t vertices, const std::vector<std::pair<std::string, double>>& stage_seconds)
@@ -284,6 +309,7 @@ void finish_report(const std::string& filename, std::ostringstream& json, const 
        << "  \"min_scaled_jacobian\": " << quality.min_scaled_jacobian << ",\n"
        << "  \"mean_scaled_jacobian\": " << quality.mean_scaled_jacobian << ",\n"
        << "  \"inverted\": " << quality.number_of_inverted << ",\n"
+       << "  \"threads\": " << worker_threads() << ",\n"
        << "  \"stage_seconds\": {";
   for(std::size_t i = 0; i < stage_seconds.size(); ++i)
     json << (i ? ", " : "") << json_string(stage_seconds[i].first) << ": " << stage_seconds[i].second;
@@ -483,8 +509,8 @@ int mesh_assembly(const Options& options, const StageDone& stage_done, std::vect
                                                 .validate_input(false)
                                                 .sweep_report(assembly)
                                                 .visitor(Stage_printer(stage_done)));
-    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
-    const std::vector<double> scaled_jacobians = SW::scaled_jacobians(mesh);
+    std::vector<double> scaled_jacobians;
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh, scaled_jacobians);
     const std::vector<Block_quality> blocks = quality_by_block(mesh, scaled_jacobians);
     stage_done("quality", "");
     SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}}, options.encoding);
@@ -569,6 +595,10 @@ int main(int argc, char** argv)
     return 2;
   }
 
+#ifdef CGAL_LINKED_WITH_TBB
+  std::optional<tbb::global_control> thread_limit;
+  if(options.threads > 0) thread_limit.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
+#endif
   std::vector<std::pair<std::string, double>> stage_seconds;
   auto clock = std::chrono::steady_clock::now();
   const auto stage_done = [&](const std::string& stage, const std::string& what) {
@@ -641,9 +671,9 @@ int main(int argc, char** argv)
       stage_done("write faces", options.faces);
     }
 
-    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    std::vector<double> scaled_jacobians;
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh, scaled_jacobians);
     stage_done("quality", "");
-    const std::vector<double> scaled_jacobians = SW::scaled_jacobians(mesh);
     SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}}, options.encoding);
     stage_done("write", options.output);
     std::string picture_failure; // the mesh and the report stay even if the picture fails

@@ -212,11 +212,8 @@ public:
                                              correction ? &*correction : nullptr); // eq. (27)-(28)
     source_reversed_ = Sweep_3::assemble_hexahedra(*source_, boundary_.levels.intervals,
                                                    boundary_.side_patch_of_edge, hexahedra, traits_);
-    optimization_report_ = Sweep_3::optimize_hexahedral_mesh(
-      hexahedra, optimization_,
-      optimization_.policy == Sweep_3::Mesh_optimization::NEVER ? std::vector<Sweep_3::Surface_sliding_node>()
-                                                                 : sliding_side_nodes(grids, hexahedra),
-      traits_);
+    optimization_report_ = Sweep_3::internal::hex_optimization::optimize(
+      hexahedra, optimization_, [&]() { return sliding_side_nodes(grids, hexahedra); }, traits_);
     return hexahedra;
   }
 

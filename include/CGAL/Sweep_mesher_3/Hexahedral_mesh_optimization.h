@@ -462,43 +462,35 @@ inline bool optimize_sliding_node(Optimized_mesh& mesh, Surface_sliding_node& no
   return true;
 }
 
-} // namespace hex_optimization
-} // namespace internal
-
-/// \ingroup PkgSweepMesher3Sweep
-/// Raises the worst hexahedra of a mesh by moving its inner nodes (those on no boundary
-/// quadrilateral), the volume smoothing a non-affine sweep needs (the paper's example 7 smooths
-/// its hexahedra too). Only the nodes of hexahedra whose scaled Jacobian is below
-/// `options.optimize_below` move; each node goes where the worst of its own hexahedra is best
-/// (a local max-min optimization, from the worst node up), and a move is kept only when that
-/// worst hexahedron gets strictly better. So the minimum scaled Jacobian of the mesh never
-/// decreases, and inverted hexahedra are untangled where moving inner nodes can do it. Nodes on
-/// the boundary (caps and linking sides) stay exactly where they are, but for the
-/// `sliding_nodes`, which move in their surface's parameter space and so stay on the surface.
-///
-/// \tparam Point_3 the mesh's point type
-/// \param mesh the mesh, changed in place
-/// \param options when to optimize, which hexahedra, how many passes
-/// \param sliding_nodes boundary nodes that may move on their surface (their `uv` is updated)
-/// \param traits provides `Compute_x_3`, `Compute_y_3`, `Compute_z_3` and `Construct_point_3` for `Point_3`
-template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
-Hexahedral_optimization_report optimize_hexahedral_mesh(Hexahedral_mesh_3<Point_3>& mesh,
-                                                        const Hexahedral_optimization_options& options = {},
-                                                        std::vector<Surface_sliding_node> sliding_nodes = {},
-                                                        const Traits& traits = Traits())
+// The measure of `Optimized_mesh::quality()`, on the mesh itself (the same value: the copy holds
+// the same doubles), so that a mesh that needs no optimization is never copied.
+template <class Point_3, class Traits>
+double cell_quality(const Hexahedral_mesh_3<Point_3>& mesh, std::size_t c, const Traits& traits)
 {
-  using internal::hex_optimization::Optimized_mesh;
+  double corners[8][3];
+  for(int i = 0; i < 8; ++i) hex_coordinates(mesh.points()[mesh.hexahedra()[c][i]], traits, corners[i]);
+  const Hex_quality_values q = hex_quality_values(corners, false);
+  return q.degenerate ? degenerate_quality : q.scaled_jacobian;
+}
+
+// The body of `optimize_hexahedral_mesh()`: `make_sliding_nodes()` is called only when the mesh
+// is optimized (finding them costs a search over the linking sides' nodes).
+template <class Point_3, class MakeSlidingNodes, class Traits>
+Hexahedral_optimization_report optimize(Hexahedral_mesh_3<Point_3>& mesh, const Hexahedral_optimization_options& options,
+                                        const MakeSlidingNodes& make_sliding_nodes, const Traits& traits)
+{
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&start]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  Optimized_mesh work(mesh, traits);
-  std::vector<double> quality(work.number_of_cells());
+  std::vector<double> quality(mesh.number_of_hexahedra());
   const auto measure = [&](double& worst, double& mean, std::size_t& inverted) {
+    parallel_for_blocks(quality.size(), quality_block_size, [&](std::size_t first, std::size_t last) {
+      for(std::size_t c = first; c < last; ++c) quality[c] = cell_quality(mesh, c, traits);
+    });
     worst = 1;
     mean = 0;
     inverted = 0;
     for(std::size_t c = 0; c < quality.size(); ++c)
     {
-      quality[c] = work.quality(c);
       worst = (std::min)(worst, quality[c]);
       mean += quality[c];
       if(!(quality[c] > 0)) ++inverted;
@@ -518,6 +510,8 @@ Hexahedral_optimization_report optimize_hexahedral_mesh(Hexahedral_mesh_3<Point_
     return report;
   }
   report.optimized = true;
+  Optimized_mesh work(mesh, traits);
+  std::vector<Surface_sliding_node> sliding_nodes = make_sliding_nodes();
 
   std::vector<bool> fixed(work.number_of_nodes(), false);
   for(const auto& face : mesh.boundary_quads())
@@ -551,7 +545,7 @@ Hexahedral_optimization_report optimize_hexahedral_mesh(Hexahedral_mesh_3<Point_
   const auto pass_over_cells_below = [&](double goal, bool (*move_node)(Optimized_mesh&, std::size_t), bool with_sliding) {
     std::size_t moved = 0;
     for(const auto& node : nodes_of_cells_below(goal, with_sliding))
-      if(fixed[node.second] ? internal::hex_optimization::optimize_sliding_node(work, sliding_nodes[sliding_index[node.second]])
+      if(fixed[node.second] ? optimize_sliding_node(work, sliding_nodes[sliding_index[node.second]])
                             : move_node(work, node.second))
       {
         ++moved;
@@ -567,7 +561,6 @@ Hexahedral_optimization_report optimize_hexahedral_mesh(Hexahedral_mesh_3<Point_
 
   // First untangle (Knupp's objective, which sees how far each corner is from valid), then
   // raise the worst cells (the max-min search, which only accepts improvements).
-  using namespace internal::hex_optimization;
   // Untangling passes stop when the inverted count has not dropped for `stalled_passes` passes.
   const auto inverted_count = [&]() {
     return std::size_t(std::count_if(quality.begin(), quality.end(), [](double q) { return !(q > 0); }));
@@ -603,6 +596,34 @@ Hexahedral_optimization_report optimize_hexahedral_mesh(Hexahedral_mesh_3<Point_
   measure(report.min_after, report.mean_after, report.inverted_after);
   report.seconds = elapsed();
   return report;
+}
+
+} // namespace hex_optimization
+} // namespace internal
+
+/// \ingroup PkgSweepMesher3Sweep
+/// Raises the worst hexahedra of a mesh by moving its inner nodes (those on no boundary
+/// quadrilateral), the volume smoothing a non-affine sweep needs (the paper's example 7 smooths
+/// its hexahedra too). Only the nodes of hexahedra whose scaled Jacobian is below
+/// `options.optimize_below` move; each node goes where the worst of its own hexahedra is best
+/// (a local max-min optimization, from the worst node up), and a move is kept only when that
+/// worst hexahedron gets strictly better. So the minimum scaled Jacobian of the mesh never
+/// decreases, and inverted hexahedra are untangled where moving inner nodes can do it. Nodes on
+/// the boundary (caps and linking sides) stay exactly where they are, but for the
+/// `sliding_nodes`, which move in their surface's parameter space and so stay on the surface.
+///
+/// \tparam Point_3 the mesh's point type
+/// \param mesh the mesh, changed in place
+/// \param options when to optimize, which hexahedra, how many passes
+/// \param sliding_nodes boundary nodes that may move on their surface (their `uv` is updated)
+/// \param traits provides `Compute_x_3`, `Compute_y_3`, `Compute_z_3` and `Construct_point_3` for `Point_3`
+template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
+Hexahedral_optimization_report optimize_hexahedral_mesh(Hexahedral_mesh_3<Point_3>& mesh,
+                                                        const Hexahedral_optimization_options& options = {},
+                                                        std::vector<Surface_sliding_node> sliding_nodes = {},
+                                                        const Traits& traits = Traits())
+{
+  return internal::hex_optimization::optimize(mesh, options, [&sliding_nodes]() { return std::move(sliding_nodes); }, traits);
 }
 
 } // namespace Sweep_3

@@ -11,6 +11,7 @@
 // the kernel. The test suite cross-checks every value against vtkMeshQuality.
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
+#include <CGAL/Sweep_mesher_3/internal/Parallel_for.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/number_utils.h>
@@ -276,6 +277,114 @@ struct Quality_summary
   bool has_inverted() const { return number_of_inverted > 0; }
 };
 
+namespace internal {
+
+// The quality pass works on fixed blocks of hexahedra, in parallel when TBB is linked; each
+// block's figures are combined in block order, so that every figure (sums included) is the
+// same whatever the number of threads.
+constexpr std::size_t quality_block_size = 8192;
+
+struct Quality_block_figures
+{
+  double sj_min = std::numeric_limits<double>::infinity(), sj_max = -std::numeric_limits<double>::infinity(), sj_sum = 0.;
+  double c_min = std::numeric_limits<double>::infinity(), c_max = -std::numeric_limits<double>::infinity(), c_sum = 0.;
+  std::size_t valid = 0, inverted = 0, degenerate = 0;
+  std::array<std::size_t, Quality_summary::number_of_bins> histogram = { { 0, 0, 0, 0, 0 } };
+
+  void add(const Hex_quality_values& q)
+  {
+    double sj = q.scaled_jacobian;
+    if(q.degenerate)
+    {
+      ++degenerate;
+      sj = 0.;
+    }
+    sj_min = (std::min)(sj_min, sj);
+    sj_max = (std::max)(sj_max, sj);
+    sj_sum += sj;
+    std::size_t bin = 0;
+    if(sj > 0.)
+    {
+      bin = Quality_summary::number_of_bins - 1;
+      while(bin > 1 && sj < Quality_summary::bin_lower_bounds[bin]) --bin;
+    }
+    ++histogram[bin];
+    if(!(sj > 0.))
+    {
+      ++inverted;
+      return;
+    }
+    ++valid;
+    c_min = (std::min)(c_min, q.condition_number);
+    c_max = (std::max)(c_max, q.condition_number);
+    c_sum += q.condition_number;
+  }
+
+  void add(const Quality_block_figures& b)
+  {
+    sj_min = (std::min)(sj_min, b.sj_min);
+    sj_max = (std::max)(sj_max, b.sj_max);
+    sj_sum += b.sj_sum;
+    c_min = (std::min)(c_min, b.c_min);
+    c_max = (std::max)(c_max, b.c_max);
+    c_sum += b.c_sum;
+    valid += b.valid;
+    inverted += b.inverted;
+    degenerate += b.degenerate;
+    for(std::size_t i = 0; i < histogram.size(); ++i) histogram[i] += b.histogram[i];
+  }
+};
+
+// The summary of `mesh`; with `scaled_jacobians`, each hexahedron's raw scaled Jacobian too.
+template <class Point_3, class Traits>
+Quality_summary quality_pass(const Hexahedral_mesh_3<Point_3>& mesh, std::vector<double>* scaled_jacobians,
+                             const Traits& traits)
+{
+  Quality_summary s;
+  const std::size_t n = mesh.number_of_hexahedra();
+  s.number_of_hexahedra = n;
+  if(scaled_jacobians) scaled_jacobians->resize(n);
+  if(n == 0) return s;
+  std::vector<Quality_block_figures> blocks((n + quality_block_size - 1) / quality_block_size);
+  parallel_for_blocks(blocks.size(), 1, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+      for(std::size_t h = b * quality_block_size, end = (std::min)(n, h + quality_block_size); h < end; ++h)
+      {
+        const Hex_quality_values q = hex_quality_values(mesh, h, traits);
+        blocks[b].add(q);
+        if(scaled_jacobians) (*scaled_jacobians)[h] = q.scaled_jacobian;
+      }
+  });
+  Quality_block_figures all;
+  for(const Quality_block_figures& b : blocks) all.add(b);
+  s.number_of_degenerate = all.degenerate;
+  s.number_of_inverted = all.inverted;
+  s.scaled_jacobian_histogram = all.histogram;
+  s.min_scaled_jacobian = all.sj_min;
+  s.max_scaled_jacobian = all.sj_max;
+  s.mean_scaled_jacobian = all.sj_sum / double(n);
+  if(all.valid > 0)
+  {
+    s.min_condition_number = all.c_min;
+    s.max_condition_number = all.c_max;
+    s.mean_condition_number = all.c_sum / double(all.valid);
+  }
+  return s;
+}
+
+// One value per hexahedron, computed in parallel blocks when TBB is linked.
+template <class Point_3, class Traits, class Value>
+std::vector<double> per_hexahedron(const Hexahedral_mesh_3<Point_3>& mesh, const Traits& traits, const Value& value)
+{
+  std::vector<double> out(mesh.number_of_hexahedra());
+  parallel_for_blocks(out.size(), quality_block_size, [&](std::size_t first, std::size_t last) {
+    for(std::size_t h = first; h < last; ++h) out[h] = value(hex_quality_values(mesh, h, traits));
+  });
+  return out;
+}
+
+} // namespace internal
+
 /// \ingroup PkgSweepMesher3Quality
 /// The scaled Jacobian of every hexahedron of `mesh`, in the order of `mesh.hexahedra()`,
 /// with the raw values of `hexahedron_scaled_jacobian()` (degenerate cells give 1e30).
@@ -284,10 +393,7 @@ template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::K
 std::vector<double> scaled_jacobians(const Hexahedral_mesh_3<Point_3>& mesh,
                                      const Traits& traits = Traits())
 {
-  std::vector<double> out(mesh.number_of_hexahedra());
-  for(std::size_t h = 0; h < out.size(); ++h)
-    out[h] = internal::hex_quality_values(mesh, h, traits).scaled_jacobian;
-  return out;
+  return internal::per_hexahedron(mesh, traits, [](const internal::Hex_quality_values& q) { return q.scaled_jacobian; });
 }
 
 /// \ingroup PkgSweepMesher3Quality
@@ -297,77 +403,32 @@ template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::K
 std::vector<double> condition_numbers(const Hexahedral_mesh_3<Point_3>& mesh,
                                       const Traits& traits = Traits())
 {
-  std::vector<double> out(mesh.number_of_hexahedra());
-  for(std::size_t h = 0; h < out.size(); ++h)
-    out[h] = internal::hex_quality_values(mesh, h, traits).condition_number;
-  return out;
+  return internal::per_hexahedron(mesh, traits, [](const internal::Hex_quality_values& q) { return q.condition_number; });
 }
 
 /// \ingroup PkgSweepMesher3Quality
 /// Scaled Jacobian and condition number statistics of `mesh`, with the conventions of
-/// `Quality_summary`. One pass, no allocation.
+/// `Quality_summary`. One pass (in parallel when the program links TBB, with the same figures
+/// as one thread), no allocation proportional to the mesh.
 /// \sa `print_quality_summary()`, `scaled_jacobians()`, `condition_numbers()`
 template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
 Quality_summary compute_quality_summary(const Hexahedral_mesh_3<Point_3>& mesh,
                                         const Traits& traits = Traits())
 {
-  Quality_summary s;
-  const std::size_t n = mesh.number_of_hexahedra();
-  s.number_of_hexahedra = n;
-  if(n == 0)
-    return s;
-
-  double sj_min = std::numeric_limits<double>::infinity(), sj_max = -sj_min, sj_sum = 0.;
-  double c_min = std::numeric_limits<double>::infinity(), c_max = -c_min, c_sum = 0.;
-  std::size_t n_valid = 0;
-  for(std::size_t h = 0; h < n; ++h)
-  {
-    const internal::Hex_quality_values q = internal::hex_quality_values(mesh, h, traits);
-    double sj = q.scaled_jacobian;
-    if(q.degenerate)
-    {
-      ++s.number_of_degenerate;
-      sj = 0.;
-    }
-    sj_min = (std::min)(sj_min, sj);
-    sj_max = (std::max)(sj_max, sj);
-    sj_sum += sj;
-
-    std::size_t bin = 0;
-    if(sj > 0.)
-    {
-      bin = Quality_summary::number_of_bins - 1;
-      while(bin > 1 && sj < Quality_summary::bin_lower_bounds[bin])
-        --bin;
-    }
-    ++s.scaled_jacobian_histogram[bin];
-
-    if(!(sj > 0.))
-    {
-      ++s.number_of_inverted;
-      continue;
-    }
-    ++n_valid;
-    c_min = (std::min)(c_min, q.condition_number);
-    c_max = (std::max)(c_max, q.condition_number);
-    c_sum += q.condition_number;
-  }
-  s.min_scaled_jacobian = sj_min;
-  s.max_scaled_jacobian = sj_max;
-  s.mean_scaled_jacobian = sj_sum / double(n);
-  if(n_valid > 0)
-  {
-    s.min_condition_number = c_min;
-    s.max_condition_number = c_max;
-    s.mean_condition_number = c_sum / double(n_valid);
-  }
-  return s;
+  return internal::quality_pass(mesh, static_cast<std::vector<double>*>(nullptr), traits);
 }
 
 /// \ingroup PkgSweepMesher3Quality
-/// Writes a short human-readable block: number of hexahedra, scaled Jacobian min/mean/max,
-/// inverted and degenerate counts, condition number min/mean/max and the histogram.
-/// \sa `compute_quality_summary()`
+/// As `compute_quality_summary(mesh)`, and fills `scaled_jacobians` as `scaled_jacobians(mesh)`
+/// does, in the same pass (a writer's cell field and the summary cost one quality pass).
+template <class Point_3, class Traits = typename CGAL::Kernel_traits<Point_3>::Kernel>
+Quality_summary compute_quality_summary(const Hexahedral_mesh_3<Point_3>& mesh,
+                                        std::vector<double>& scaled_jacobians,
+                                        const Traits& traits = Traits())
+{
+  return internal::quality_pass(mesh, &scaled_jacobians, traits);
+}
+
 inline void print_quality_summary(std::ostream& os, const Quality_summary& s)
 {
   const std::ios_base::fmtflags flags = os.flags();

@@ -31,6 +31,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/tags.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
@@ -201,15 +202,16 @@ void check_soup_topology(const std::vector<Point_3>& points,
     std::size_t s = r + 1;
     while(s < edges.size() && edges[s].a == edges[r].a && edges[s].b == edges[r].b) ++s;
     const std::size_t count = s - r;
-    const std::string where = points_edge_string(points[edges[r].a], points[edges[r].b]);
+    // Formatted for the first example only: a string per edge was a tenth of reading 10^5 triangles.
+    const auto where = [&]() { return points_edge_string(points[edges[r].a], points[edges[r].b]); };
     if(count == 1)
     {
-      if(border_edges++ == 0) border_example = where;
+      if(border_edges++ == 0) border_example = where();
       border_vertices.unite(edges[r].a, edges[r].b);
       on_border[edges[r].a] = on_border[edges[r].b] = true;
     }
     else if(count > 2 && non_manifold_edges++ == 0)
-      non_manifold_example = where + " is shared by " + std::to_string(count) + " faces";
+      non_manifold_example = where() + " is shared by " + std::to_string(count) + " faces";
     for(std::size_t t = r + 1; t < s; ++t)
     {
       corners.unite(edges[t].corner_a, edges[r].corner_a);
@@ -392,6 +394,9 @@ void check_no_self_intersection(const Surface_mesh<Point_3>& solid)
   namespace PMP = CGAL::Polygon_mesh_processing;
   typedef typename Kernel_traits<Point_3>::Kernel Kernel;
   typedef typename Surface_mesh<Point_3>::Face_index Face_index;
+  // The yes-or-no test runs in parallel (with TBB); the pairs for the message are searched for
+  // only when there are some, in one thread, so that the message does not depend on the threads.
+  if(!PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(faces(solid), solid)) return;
   std::vector<std::pair<Face_index, Face_index>> pairs;
   PMP::self_intersections(faces(solid), solid, std::back_inserter(pairs),
                           parameters::maximum_number(maximum_reported_self_intersections));
@@ -498,7 +503,11 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
   report.removed_duplicate_faces = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
   report.removed_isolated_vertices = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
   internal::check_soup_topology(points, polygons);
-  if(!PMP::orient_polygon_soup(points, polygons) || !PMP::is_polygon_soup_a_polygon_mesh(polygons))
+  // On a closed 2-manifold soup (just checked), a consistent orientation is all that
+  // polygon_soup_to_polygon_mesh() still needs, and orient_polygon_soup() reports whether it
+  // found one; PMP::is_polygon_soup_a_polygon_mesh() would check it all again (a sixth of the
+  // reading of 10^5 triangles).
+  if(!PMP::orient_polygon_soup(points, polygons))
     throw Sweep_error(Error_code::NON_ORIENTABLE,
                       "the surface is not orientable (like a Klein bottle): no choice of face orientations "
                       "makes every edge be traversed once in each direction, so it bounds no solid");

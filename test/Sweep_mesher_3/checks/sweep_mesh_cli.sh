@@ -151,4 +151,37 @@ assert len(set(pin.cell_data["FaceId"][0].tolist())) == 5 and set(pin.cell_data[
 print("--faces: nut 9 faces with roles 0, 1, 2; refused pin 5 faces, roles -1")
 PY
 
+# --threads: the parallel stages give the same mesh, byte for byte, on one thread and on two
+# (the spring: inner layers, closed-band turns, quality; the bent block with --optimize always:
+# the optimizer's passes), and the same report but for the times and the thread count.
+paper="$data/../../../../examples/Sweep_mesher_3/data/paper"
+for case in "spring:$paper/spring.off --size 0.04" "bent:$data/bent_block_two_holes.off --optimize always"; do
+  name=${case%%:*}; arguments=${case#*:}
+  for threads in 1 2; do
+    # shellcheck disable=SC2086
+    "$sweep_mesh" $arguments -o "$scratch/${name}_$threads.vtu" --report "$scratch/${name}_$threads.json" --threads $threads --quiet
+    [[ $? -eq 0 ]] || fail "$name --threads $threads: exit status not 0"
+  done
+  cmp -s "$scratch/${name}_1.vtu" "$scratch/${name}_2.vtu" || fail "$name: the meshes made on 1 and 2 threads differ"
+  "$python" - "$scratch/${name}_1.json" "$scratch/${name}_2.json" <<'PY' || fail "$name: the reports on 1 and 2 threads differ"
+import json, sys
+one, two = (json.load(open(f)) for f in sys.argv[1:3])
+assert one["threads"] == 1 and two["threads"] == 2, (one["threads"], two["threads"])
+for r in (one, two):
+    for timing in ("stage_seconds", "threads", "optimization_seconds", "output"):
+        r.pop(timing, None)
+assert one == two, [k for k in one if one[k] != two.get(k)]
+assert one["hexahedra"] > 1000 and one["inverted"] == 0, one["hexahedra"]
+print(sys.argv[1], "and", sys.argv[2], ": the same figures,", one["hexahedra"], "hexahedra")
+PY
+done
+expect_usage_error() { # arguments..., then the expected phrase
+  local phrase=${*: -1}
+  "$sweep_mesh" "${@:1:$#-1}" > /dev/null 2> "$scratch/stderr"
+  [[ $? -eq 2 ]] || fail "$*: exit status not 2"
+  grep -qF -- "$phrase" "$scratch/stderr" || fail "$*: message lacks '$phrase': $(head -1 "$scratch/stderr")"
+}
+expect_usage_error "$data/inward_box.off" -o "$scratch/x.vtu" --threads 0 "--threads expects an integer from 1 to 1024, not '0'"
+expect_usage_error "$data/inward_box.off" -o "$scratch/x.vtu" --threads 1.5 "--threads expects an integer from 1 to 1024, not '1.5'"
+
 if [[ $failures -eq 0 ]]; then echo "sweep_mesh_cli: all checks passed"; else echo "sweep_mesh_cli: $failures check(s) failed"; exit 1; fi

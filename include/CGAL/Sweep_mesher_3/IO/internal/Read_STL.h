@@ -20,7 +20,7 @@
 #include <CGAL/Sweep_mesher_3/IO/internal/Input_tokenizer.h>
 
 #include <cstring>
-#include <map>
+#include <unordered_map>
 #include <sstream>
 #include <string>
 
@@ -47,21 +47,41 @@ inline bool is_binary_STL(const std::string& filename, std::uintmax_t size)
   return !(i + 5 <= got && (std::strncmp(header + i, "solid", 5) == 0 || std::strncmp(header + i, "SOLID", 5) == 0));
 }
 
-/// Merges equal points as they come: the index of `p`, new or not.
+/// Merges equal points as they come: the index of `p`, new or not. A hash table (a sorted map
+/// was a tenth of reading 10^5 facets); -0 and +0 are the same point, as they compare equal.
 class Point_merger
 {
 public:
   explicit Point_merger(Polygon_soup_data& soup) : soup_(soup) {}
   std::size_t operator()(const std::array<double, 3>& p)
   {
-    const auto inserted = index_.emplace(p, soup_.points.size());
-    if(inserted.second) soup_.points.push_back(p);
+    std::array<double, 3> key = p;
+    for(double& x : key)
+      if(x == 0) x = 0.; // one bit pattern for +0 and -0
+    const auto inserted = index_.emplace(key, soup_.points.size());
+    if(inserted.second) soup_.points.push_back(p); // the first one met, as it was
     return inserted.first->second;
   }
+  void reserve(std::size_t points) { index_.reserve(points); }
 
 private:
+  struct Bits_hash
+  {
+    std::size_t operator()(const std::array<double, 3>& p) const
+    {
+      std::uint64_t h = 0;
+      for(double x : p)
+      {
+        std::uint64_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        h = (h ^ bits) * 0x100000001b3ULL; // FNV-style mixing of the three bit patterns
+        h ^= h >> 29;
+      }
+      return std::size_t(h);
+    }
+  };
   Polygon_soup_data& soup_;
-  std::map<std::array<double, 3>, std::size_t> index_; // finite points only: a strict weak order
+  std::unordered_map<std::array<double, 3>, std::size_t, Bits_hash> index_; // finite points only
 };
 
 inline void read_binary_STL(Input_file& file, Polygon_soup_data& soup)
@@ -85,6 +105,7 @@ inline void read_binary_STL(Input_file& file, Polygon_soup_data& soup)
                       std::to_string(file.size()) + " (" + why + ")");
   }
   Point_merger merge(soup);
+  merge.reserve(std::size_t(n) / 2 + 16); // a closed triangulation has about half as many points as facets
   soup.polygons.reserve(n); // checked against the size above
   char record[50];
   for(std::uint32_t f = 0; f < n; ++f)

@@ -162,7 +162,7 @@ private:
       first_error = e;
     }
     report_.band_correspondence = has_annular_band() ? "affine caps" : "";
-    const Mesh_figures first_figures = first ? figures_of(*first) : Mesh_figures();
+    const Mesh_figures first_figures = first ? figures_of_last_mesh() : Mesh_figures();
     if(!other_correspondence_differs_ || (first && first_figures.good_enough())) return std::move(*first);
 
     const Solid_sweep_report first_report = report_;
@@ -180,7 +180,7 @@ private:
       second_failure = e.what();
     }
     quiet_stages_ = false;
-    const Mesh_figures second_figures = second ? figures_of(*second) : Mesh_figures();
+    const Mesh_figures second_figures = second ? figures_of_last_mesh() : Mesh_figures();
     std::ostringstream line;
     line << std::fixed << std::setprecision(4) << "annular band nodes paired closest in space instead of by the caps' affine fit: ";
     if(second) line << "scaled Jacobian min " << second_figures.min_scaled_jacobian << ", " << second_figures.inverted << " inverted";
@@ -212,15 +212,13 @@ private:
     }
   };
 
-  static Mesh_figures figures_of(const Hexahedral_mesh_3<Point_3>& hexahedra)
+  // The figures of the mesh just made, from the optimization's last measure of it (degenerate
+  // hexahedra count as inverted), so that choosing costs no quality pass of its own.
+  Mesh_figures figures_of_last_mesh() const
   {
     Mesh_figures f;
-    f.min_scaled_jacobian = 1;
-    for(double j : scaled_jacobians(hexahedra))
-    {
-      f.min_scaled_jacobian = std::min(f.min_scaled_jacobian, j);
-      if(!(j > 0)) ++f.inverted;
-    }
+    f.min_scaled_jacobian = mesher_.optimization_report().min_after;
+    f.inverted = mesher_.optimization_report().inverted_after;
     return f;
   }
 

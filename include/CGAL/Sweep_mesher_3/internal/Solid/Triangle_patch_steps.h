@@ -170,6 +170,7 @@ struct Triangle_patch_steps
   run(Patch_parameterizer method, Mesh& m, halfedge_descriptor bhd, const Border& border, Uv_map uv)
   {
     namespace SMP = Surface_mesh_parameterization;
+    typedef Factored_once_solver_traits Solver;
     auto parameterized = m.template add_property_map<vertex_descriptor, bool>("v:sweep_parameterized", false).first;
     for(vertex_descriptor v : vertices(m)) parameterized[v] = false;
     const auto vimap = get(boost::vertex_index, m);
@@ -178,17 +179,17 @@ struct Triangle_patch_steps
     {
       case Patch_parameterizer::MEAN_VALUE:
       case Patch_parameterizer::MEAN_VALUE_HOLES_FILLED:
-        status = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border>(border).parameterize(m, bhd, uv, vimap, parameterized);
+        status = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border, Solver>(border).parameterize(m, bhd, uv, vimap, parameterized);
         break;
       case Patch_parameterizer::TUTTE_BARYCENTRIC:
       case Patch_parameterizer::TUTTE_BARYCENTRIC_HOLES_FILLED:
-        status = SMP::Barycentric_mapping_parameterizer_3<Mesh, Border>(border).parameterize(m, bhd, uv, vimap, parameterized);
+        status = SMP::Barycentric_mapping_parameterizer_3<Mesh, Border, Solver>(border).parameterize(m, bhd, uv, vimap, parameterized);
         break;
       case Patch_parameterizer::DISCRETE_AUTHALIC:
-        status = SMP::Discrete_authalic_parameterizer_3<Mesh, Border>(border).parameterize(m, bhd, uv, vimap, parameterized);
+        status = SMP::Discrete_authalic_parameterizer_3<Mesh, Border, Solver>(border).parameterize(m, bhd, uv, vimap, parameterized);
         break;
       case Patch_parameterizer::DISCRETE_CONFORMAL:
-        status = SMP::Discrete_conformal_map_parameterizer_3<Mesh, Border>(border).parameterize(m, bhd, uv, vimap, parameterized);
+        status = SMP::Discrete_conformal_map_parameterizer_3<Mesh, Border, Solver>(border).parameterize(m, bhd, uv, vimap, parameterized);
         break;
       case Patch_parameterizer::PLANE_PROJECTION: // not a harmonic map: computed elsewhere, never run here
         CGAL_assertion(false);

@@ -13,12 +13,14 @@
 #include <CGAL/Sweep_mesher_3/internal/Sweep/Level_affine_map_3.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
+#include <CGAL/Sweep_mesher_3/internal/Parallel_for.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include <sstream>
 #include <vector>
@@ -138,10 +140,13 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
   const std::vector<Eigen::Vector3d> source_loops = levels.level(0), target_loops = levels.level(m);
   std::vector<Level_fit_report> reports(m + 1);
   reports[m].target_weight = 1;
-  std::vector<Eigen::Vector3d> level_loops(n), layer_nodes(N), misfit(n);
-  try
-  {
-    for(std::size_t k = 1; k < m; ++k)
+  // The levels are independent: blocks of them run in parallel with TBB, each with its own
+  // buffers; the first failing level (lowest k) is reported, as in one thread.
+  std::vector<std::exception_ptr> level_error(m + 1);
+  const auto make_layers = [&](std::size_t first_level, std::size_t last_level) {
+    std::vector<Eigen::Vector3d> level_loops(n), layer_nodes(N), misfit(n);
+    for(std::size_t k = first_level; k < last_level; ++k)
+    try
     {
       level_loops.assign(levels.nodes.begin() + k * n, levels.nodes.begin() + (k + 1) * n);
       const Level_affine_map_3 from_source = // eq. (25)
@@ -210,12 +215,20 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
         layer_k[i] = internal::to_point_3(x, traits);
       }
     }
-  }
-  catch(...)
-  {
-    layer_points.clear();
-    throw;
-  }
+    catch(...)
+    {
+      level_error[k] = std::current_exception();
+      return; // the later levels of this block are not needed
+    }
+  };
+  internal::parallel_for_blocks(m > 1 ? m - 1 : 0, (std::max)(std::size_t(1), std::size_t(65536) / (N + 1)),
+                                [&](std::size_t first, std::size_t last) { make_layers(first + 1, last + 1); });
+  for(const std::exception_ptr& error : level_error)
+    if(error)
+    {
+      layer_points.clear();
+      std::rethrow_exception(error);
+    }
   for(std::size_t i = 0; i < N; ++i) layer_points[m * N + i] = internal::to_point_3(target_nodes[i], traits);
   return reports;
 }

@@ -12,6 +12,7 @@
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Coordinates.h>
+#include <CGAL/Sweep_mesher_3/internal/Parallel_for.h>
 
 #include <Eigen/Core>
 
@@ -208,14 +209,16 @@ inline double best_turn_of_closed_level(const Structured_side_grid& grid, std::s
   };
   // Coarse samples, then a golden-section search around the best one. The misfit varies with the
   // level's shape, not with its node count: 4 samples per node up to 256 resolve a 12-tooth gear.
+  // The samples are independent (in parallel with TBB); the first best one wins, as in one thread.
   const std::size_t samples = std::min<std::size_t>(4 * columns, 256);
-  double best = 0, best_value = misfit(0.);
+  const auto sample_turn = [samples](std::size_t n) { return n == 0 ? 0. : -0.5 + double(n) / double(samples); };
+  std::vector<double> sample_value(samples);
+  parallel_for_blocks(samples, std::max<std::size_t>(1, 16384 / columns), [&](std::size_t first, std::size_t last) {
+    for(std::size_t n = first; n < last; ++n) sample_value[n] = misfit(sample_turn(n));
+  });
+  double best = 0, best_value = sample_value[0];
   for(std::size_t n = 1; n < samples; ++n)
-  {
-    const double turn = -0.5 + double(n) / double(samples);
-    const double value = misfit(turn);
-    if(value < best_value) { best_value = value; best = turn; }
-  }
+    if(sample_value[n] < best_value) { best_value = sample_value[n]; best = sample_turn(n); }
   double lo = best - 1. / double(samples), hi = best + 1. / double(samples);
   const double golden = 0.5 * (std::sqrt(5.) - 1);
   for(int iteration = 0; iteration < 30; ++iteration)
