@@ -1,5 +1,8 @@
 """Pieces shared by the benchmark scripts of Sweep_mesher_3 (run with /usr/bin/python3)."""
 
+import json
+import subprocess
+import math
 import os
 import platform
 
@@ -117,3 +120,20 @@ def build_release_target(root, build, target):
     subprocess.run(["cmake", "-S", root, "-B", build, "-DCMAKE_BUILD_TYPE=Release",
                     "-DSWEEP_MESHER_3_BUILD_BENCHMARKS=ON"], check=True, stdout=subprocess.DEVNULL)
     subprocess.run(["cmake", "--build", build, "--target", target], check=True, stdout=subprocess.DEVNULL)
+
+
+def log_log_slope(xs, ys):
+    """Least-squares slope of log y against log x: 1 is linear growth."""
+    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+
+
+def run_with_report(sweep_mesh, arguments, report):
+    """Runs sweep_mesh ARGUMENTS --report REPORT under GNU time; its report, with "peak_kib"."""
+    command = ["/usr/bin/time", "-f", "%M", sweep_mesh] + arguments + ["--report", report]
+    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, check=True)
+    with open(report) as f:
+        r = json.load(f)
+    r["peak_kib"] = int(done.stderr.strip().splitlines()[-1])
+    return r

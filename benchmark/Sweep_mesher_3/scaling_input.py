@@ -16,15 +16,14 @@ benchmark/Sweep_mesher_3/RESULTS.md.
 """
 
 import argparse
-import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchmark_common import build_release_target, machine_line, replace_results_section  # noqa: E402
+from benchmark_common import (build_release_target, log_log_slope as slope, machine_line,  # noqa: E402
+                              replace_results_section, run_with_report)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -59,21 +58,8 @@ def make_solid(kind, mesh_size, path, binary):
 
 
 def run(sweep_mesh, path, out_dir, threads):
-    report = os.path.join(out_dir, "input.json")
-    command = ["/usr/bin/time", "-f", "%M", sweep_mesh, path, "-o", os.path.join(out_dir, "input.vtu"),
-               "--report", report, "--quiet", "--threads", str(threads)]
-    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, check=True)
-    with open(report) as f:
-        r = json.load(f)
-    r["peak_kib"] = int(done.stderr.strip().splitlines()[-1])
-    return r
-
-
-def slope(xs, ys):
-    """Least-squares slope of log y against log x: 1 is linear growth."""
-    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
-    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
-    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+    return run_with_report(sweep_mesh, [path, "-o", os.path.join(out_dir, "input.vtu"), "--quiet",
+                                        "--threads", str(threads)], os.path.join(out_dir, "input.json"))
 
 
 def main():

@@ -15,15 +15,13 @@ scaling" section of benchmark/Sweep_mesher_3/RESULTS.md.
 """
 
 import argparse
-import json
-import math
 import os
-import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchmark_common import build_release_target, machine_line, replace_results_section  # noqa: E402
+from benchmark_common import (build_release_target, log_log_slope as slope, machine_line,  # noqa: E402
+                              replace_results_section, run_with_report)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -33,13 +31,9 @@ TARGETS = "1e4,3e4,1e5,3e5,1e6,3e6,1e7"
 
 
 def run(sweep_mesh, size, out_dir, threads=1):
-    report = os.path.join(out_dir, "spring.json")
-    command = ["/usr/bin/time", "-f", "%M", sweep_mesh, SPRING, "--size", "%.6g" % size, "--threads", str(threads),
-               "-o", os.path.join(out_dir, "spring.vtu"), "--report", report, "--quiet"]
-    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, check=True)
-    with open(report) as f:
-        r = json.load(f)
-    r["peak_kib"] = int(done.stderr.strip().splitlines()[-1])
+    r = run_with_report(sweep_mesh, [SPRING, "--size", "%.6g" % size, "--threads", str(threads),
+                                     "-o", os.path.join(out_dir, "spring.vtu"), "--quiet"],
+                        os.path.join(out_dir, "spring.json"))
     r["file_bytes"] = os.path.getsize(os.path.join(out_dir, "spring.vtu"))
     return r
 
@@ -50,13 +44,6 @@ def measure(sweep_mesh, size, out_dir, repeat, threads):
     best["peak_kib"] = max(r["peak_kib"] for r in runs)
     best["size"] = size
     return best
-
-
-def slope(xs, ys):
-    """Least-squares slope of log y against log x: 1 is linear growth."""
-    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
-    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
-    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
 
 
 def main():

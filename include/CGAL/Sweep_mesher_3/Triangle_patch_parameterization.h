@@ -18,7 +18,7 @@
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Uv_triangle_grid.h>
-#include <CGAL/Sweep_mesher_3/internal/Solid/Factored_once_solver_traits.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Parameterization_solver_traits.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>

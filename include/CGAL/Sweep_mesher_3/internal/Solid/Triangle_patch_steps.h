@@ -170,7 +170,7 @@ struct Triangle_patch_steps
   run(Patch_parameterizer method, Mesh& m, halfedge_descriptor bhd, const Border& border, Uv_map uv)
   {
     namespace SMP = Surface_mesh_parameterization;
-    typedef Factored_once_solver_traits Solver;
+    typedef Parameterization_solver_traits Solver;
     auto parameterized = m.template add_property_map<vertex_descriptor, bool>("v:sweep_parameterized", false).first;
     for(vertex_descriptor v : vertices(m)) parameterized[v] = false;
     const auto vimap = get(boost::vertex_index, m);
