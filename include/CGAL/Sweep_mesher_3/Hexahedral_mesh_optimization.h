@@ -117,6 +117,14 @@ constexpr double improvement_tolerance = 1e-6;
 constexpr std::size_t stalled_passes = 2;
 constexpr double minimum_rise = 1e-3;
 
+// The optimizer's measure of a cell from its corners: the scaled Jacobian, a degenerate cell
+// counting as inverted.
+inline double corner_quality(const double (&corners)[8][3])
+{
+  const Hex_quality_values q = hex_quality_values(corners, false);
+  return q.degenerate ? degenerate_quality : q.scaled_jacobian;
+}
+
 // The hexahedra's nodes and the cells around each node (compressed rows).
 class Optimized_mesh
 {
@@ -153,8 +161,7 @@ public:
       const Vec& at = (w == v && p != nullptr) ? *p : x_[w];
       for(int d = 0; d < 3; ++d) corners[i][d] = at[d];
     }
-    const Hex_quality_values q = hex_quality_values(corners, false);
-    return q.degenerate ? degenerate_quality : q.scaled_jacobian;
+    return corner_quality(corners);
   }
 
   // The worst cell around node v placed at p.
@@ -469,8 +476,7 @@ double cell_quality(const Hexahedral_mesh_3<Point_3>& mesh, std::size_t c, const
 {
   double corners[8][3];
   for(int i = 0; i < 8; ++i) hex_coordinates(mesh.points()[mesh.hexahedra()[c][i]], traits, corners[i]);
-  const Hex_quality_values q = hex_quality_values(corners, false);
-  return q.degenerate ? degenerate_quality : q.scaled_jacobian;
+  return corner_quality(corners);
 }
 
 // The body of `optimize_hexahedral_mesh()`: `make_sliding_nodes()` is called only when the mesh

@@ -41,7 +41,7 @@ public:
   {
     D = 1;
     const auto& a = A.eigen_object();
-    return std::size_t(a.rows()) > direct_solver_min_vertices ? solve_directly(A, B, X) : solve_iteratively(a, B, X);
+    return std::size_t(a.rows()) > direct_solver_min_vertices ? solve_directly(A, a, B, X) : solve_iteratively(a, B, X);
   }
 
 private:
@@ -58,9 +58,9 @@ private:
     return solver.info() == Eigen::Success;
   }
 
-  bool solve_directly(const Matrix& A, const Vector& B, Vector& X)
+  // `A` identifies the matrix of the previous call (the same object for the u and v solves).
+  bool solve_directly(const Matrix& A, const typename Matrix::EigenType& a, const Vector& B, Vector& X)
   {
-    const auto& a = A.eigen_object();
     if(!direct_ || &A != matrix_ || a.rows() != rows_ || a.nonZeros() != non_zeros_)
     {
       direct_ = std::make_shared<Direct_solver>();
