@@ -116,15 +116,15 @@ def run_case(sweep_mesh, case, folder, timeout):
     return record
 
 
-def failures(record):
+def failures(record, min_scaled_jacobian=MIN_SCALED_JACOBIAN):
     """Why a case fails --check (empty when it passes)."""
     if record["exit_code"] != 0:
         return ["exit code %s (%s): %s" % (record["exit_code"], record["outcome"], record.get("cause", record["message"]))]
     out = []
     if record["inverted"]:
         out.append("%d inverted hexahedra" % record["inverted"])
-    if record["min_sj"] < MIN_SCALED_JACOBIAN:
-        out.append("min scaled Jacobian %.3f < %.1f" % (record["min_sj"], MIN_SCALED_JACOBIAN))
+    if record["min_sj"] < min_scaled_jacobian:
+        out.append("min scaled Jacobian %.3f < %.2f" % (record["min_sj"], min_scaled_jacobian))
     if abs(record["volume_error"]) > VOLUME_TOLERANCE:
         out.append("volume %+.2f %% off" % (100 * record["volume_error"]))
     return out
@@ -280,6 +280,8 @@ def main():
     parser.add_argument("--section", default="",
                         help="a name of the RESULTS.md section besides the baseline's (e.g. 'current'), so that both stay")
     parser.add_argument("--check", action="store_true", help="exit 1 unless every case meets the thresholds")
+    parser.add_argument("--min-scaled-jacobian", type=float, default=MIN_SCALED_JACOBIAN,
+                        help="--check's bound on each case's minimum scaled Jacobian (default %(default)s)")
     args = parser.parse_args()
 
     sweep_mesh = args.sweep_mesh or next((b for b in DEFAULT_BINARIES if os.path.exists(b)), DEFAULT_BINARIES[0])
@@ -347,7 +349,7 @@ def main():
                 "%.1f" % percentile(generation_cpu, 50) if generation_cpu else "?",
                 "%.1f" % max(generation_cpu) if generation_cpu else "?"), ""] + lines + [""])
     if args.check:
-        bad = [(r, failures(r)) for r in records if failures(r)]
+        bad = [(r, failures(r, args.min_scaled_jacobian)) for r in records if failures(r, args.min_scaled_jacobian)]
         for r, why in bad:
             print("FAILED: %s: %s" % (r["file"], "; ".join(why)), file=sys.stderr)
         print("%d of %d cases meet the thresholds" % (len(records) - len(bad), len(records)))

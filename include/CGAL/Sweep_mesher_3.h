@@ -19,6 +19,7 @@
 #include <CGAL/Sweep_mesher_3/internal/Sweep/Inner_layers.h>
 #include <CGAL/Sweep_mesher_3/internal/Sweep/Linking_side_mesh.h>
 #include <CGAL/Sweep_mesher_3/internal/Sweep/Parametric_affine_map_2.h>
+#include <CGAL/Sweep_mesher_3/internal/Sweep/Point_in_domain.h>
 #include <CGAL/Sweep_mesher_3/internal/Sweep/Sweep_levels_assembly.h>
 #include <CGAL/Sweep_mesher_3/internal/Sweep/Target_cap_projection.h>
 #include <CGAL/Sweep_mesher_3/internal/Sweep/Target_cap_smoothing.h>
@@ -121,10 +122,17 @@ public:
   void set_loop_misfit_correction(bool correct) { correct_loop_misfit_ = correct; }
 
   /// When and how the hexahedral mesh is optimized after the layers (the volume smoothing of
-  /// `Sweep_3::optimize_hexahedral_mesh()`: inner nodes only, the minimum scaled Jacobian never
-  /// decreases). By default when a hexahedron is inverted or the minimum is below 0.5; with
+  /// `Sweep_3::optimize_hexahedral_mesh()`: inner nodes in space, the nodes inside the linking
+  /// sides and the target cap on their surfaces, the source cap's too when
+  /// `set_source_cap_surface()` gave its surface; the minimum scaled Jacobian never decreases). By default when a hexahedron is inverted or the minimum is below 0.5; with
   /// `Sweep_3::Mesh_optimization::NEVER` the nodes are the layers' exactly.
   void set_mesh_optimization(const Sweep_3::Hexahedral_optimization_options& options) { optimization_ = options; }
+
+  /// Sets the source cap's surface (optional). With it, the optimization may move the source
+  /// cap's inner nodes on that surface, as it moves the target cap's on the target surface;
+  /// without it they stay where the source cap mesh has them (for instance because a neighbour
+  /// shares that mesh).
+  void set_source_cap_surface(const TargetSurface& surface) { source_surface_.emplace(surface); }
 
   /// Runs the stages and returns the hexahedral mesh.
   /// \throws Sweep_3::Sweep_error with a message naming the problem when the input is invalid.
@@ -213,7 +221,13 @@ public:
     source_reversed_ = Sweep_3::assemble_hexahedra(*source_, boundary_.levels.intervals,
                                                    boundary_.side_patch_of_edge, hexahedra, traits_);
     optimization_report_ = Sweep_3::internal::hex_optimization::optimize(
-      hexahedra, optimization_, [&]() { return sliding_side_nodes(grids, hexahedra); }, traits_);
+      hexahedra, optimization_,
+      [&]() {
+        std::vector<Sweep_3::Surface_sliding_node> sliding = sliding_side_nodes(grids, hexahedra);
+        add_sliding_cap_nodes(sliding);
+        return sliding;
+      },
+      traits_);
     return hexahedra;
   }
 
@@ -229,9 +243,11 @@ public:
   Point_2 source_parameter(std::size_t i) const { return Sweep_3::internal::to_point_2(source_->uv[i], traits_); }
   /// The point of source node `i`.
   Point_3 source_point(std::size_t i) const { return Sweep_3::internal::to_point_3(source_->points[i], traits_); }
-  /// The parameter of target node `i` (eq.\ 14, then the target smoothing when it ran).
+  /// The parameter of target node `i` (eq.\ 14, then the target smoothing when it ran; before
+  /// the optimization, which may move the inner nodes of both caps on their surfaces: the mesh
+  /// has the final points).
   Point_2 target_parameter(std::size_t i) const { return Sweep_3::internal::to_point_2(target_.uv[i], traits_); }
-  /// The point of target node `i` (eq.\ 15).
+  /// The point of target node `i` (eq.\ 15, before the optimization as `target_parameter()`).
   Point_3 target_point(std::size_t i) const { return Sweep_3::internal::to_point_3(target_.points[i], traits_); }
   /// @}
 
@@ -316,6 +332,52 @@ private:
     return sliding;
   }
 
+  // The caps' inner nodes (on no boundary loop), which the optimization may move on their cap's
+  // surface: the target cap's always, the source cap's when its surface was given. Cap node i is
+  // mesh node i on the source cap and m N + i on the target cap (the layers' numbering).
+  void add_sliding_cap_nodes(std::vector<Sweep_3::Surface_sliding_node>& sliding) const
+  {
+    const std::size_t N = source_->number_of_nodes(), m = boundary_.levels.intervals;
+    std::vector<bool> on_loop(N, false);
+    for(const auto& loop : source_->boundary_loops)
+      for(std::size_t i : loop) on_loop[i] = true;
+    // The parameter distance to the nearest neighbour along a quad edge, in each cap's uv.
+    std::vector<double> source_step(N, std::numeric_limits<double>::infinity()), target_step = source_step;
+    for(const auto& quad : source_->quads)
+      for(int k = 0; k < 4; ++k)
+      {
+        const std::size_t a = quad[k], b = quad[(k + 1) % 4];
+        const double s = (source_->uv[a] - source_->uv[b]).norm(), t = (target_.uv[a] - target_.uv[b]).norm();
+        for(std::size_t v : {a, b})
+        {
+          source_step[v] = (std::min)(source_step[v], s);
+          target_step[v] = (std::min)(target_step[v], t);
+        }
+      }
+    const Traits traits = traits_;
+    const auto add = [&](const TargetSurface* surface, std::size_t node, const Eigen::Vector2d& uv, double step) {
+      if(!(step > 0) || !std::isfinite(step)) return;
+      Sweep_3::Surface_sliding_node s;
+      s.node = node;
+      s.uv = {uv[0], uv[1]};
+      s.uv_step = step;
+      s.point_at = [surface, traits](const std::array<double, 2>& at, std::array<double, 3>& out) {
+        const auto p = Sweep_3::internal::point_if_in_domain(*surface, Sweep_3::internal::to_point_2(Eigen::Vector2d(at[0], at[1]), traits));
+        if(!p) return false;
+        const Eigen::Vector3d q = Sweep_3::internal::to_eigen(*p, traits);
+        out = {q[0], q[1], q[2]};
+        return Sweep_3::internal::is_finite(q);
+      };
+      sliding.push_back(std::move(s));
+    };
+    for(std::size_t i = 0; i < N; ++i)
+    {
+      if(on_loop[i]) continue;
+      add(&*target_surface_, m * N + i, target_.uv[i], target_step[i]);
+      if(source_surface_) add(&*source_surface_, i, source_->uv[i], source_step[i]);
+    }
+  }
+
   double source_diagonal() const
   {
     Eigen::Vector3d lo = source_->points.front(), hi = lo;
@@ -325,7 +387,7 @@ private:
 
   Traits traits_;
   std::optional<Sweep_3::Cap_quad_mesh> source_;
-  std::optional<TargetSurface> target_surface_;
+  std::optional<TargetSurface> target_surface_, source_surface_;
   std::vector<std::vector<Eigen::Vector2d>> target_loops_uv_;
   std::vector<std::vector<Linking_side>> bands_;
   double relative_tolerance_ = 1e-7;

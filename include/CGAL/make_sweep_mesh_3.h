@@ -256,8 +256,7 @@ make_sweep_mesh_3(const TriangleMesh& tmesh, const NamedParameters& np = paramet
   const Sweep_3::internal::Local_frame frame = Sweep_3::internal::move_to_local_frame(solid);
   Sweep_3::internal::Solid_sweep_settings<Point_3> settings = Sweep_3::internal::solid_sweep_settings<Point_3>(np);
   Sweep_3::internal::settings_to_local(settings, frame);
-  Sweep_3::internal::Solid_sweep<Point_3, std::remove_reference_t<decltype(visitor)>> sweep(solid, settings, report, visitor);
-  Sweep_3::Hexahedral_mesh_3<Point_3> hexahedra = sweep.run();
+  Sweep_3::Hexahedral_mesh_3<Point_3> hexahedra = Sweep_3::internal::sweep_solid(solid, settings, report, visitor);
   for(Point_3& p : hexahedra.points()) p = frame.to_world(p);
   return hexahedra;
 }

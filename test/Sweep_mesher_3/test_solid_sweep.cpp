@@ -594,6 +594,37 @@ int main()
     fine.optimization = SW::Mesh_optimization::NEVER; // the layers as eq. (28) makes them
     Mesh ellipses;
     SW::read_solid(paper + "rotating_ellipses.off", ellipses);
+    // Unless a cap is named, a poor mesh makes the solid be swept the other way round too: with
+    // the band paired by the caps' affine fit, the larger cap as the source gives inverted
+    // hexahedra (measured: 20) and the other way none (min 0.458).
+    fine.band_correspondence = SW::Band_correspondence::AFFINE_CAPS;
+    SW::Solid_sweep_report swapped_report;
+    const SW::Quality_summary swapped = SW::compute_quality_summary(sweep(ellipses, fine, swapped_report));
+    std::cout << "  without the loop misfit correction, affine pairing, either direction: " << swapped.number_of_inverted
+              << " inverted, min " << swapped.min_scaled_jacobian << (swapped_report.caps_swapped ? ", caps swapped" : "") << std::endl;
+    SWEEP_CHECK(swapped_report.caps_swapped);
+    SWEEP_CHECK(swapped.number_of_inverted == 0);
+    // The pairing retry alone: the source named (the larger cap, the default source).
+    SWEEP_CHECK(swapped_report.target_face != swapped_report.source_face);
+    Point_3 source_centroid = CGAL::ORIGIN;
+    {
+      double x = 0, y = 0, z = 0;
+      std::size_t n = 0;
+      std::size_t t = 0;
+      for(auto f : faces(ellipses))
+      {
+        if(swapped_report.face_of_triangle[t++] != swapped_report.target_face) continue; // the swapped run's target
+        for(auto v : vertices_around_face(halfedge(f, ellipses), ellipses))
+        {
+          x += ellipses.point(v).x(); y += ellipses.point(v).y(); z += ellipses.point(v).z();
+          ++n;
+        }
+      }
+      SWEEP_CHECK(n > 0);
+      source_centroid = Point_3(x / double(n), y / double(n), z / double(n));
+    }
+    fine.source_near = source_centroid;
+    fine.band_correspondence = SW::Band_correspondence::BETTER_OF_BOTH;
     SW::Solid_sweep_report retried_report;
     const SW::Quality_summary retried = SW::compute_quality_summary(sweep(ellipses, fine, retried_report));
     std::cout << "  without the loop misfit correction, better of both pairings: " << retried.number_of_inverted
@@ -603,9 +634,12 @@ int main()
     fine.band_correspondence = SW::Band_correspondence::AFFINE_CAPS;
     SW::Solid_sweep_report plain_report;
     const SW::Quality_summary plain = SW::compute_quality_summary(sweep(ellipses, fine, plain_report));
-    std::cout << "  without the loop misfit correction: " << plain.number_of_inverted << " inverted" << std::endl;
+    std::cout << "  without the loop misfit correction: " << plain.number_of_inverted << " inverted (source face "
+              << plain_report.source_face << "; swapped: " << swapped_report.source_face << ")" << std::endl;
+    SWEEP_CHECK(plain_report.source_face == swapped_report.target_face);
     SWEEP_CHECK(plain.number_of_inverted > 0);
     SWEEP_CHECK(plain_report.band_correspondence == "affine caps");
+    SWEEP_CHECK(!plain_report.caps_swapped && !retried_report.caps_swapped);
   }
 
   // A solid that is not sweepable is refused with the reason.

@@ -25,9 +25,10 @@ enum class Band_correspondence
   /// sections whose shape changes without an affine relation (the lobes of a star loft moving
   /// round it), where the affine fit can lean the columns by tens of degrees
   CLOSEST_IN_SPACE,
-  /// `AFFINE_CAPS`, and when its mesh has an inverted hexahedron or a minimum scaled Jacobian
-  /// below 0.5 and the two pairings differ, the solid is swept again with `CLOSEST_IN_SPACE`
-  /// and the better mesh is kept (fewer inverted hexahedra, then the higher minimum)
+  /// `AFFINE_CAPS`, and when its layers (before the hexahedral mesh optimization) have an
+  /// inverted hexahedron or a minimum scaled Jacobian below 0.5 and the two pairings differ, the
+  /// solid is swept again with `CLOSEST_IN_SPACE` and the better optimized mesh is kept (fewer
+  /// inverted hexahedra, then the higher minimum)
   BETTER_OF_BOTH
 };
 

@@ -10,9 +10,10 @@
 // moves to raise the worst scaled Jacobian of its own hexahedra (the max-min problem of
 // Freitag and Plassmann's local optimization, solved per node by a line search along the active
 // corner's gradient, a pattern search and the centroid of its cells). A move is kept only when
-// the node's worst cell gets strictly better, so the mesh minimum never decreases and inverted
-// cells are untangled from the worst one up. Nodes on the boundary quadrilaterals stay where
-// they are: they lie on the input surface and keep the mesh conforming to it.
+// the node's worst cell gets strictly better, or stays while its other cells improve, so the
+// mesh minimum never decreases and inverted cells are untangled from the worst one up. Nodes on
+// the boundary quadrilaterals stay where they are, but for those given as sliding nodes, which
+// move in their surface's parameters: so every node stays on the input surface.
 
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Hexahedron_quality.h>
@@ -112,10 +113,13 @@ constexpr double polish_margin = 0.1;
 constexpr double soft_min_sharpness = 40.;
 // A move counts as an improvement only above rounding noise of the metric.
 constexpr double improvement_tolerance = 1e-6;
-// The optimization stops after this many passes that raised the minimum by less than
-// `minimum_rise`.
+// The untangling stops after this many passes that did not lower the inverted count.
 constexpr std::size_t stalled_passes = 2;
+// A cell that `passes_before_stuck` passes of the max-min search in a row raised by less than
+// `minimum_rise` is stuck, and left out after (on the non-affine family, 1 pass stopped too
+// early: 22 of 200 meshes came out lower than with 3, by up to 0.07).
 constexpr double minimum_rise = 1e-3;
+constexpr unsigned char passes_before_stuck = 3;
 
 // The optimizer's measure of a cell from its corners: the scaled Jacobian, a degenerate cell
 // counting as inverted.
@@ -124,6 +128,22 @@ inline double corner_quality(const double (&corners)[8][3])
   const Hex_quality_values q = hex_quality_values(corners, false);
   return q.degenerate ? degenerate_quality : q.scaled_jacobian;
 }
+
+// What a node's move changes: the worst cell around it, and how far its cells fall short of the
+// pass's goal. A move is better when it raises the worst cell, or keeps it and lowers the
+// shortfall: so a node next to a cell it cannot improve (one on a fixed cap) still improves the
+// others, and the mesh minimum never drops.
+struct Node_measure
+{
+  double worst = std::numeric_limits<double>::infinity();
+  double shortfall = 0;
+
+  bool better_than(const Node_measure& other) const
+  {
+    if(worst > other.worst + improvement_tolerance) return true;
+    return worst >= other.worst && shortfall < other.shortfall - improvement_tolerance * improvement_tolerance;
+  }
+};
 
 // The hexahedra's nodes and the cells around each node (compressed rows).
 class Optimized_mesh
@@ -147,6 +167,8 @@ public:
   std::size_t number_of_cells() const { return hexahedra_.size(); }
   const Vec& position(std::size_t v) const { return x_[v]; }
   void move(std::size_t v, const Vec& p) { x_[v] = p; }
+  const std::vector<Vec>& positions() const { return x_; }
+  void set_positions(const std::vector<Vec>& x) { x_ = x; }
   const std::array<std::size_t, 8>& cell(std::size_t c) const { return hexahedra_[c]; }
   const std::size_t* cells_begin(std::size_t v) const { return cells_.data() + first_[v]; }
   const std::size_t* cells_end(std::size_t v) const { return cells_.data() + first_[v + 1]; }
@@ -170,6 +192,20 @@ public:
     double worst = std::numeric_limits<double>::infinity();
     for(const std::size_t* c = cells_begin(v); c != cells_end(v); ++c) worst = (std::min)(worst, quality(*c, v, &p));
     return worst;
+  }
+
+  // The worst cell around node v placed at p, and the cells' shortfall below `goal`
+  // (sum of (goal - q)^2 over those below it): what a guarded move compares.
+  Node_measure measure_around(std::size_t v, const Vec& p, double goal) const
+  {
+    Node_measure m;
+    for(const std::size_t* c = cells_begin(v); c != cells_end(v); ++c)
+    {
+      const double q = quality(*c, v, &p);
+      m.worst = (std::min)(m.worst, q);
+      if(q < goal) m.shortfall += (goal - q) * (goal - q);
+    }
+    return m;
   }
 
   // A smooth minimum of the nine frames' scaled Jacobians of all v's cells, with v at p:
@@ -356,22 +392,20 @@ inline bool untangle_node(Optimized_mesh& mesh, std::size_t v)
   return true;
 }
 
-// One node's local max-min optimization. Returns whether the node moved.
-inline bool optimize_node(Optimized_mesh& mesh, std::size_t v)
+// One node's local max-min optimization, the cells below `goal` improved as a tie-break
+// (`Node_measure`). Returns whether the node moved.
+inline bool optimize_node(Optimized_mesh& mesh, std::size_t v, double goal)
 {
   Vec best = mesh.position(v);
-  double best_worst = mesh.worst_around(v, best);
+  Node_measure best_measure = mesh.measure_around(v, best, goal);
   const double scale = mesh.edge_scale(v);
   if(!(scale > 0)) return false;
   const auto try_position = [&](const Vec& p) {
-    const double worst = mesh.worst_around(v, p);
-    if(worst > best_worst + improvement_tolerance)
-    {
-      best = p;
-      best_worst = worst;
-      return true;
-    }
-    return false;
+    const Node_measure measure = mesh.measure_around(v, p, goal);
+    if(!measure.better_than(best_measure)) return false;
+    best = p;
+    best_measure = measure;
+    return true;
   };
   // Two long moves first: back among the neighbours, and Knupp's step towards corners of a
   // fair quality (which sees every corner at once, where the search below sees the worst).
@@ -409,13 +443,13 @@ inline bool optimize_node(Optimized_mesh& mesh, std::size_t v)
 
 // The max-min search of a boundary node in its surface's parameter space: the same guarded
 // moves as optimize_node, each trial parameter lifted onto the surface.
-inline bool optimize_sliding_node(Optimized_mesh& mesh, Surface_sliding_node& node)
+inline bool optimize_sliding_node(Optimized_mesh& mesh, Surface_sliding_node& node, double goal)
 {
   typedef std::array<double, 2> Uv;
   const std::size_t v = node.node;
   Uv best_uv = node.uv;
   Vec best = mesh.position(v);
-  double best_worst = mesh.worst_around(v, best);
+  Node_measure best_measure = mesh.measure_around(v, best, goal);
   if(!(node.uv_step > 0)) return false;
   const auto lift = [&](const Uv& uv, Vec& p) {
     try { return node.point_at(uv, p); }
@@ -424,11 +458,11 @@ inline bool optimize_sliding_node(Optimized_mesh& mesh, Surface_sliding_node& no
   const auto try_uv = [&](const Uv& uv) {
     Vec p;
     if(!lift(uv, p)) return false;
-    const double worst = mesh.worst_around(v, p);
-    if(!(worst > best_worst + improvement_tolerance)) return false;
+    const Node_measure measure = mesh.measure_around(v, p, goal);
+    if(!measure.better_than(best_measure)) return false;
     best_uv = uv;
     best = p;
-    best_worst = worst;
+    best_measure = measure;
     return true;
   };
   const auto soft_at = [&](const Uv& uv, double& value) {
@@ -530,13 +564,23 @@ Hexahedral_optimization_report optimize(Hexahedral_mesh_3<Point_3>& mesh, const 
   report.free_nodes = std::size_t(std::count(fixed.begin(), fixed.end(), false));
   std::vector<bool> ever_moved(work.number_of_nodes(), false);
 
-  // The free nodes of the cells below `goal`, worst first, so that an inverted cell's nodes
-  // move before their neighbours are tuned around them.
+  // A cell is left out of the search when no node of it can move, or once passes over its nodes
+  // could not raise it (boxed in by its other cells), so that it does not hold the goal down for
+  // the cells that can still rise.
+  std::vector<bool> stuck(quality.size(), false);
+  for(std::size_t c = 0; c < quality.size(); ++c)
+  {
+    const auto& cell = work.cell(c);
+    stuck[c] = std::none_of(cell.begin(), cell.end(), [&](std::size_t v) { return !fixed[v] || sliding_index[v] != std::size_t(-1); });
+  }
+  std::vector<unsigned char> passes_without_rise(quality.size(), 0);
+  // The movable nodes of the cells below `goal` that are not stuck, worst first, so that an
+  // inverted cell's nodes move before their neighbours are tuned around them.
   const auto nodes_of_cells_below = [&](double goal, bool with_sliding) {
     std::vector<std::pair<double, std::size_t>> nodes;
     std::vector<bool> listed(work.number_of_nodes(), false);
     for(std::size_t c = 0; c < quality.size(); ++c)
-      if(quality[c] < goal)
+      if(quality[c] < goal && !stuck[c])
         for(std::size_t v : work.cell(c))
           if(!listed[v] && (!fixed[v] || (with_sliding && sliding_index[v] != std::size_t(-1))))
           {
@@ -546,13 +590,13 @@ Hexahedral_optimization_report optimize(Hexahedral_mesh_3<Point_3>& mesh, const 
     std::sort(nodes.begin(), nodes.end());
     return nodes;
   };
-  // One pass of `move_node` over the nodes of the cells below `goal` (with the sliding nodes,
+  // One pass of `move_node(v)` over the nodes of the cells below `goal` (with the sliding nodes,
   // moved by their own search, when `with_sliding`); returns the moves made.
-  const auto pass_over_cells_below = [&](double goal, bool (*move_node)(Optimized_mesh&, std::size_t), bool with_sliding) {
+  const auto pass_over_cells_below = [&](double goal, const auto& move_node, bool with_sliding) {
     std::size_t moved = 0;
     for(const auto& node : nodes_of_cells_below(goal, with_sliding))
-      if(fixed[node.second] ? optimize_sliding_node(work, sliding_nodes[sliding_index[node.second]])
-                            : move_node(work, node.second))
+      if(fixed[node.second] ? optimize_sliding_node(work, sliding_nodes[sliding_index[node.second]], goal)
+                            : move_node(node.second))
       {
         ++moved;
         ever_moved[node.second] = true;
@@ -572,22 +616,46 @@ Hexahedral_optimization_report optimize(Hexahedral_mesh_3<Point_3>& mesh, const 
     return std::size_t(std::count_if(quality.begin(), quality.end(), [](double q) { return !(q > 0); }));
   };
   std::size_t fewest = inverted_count(), untangling_stalled = 0;
+  const auto untangle = [&work](std::size_t v) { return untangle_node(work, v); };
+  const std::vector<Vec> untangled_from = fewest > 0 ? work.positions() : std::vector<Vec>();
   for(std::size_t pass = 0; pass < options.max_passes && fewest > 0 && untangling_stalled < stalled_passes; ++pass)
   {
-    if(pass_over_cells_below(untangling_goal, &untangle_node, false) == 0) break;
+    if(pass_over_cells_below(untangling_goal, untangle, false) == 0) break;
     const std::size_t now = inverted_count();
     untangling_stalled = now < fewest ? 0 : untangling_stalled + 1;
     fewest = (std::min)(fewest, now);
   }
-  // The max-min search works on the cells within `polish_margin` of the current minimum, until
-  // the minimum stops rising or every cell is `polish_margin` above the threshold.
-  std::size_t stalled = 0;
-  for(std::size_t pass = 0; pass < options.max_passes && stalled < stalled_passes; ++pass)
+  // An untangling that left more inverted cells or a lower minimum than it found is undone
+  // before the max-min search, which then starts from the sweep's nodes (it can untangle too,
+  // from the worst cell up): otherwise its work would be spent on a mesh that is thrown away
+  // (measured on a star loft with 1,146 inverted hexahedra: 9.8 s).
+  if(!untangled_from.empty() && (inverted_count() > report.inverted_before || worst_cell() < report.min_before))
   {
-    const double worst = worst_cell();
+    work.set_positions(untangled_from);
+    std::fill(ever_moved.begin(), ever_moved.end(), false);
+    for(std::size_t c = 0; c < quality.size(); ++c) quality[c] = work.quality(c);
+  }
+  // The max-min search works on the cells within `polish_margin` of the lowest cell that is not
+  // stuck (or of the threshold), until every such cell is `polish_margin` above the threshold or
+  // a pass moves nothing.
+  for(std::size_t pass = 0; pass < options.max_passes; ++pass)
+  {
+    double worst = std::numeric_limits<double>::infinity();
+    for(std::size_t c = 0; c < quality.size(); ++c)
+      if(!stuck[c]) worst = (std::min)(worst, quality[c]);
     const double goal = (std::min)(options.optimize_below, worst) + polish_margin;
-    if(pass_over_cells_below(goal, &optimize_node, true) == 0) break;
-    stalled = worst_cell() > worst + minimum_rise ? 0 : stalled + 1;
+    if(!(worst < goal)) break;
+    std::vector<std::pair<std::size_t, double>> before; // the cells this pass works for
+    for(std::size_t c = 0; c < quality.size(); ++c)
+      if(!stuck[c] && quality[c] < goal) before.emplace_back(c, quality[c]);
+    const auto optimize = [&work, goal](std::size_t v) { return optimize_node(work, v, goal); };
+    const std::size_t moved = pass_over_cells_below(goal, optimize, true);
+    for(const auto& cell : before)
+    {
+      if(quality[cell.first] > cell.second + minimum_rise) passes_without_rise[cell.first] = 0;
+      else if(++passes_without_rise[cell.first] >= passes_before_stuck) stuck[cell.first] = true;
+    }
+    if(moved == 0) break;
   }
   // The untangling may trade a valid cell's quality for an inverted one's; whatever happened,
   // the mesh never comes out worse than it went in: neither a lower minimum nor more inverted
@@ -613,7 +681,8 @@ Hexahedral_optimization_report optimize(Hexahedral_mesh_3<Point_3>& mesh, const 
 /// its hexahedra too). Only the nodes of hexahedra whose scaled Jacobian is below
 /// `options.optimize_below` move; each node goes where the worst of its own hexahedra is best
 /// (a local max-min optimization, from the worst node up), and a move is kept only when that
-/// worst hexahedron gets strictly better. So the minimum scaled Jacobian of the mesh never
+/// worst hexahedron gets strictly better, or stays as it is while the node's other poor
+/// hexahedra get better. So the minimum scaled Jacobian of the mesh never
 /// decreases, and inverted hexahedra are untangled where moving inner nodes can do it. Nodes on
 /// the boundary (caps and linking sides) stay exactly where they are, but for the
 /// `sliding_nodes`, which move in their surface's parameter space and so stay on the surface.

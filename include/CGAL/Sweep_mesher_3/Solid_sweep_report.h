@@ -33,6 +33,9 @@ struct Solid_sweep_report
   /// that fits an affine map of the caps best), "closest in space" (kept after a retry because
   /// it gave the better mesh), or empty without annular bands
   std::string band_correspondence;
+  /// `true` when the solid was swept the other way round (the smaller cap as the source) because
+  /// that gave the better mesh (see `make_sweep_mesh_3()`)
+  bool caps_swapped = false;
   Target_smoothing_report target_smoothing;   ///< whether the target cap was smoothed, and why
   Hexahedral_optimization_report optimization; ///< whether the hexahedra were optimized, quality before and after
   /// the face (patch) of each triangle of the solid, by its index, in the segmentation that gave

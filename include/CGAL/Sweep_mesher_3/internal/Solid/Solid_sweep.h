@@ -61,6 +61,7 @@ struct Solid_sweep_settings
   std::vector<Given_cap_mesh<Point_3>> given_source_meshes;
   double default_size_diagonal = 0; // the default size's diagonal (an assembly's); 0: the solid's
   Feature_edges<Point_3> feature_edges; // faces split here too (an assembly's shared surfaces)
+  bool swap_caps = false; // the recognized caps swapped: the target as the source
 };
 
 // A linking face's surface as the sides of a sweep query it: for a band cut along a seam,
@@ -199,12 +200,15 @@ private:
     return keep_second ? std::move(*second) : std::move(*first);
   }
 
-  // The hexahedra's figures that decide between two sweeps of the solid.
+  // The hexahedra's figures that decide between two sweeps of the solid: the optimized mesh's,
+  // which the user gets, and the layers' own before the optimization, which tell whether the
+  // pairing was good (the optimization can lift a poor pairing's minimum over the bar while a
+  // better pairing gives a better mesh).
   struct Mesh_figures
   {
-    double min_scaled_jacobian = -1;
-    std::size_t inverted = 0;
-    bool good_enough() const { return inverted == 0 && min_scaled_jacobian >= 0.5; }
+    double min_scaled_jacobian = -1, sweep_min_scaled_jacobian = -1;
+    std::size_t inverted = 0, sweep_inverted = 0;
+    bool good_enough() const { return sweep_inverted == 0 && sweep_min_scaled_jacobian >= 0.5; }
     bool better_than(const Mesh_figures& other) const
     {
       if(inverted != other.inverted) return inverted < other.inverted;
@@ -219,6 +223,8 @@ private:
     Mesh_figures f;
     f.min_scaled_jacobian = mesher_.optimization_report().min_after;
     f.inverted = mesher_.optimization_report().inverted_after;
+    f.sweep_min_scaled_jacobian = mesher_.optimization_report().min_before;
+    f.sweep_inverted = mesher_.optimization_report().inverted_before;
     return f;
   }
 
@@ -280,7 +286,11 @@ private:
     options.source_near = settings_.source_near;
     options.target_near = settings_.target_near;
     options.feature_edges = settings_.feature_edges;
-    try { topology_.emplace(find_sweep_topology(solid_, options)); }
+    try
+    {
+      topology_.emplace(find_sweep_topology(solid_, options));
+      if(settings_.swap_caps) topology_.emplace(reversed_sweep_topology(solid_, *topology_, options));
+    }
     catch(const Sweep_error& e)
     {
       // What the recognition saw is most wanted when it found no sweep: the faces at sharp edges.
@@ -914,6 +924,9 @@ private:
   Hexahedral_mesh_3<Point_3> project_and_sweep()
   {
     mesher_.set_source_cap(source_mesh_);
+    // A source cap shared with parts meshed before keeps their nodes: only a cap of its own
+    // may have its inner nodes moved by the optimization.
+    if(settings_.given_source_meshes.empty()) mesher_.set_source_cap_surface(*source_cap_);
     mesher_.set_target_cap(*target_cap_, target_loops_uv_);
     mesher_.set_target_smoothing(settings_.target_smoothing);
     mesher_.set_loop_misfit_correction(settings_.loop_misfit_correction);
@@ -970,6 +983,88 @@ private:
   std::optional<std::size_t> ring_strip_band_; // the band whose ring to the imprint is one row of quads
   std::vector<std::pair<std::size_t, std::size_t>> given_node_of_source_node_;
 };
+
+// Forwards `stop_requested()` but not the stages: a retry's stages are not reported.
+template <class Visitor>
+struct Quiet_visitor
+{
+  Visitor& visitor;
+  void after_stage(const std::string&, const std::string&) {}
+  bool stop_requested() const { return visitor.stop_requested(); }
+};
+
+// Sweeps the solid; when the mesh is poor (an inverted hexahedron, or a minimum scaled Jacobian
+// below 0.5 after the optimization) or a stage after the recognition fails, and the user named
+// neither cap and no neighbour gave one, sweeps it again with the caps swapped and keeps the
+// better mesh (fewer inverted hexahedra, then the higher minimum). The direction matters where
+// the caps differ: the target cap is the projection of the source cap's mesh, so a source with
+// reflex corners hands its three or four quadrilaterals per boundary node to a target that is
+// straight there (measured on a six-lobed star lofted to an ellipse, case 14 of the non-affine
+// family: minimum 0.28 from the star, 0.51 from the ellipse).
+template <class Point_3, class Visitor>
+Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
+                                       Solid_sweep_report& report, Visitor& visitor)
+{
+  const bool may_swap = !settings.source_near && !settings.target_near && settings.given_source_meshes.empty() && !settings.swap_caps;
+  const Solid_sweep_report before = report;
+  std::optional<Hexahedral_mesh_3<Point_3>> first;
+  std::optional<Sweep_error> first_error;
+  try
+  {
+    Solid_sweep<Point_3, Visitor> sweep(solid, settings, report, visitor);
+    first = sweep.run();
+  }
+  catch(const Sweep_error& e)
+  {
+    if(!may_swap || e.code() == Error_code::CANCELLED || e.code() == Error_code::NOT_SWEEPABLE) throw;
+    first_error = e;
+  }
+  const auto poor = [](const Solid_sweep_report& r) {
+    return r.optimization.inverted_after > 0 || r.optimization.min_after < 0.5;
+  };
+  const auto better = [](const Solid_sweep_report& a, const Solid_sweep_report& b) {
+    if(a.optimization.inverted_after != b.optimization.inverted_after)
+      return a.optimization.inverted_after < b.optimization.inverted_after;
+    return a.optimization.min_after > b.optimization.min_after;
+  };
+  if(!may_swap || (first && !poor(report))) return std::move(*first);
+
+  Solid_sweep_settings<Point_3> swapped_settings = settings;
+  swapped_settings.swap_caps = true;
+  Solid_sweep_report swapped = before;
+  Quiet_visitor<Visitor> quiet{visitor};
+  std::optional<Hexahedral_mesh_3<Point_3>> second;
+  std::string second_failure;
+  try
+  {
+    Solid_sweep<Point_3, Quiet_visitor<Visitor>> sweep(solid, swapped_settings, swapped, quiet);
+    second = sweep.run();
+  }
+  catch(const Sweep_error& e)
+  {
+    if(e.code() == Error_code::CANCELLED) throw;
+    second_failure = e.what();
+  }
+  const bool keep_second = second && (!first || better(swapped, report));
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(4) << "caps swapped (source face " << swapped.source_face << "): ";
+  if(second)
+    line << "scaled Jacobian min " << swapped.optimization.min_after << ", " << swapped.optimization.inverted_after << " inverted";
+  else line << "failed (" << second_failure << ")";
+  if(first) line << ", against min " << report.optimization.min_after << ", " << report.optimization.inverted_after << " inverted";
+  else line << ", against a failure (" << first_error->what() << ")";
+  line << (keep_second ? "; kept" : "; not kept");
+  visitor.after_stage("retry", line.str());
+  if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");
+  if(!keep_second)
+  {
+    if(!first) throw *first_error;
+    return std::move(*first);
+  }
+  report = swapped;
+  report.caps_swapped = true;
+  return std::move(*second);
+}
 
 } // namespace internal
 } // namespace Sweep_3

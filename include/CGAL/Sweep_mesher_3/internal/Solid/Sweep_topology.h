@@ -258,6 +258,21 @@ find_sweep_topology_of_patches(const TriangleMesh& mesh,
   return result;
 }
 
+// The same caps the other way round: the target cap as the source, on the same patches (the
+// pair's checks do not depend on the direction; they are run again all the same).
+template <class TriangleMesh>
+Sweep_topology<TriangleMesh>
+reversed_sweep_topology(const TriangleMesh& mesh, const Sweep_topology<TriangleMesh>& topology,
+                        const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options)
+{
+  Sweep_topology<TriangleMesh> reversed = find_sweep_topology_of_patches(
+    mesh, options, topology.patches, std::make_pair(topology.target_patch, topology.source_patch));
+  reversed.candidates = topology.candidates;
+  Cap_chooser<TriangleMesh> chooser(mesh, options, reversed);
+  reversed.description = sweep_description(reversed, options, chooser.score(reversed.source_patch, reversed.target_patch));
+  return reversed;
+}
+
 // The sweep once the side faces stacked along it are merged (internal/Composite_linking_sides.h),
 // on the patches with planar regions separated: the pairs of caps (those the user named, or all
 // with as many loops, not touching) are tried by decreasing area, the one merging the fewest
