@@ -10,8 +10,8 @@
 // moves to raise the worst scaled Jacobian of its own hexahedra (the max-min problem of
 // Freitag and Plassmann's local optimization, solved per node by a line search along the active
 // corner's gradient, a pattern search and the centroid of its cells). A move is kept only when
-// the node's worst cell gets strictly better, or stays while its other cells improve, so the
-// mesh minimum never decreases and inverted cells are untangled from the worst one up. Nodes on
+// the node's worst cell gets strictly better, or (for an inner node) stays while its other cells
+// improve, so the mesh minimum never decreases and inverted cells are untangled from the worst one up. Nodes on
 // the boundary quadrilaterals stay where they are, but for those given as sliding nodes, which
 // move in their surface's parameters: so every node stays on the input surface.
 
@@ -591,11 +591,15 @@ Hexahedral_optimization_report optimize(Hexahedral_mesh_3<Point_3>& mesh, const 
     return nodes;
   };
   // One pass of `move_node(v)` over the nodes of the cells below `goal` (with the sliding nodes,
-  // moved by their own search, when `with_sliding`); returns the moves made.
+  // moved by their own search, when `with_sliding`); returns the moves made. A sliding node moves
+  // only to raise its worst cell, without the shortfall's tie-break: on a curved side each move
+  // trades the chords' fit for quality (measured with the tie-break: the filleted bearing ring
+  // lost 2.8 % of its volume instead of 1.7 %).
+  const double no_tie_break = -std::numeric_limits<double>::infinity();
   const auto pass_over_cells_below = [&](double goal, const auto& move_node, bool with_sliding) {
     std::size_t moved = 0;
     for(const auto& node : nodes_of_cells_below(goal, with_sliding))
-      if(fixed[node.second] ? optimize_sliding_node(work, sliding_nodes[sliding_index[node.second]], goal)
+      if(fixed[node.second] ? optimize_sliding_node(work, sliding_nodes[sliding_index[node.second]], no_tie_break)
                             : move_node(node.second))
       {
         ++moved;
@@ -681,8 +685,8 @@ Hexahedral_optimization_report optimize(Hexahedral_mesh_3<Point_3>& mesh, const 
 /// its hexahedra too). Only the nodes of hexahedra whose scaled Jacobian is below
 /// `options.optimize_below` move; each node goes where the worst of its own hexahedra is best
 /// (a local max-min optimization, from the worst node up), and a move is kept only when that
-/// worst hexahedron gets strictly better, or stays as it is while the node's other poor
-/// hexahedra get better. So the minimum scaled Jacobian of the mesh never
+/// worst hexahedron gets strictly better, or, for an inner node, stays as it is while the node's
+/// other poor hexahedra get better. So the minimum scaled Jacobian of the mesh never
 /// decreases, and inverted hexahedra are untangled where moving inner nodes can do it. Nodes on
 /// the boundary (caps and linking sides) stay exactly where they are, but for the
 /// `sliding_nodes`, which move in their surface's parameter space and so stay on the surface.
