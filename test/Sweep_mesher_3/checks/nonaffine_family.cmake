@@ -10,7 +10,7 @@
 # family (benchmark/Sweep_mesher_3/RESULTS.md has that).
 #
 # nonaffine_family_at_half: five cases that the session 12 changes lifted to a minimum of 0.5
-# (asserted at 0.5): 0 (a star loft, 136 inverted before: meshed with the caps swapped), 14 (a
+# (asserted at 0.5): 54 (a star loft, 61 inverted before: meshed with the caps swapped), 14 (a
 # six-lobed star lofted to an ellipse, 0.163: the caps swapped), 60 (a star loft, 31 inverted),
 # 109 (an ellipse loft, 0.124: its worst cell sat on the fixed target cap) and 147 (a moving
 # hole, 0.155: the same), the last two raised by the target cap's nodes sliding in the
@@ -22,6 +22,6 @@ if(TARGET sweep_mesh)
   set_tests_properties(nonaffine_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
   add_test(NAME nonaffine_family_at_half
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
-            --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 0,14,60,109,147 --jobs 1 --check --min-scaled-jacobian 0.5)
+            --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 14,54,60,109,147 --jobs 1 --check --min-scaled-jacobian 0.5)
   set_tests_properties(nonaffine_family_at_half PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()
