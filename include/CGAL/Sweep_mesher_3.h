@@ -134,6 +134,16 @@ public:
   /// shares that mesh).
   void set_source_cap_surface(const TargetSurface& surface) { source_surface_.emplace(surface); }
 
+  /// Fixes the target node of source node `i` (an inner node of the source cap) at `point`, whose
+  /// target parameter is `uv`: the projection of eq.\ (14), the target smoothing and the
+  /// optimization leave it there. For a target cap that carries a neighbour's mesh in an
+  /// assembly: the source cap is meshed with that mesh brought through the inverse of eq.\ (14),
+  /// so that the projection lands on it, and these nodes then are the neighbour's exactly.
+  void fix_target_node(std::size_t i, const Point_2& uv, const Point_3& point)
+  {
+    fixed_target_nodes_.push_back({i, Sweep_3::internal::to_eigen(uv, traits_), Sweep_3::internal::to_eigen(point, traits_)});
+  }
+
   /// Runs the stages and returns the hexahedral mesh.
   /// \throws Sweep_3::Sweep_error with a message naming the problem when the input is invalid.
   Hexahedral_mesh mesh()
@@ -187,10 +197,24 @@ public:
     psi_ = Sweep_3::fit_parametric_affine_map(source_boundary_uv, target_boundary_uv); // eq. (4)-(14)
     target_ = Sweep_3::Target_cap_nodes();
     target_.uv = Sweep_3::target_cap_parameters(*source_, boundary_.target_uv, psi_); // eq. (14)
+    std::vector<std::size_t> fixed_nodes;
+    for(const Fixed_target_node& f : fixed_target_nodes_)
+    {
+      if(f.node >= target_.uv.size())
+        throw Sweep_3::Sweep_error(Sweep_3::Error_code::INVALID_SOURCE_MESH, "a fixed target node names source node " +
+                                                                                std::to_string(f.node) + ", which does not exist");
+      target_.uv[f.node] = f.uv;
+      fixed_nodes.push_back(f.node);
+    }
     std::vector<bool> outside = Sweep_3::lift_target_cap_nodes(target_, *target_surface_, traits_); // eq. (15)
     target_smoothing_report_ = Sweep_3::smooth_target_cap_parameters(*source_, target_.uv, outside, target_smoothing_,
-                                                                     smooth_target_below_);
+                                                                     smooth_target_below_, fixed_nodes);
     if(target_smoothing_report_.smoothed) outside = Sweep_3::lift_target_cap_nodes(target_, *target_surface_, traits_);
+    for(const Fixed_target_node& f : fixed_target_nodes_)
+    {
+      target_.points[f.node] = f.point;
+      outside[f.node] = false;
+    }
     for(std::size_t i = 0; i < outside.size(); ++i)
       if(outside[i])
         throw Sweep_3::projection_outside_target_error(
@@ -370,10 +394,12 @@ private:
       };
       sliding.push_back(std::move(s));
     };
+    std::vector<bool> target_fixed(N, false);
+    for(const Fixed_target_node& f : fixed_target_nodes_) target_fixed[f.node] = true;
     for(std::size_t i = 0; i < N; ++i)
     {
       if(on_loop[i]) continue;
-      add(&*target_surface_, m * N + i, target_.uv[i], target_step[i]);
+      if(!target_fixed[i]) add(&*target_surface_, m * N + i, target_.uv[i], target_step[i]);
       if(source_surface_) add(&*source_surface_, i, source_->uv[i], source_step[i]);
     }
   }
@@ -385,8 +411,16 @@ private:
     return std::max((hi - lo).norm(), std::numeric_limits<double>::min());
   }
 
+  struct Fixed_target_node
+  {
+    std::size_t node;
+    Eigen::Vector2d uv;
+    Eigen::Vector3d point;
+  };
+
   Traits traits_;
   std::optional<Sweep_3::Cap_quad_mesh> source_;
+  std::vector<Fixed_target_node> fixed_target_nodes_;
   std::optional<TargetSurface> target_surface_, source_surface_;
   std::vector<std::vector<Eigen::Vector2d>> target_loops_uv_;
   std::vector<std::vector<Linking_side>> bands_;

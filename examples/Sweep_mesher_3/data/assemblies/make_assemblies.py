@@ -16,7 +16,8 @@ touching faces then have different triangles and the larger face is not split wh
 one sits; sweep_mesh imprints them where they touch over planes (`"tilt"`: the whole assembly
 turned first, so that the planes are not axis-aligned) and refuses curved contacts.
 `"supported": false` ones need what sweep_mesh does not do yet (a part that meets meshed
-neighbours on two caps, or on a cap and a linking side; a curved contact not imprinted);
+neighbours on two faces that are whole faces of it, or on a cap and a linking side; a curved
+contact not imprinted);
 `reason_words` are words the refusal must contain.
 """
 
@@ -99,7 +100,7 @@ def boxes_2x2():
         for y in (0, 1):
             occ.addBox(x, y, 0, 1, 1, 1)
     return dict(description="four boxes in a square: the last one meets two meshed neighbours on adjacent faces",
-                supported=False, reason_words=["on two of its faces", "given target caps and linking sides are not supported yet"])
+                supported=False, reason_words=["on two of its faces", "a target cap given whole, or a given linking side, is not supported yet"])
 
 
 def overlapping_boxes():
@@ -135,9 +136,8 @@ def crank():
     occ.addCylinder(1.5, 0, 1.4, 0, 0, 0.8, 0.4)
     occ.addBox(-0.7, -0.7, 2.2, 2.9, 1.4, 0.4)
     occ.addCylinder(0, 0, 2.6, 0, 0, 1.0, 0.5)
-    return dict(description="a crank: journal, arm, offset pin, arm, journal; each arm carries the journal's disc "
-                            "on one face and the pin's on the other", supported=False,
-                reason_words=["on two of its faces", "given target caps and linking sides are not supported yet"])
+    return dict(description="a crank in the manner of the paper's example 9: journal, arm, offset pin, arm, journal; "
+                            "each arm carries the journal's disc on one cap and the pin's on the other")
 
 
 def tilted(builder):
@@ -171,6 +171,7 @@ ASSEMBLIES = [
     ("gear", gear, True),
     ("crank", crank, True),
     ("stacked_cylinders_not_imprinted", stacked_cylinders, False),
+    ("crank_not_imprinted", crank, False),
     ("segmented_tube_not_imprinted", segmented_tube, False),
     ("pins_on_plate_not_imprinted", pins_on_plate, False),
     ("pins_on_plate_tilted_not_imprinted", lambda: tilted(pins_on_plate), False),

@@ -313,27 +313,50 @@ private:
       if(s.first_part != p && s.second_part != p) continue;
       if(meshed_[side_of(k, p).second]) incoming.push_back(k);
     }
-    // They must all be on one face, its source cap to be.
+    // They lie on one face, the source cap to be, or on two: the second must then be the target
+    // cap, and carry them inside it (a crank arm between its journal and its pin).
+    std::vector<std::size_t> source_incoming, target_incoming;
+    std::size_t source_patch = 0, target_patch = 0;
     for(std::size_t k : incoming)
     {
-      const std::size_t here = patches_[p].face_patch[side_of(incoming.front(), p).first.front()];
-      const std::size_t there = patches_[p].face_patch[side_of(k, p).first.front()];
-      if(here != there)
+      const std::size_t patch = patches_[p].face_patch[side_of(k, p).first.front()];
+      if(source_incoming.empty() || patch == source_patch)
+      {
+        source_patch = patch;
+        source_incoming.push_back(k);
+      }
+      else if(target_incoming.empty() || patch == target_patch)
+      {
+        target_patch = patch;
+        target_incoming.push_back(k);
+      }
+      else
         throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                          part_name(p) + " meets parts meshed before it on two of its faces (" +
-                            part_name(side_of(incoming.front(), p).second) + " on one, " + part_name(side_of(k, p).second) +
-                            " on another), but a part takes the surfaces it shares with parts meshed before it on its "
-                            "source cap only: given target caps and linking sides are not supported yet");
+                          part_name(p) + " meets parts meshed before it on three of its faces (" +
+                            part_name(side_of(source_incoming.front(), p).second) + ", " +
+                            part_name(side_of(target_incoming.front(), p).second) + " and " + part_name(side_of(k, p).second) +
+                            "): a part takes its neighbours' meshes on its two caps only");
     }
+    // A surface that is a whole face of this part is its whole cap: that one is the source.
+    const auto whole_here = [&](std::size_t k) { return is_whole_face(p, side_of(k, p).first); };
+    if(std::any_of(target_incoming.begin(), target_incoming.end(), whole_here)) std::swap(source_incoming, target_incoming);
+    for(std::size_t k : target_incoming)
+      if(whole_here(k))
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                          part_name(p) + " meets parts meshed before it on two of its faces, and each is a whole face of it (" +
+                            part_name(side_of(source_incoming.front(), p).second) + " on one, " + part_name(side_of(k, p).second) +
+                            " on another): a target cap given whole, or a given linking side, is not supported yet");
     // The given meshes: the meshed neighbours' quadrilaterals on the shared surfaces (on a cap or
     // a linking side of theirs), node for node.
-    std::vector<std::vector<std::size_t>> given_nodes;
+    std::vector<std::vector<std::size_t>> given_nodes, given_target_nodes;
     for(std::size_t k : incoming)
     {
+      const bool on_target = std::count(target_incoming.begin(), target_incoming.end(), k) > 0;
       const std::size_t other = side_of(k, p).second;
       Given_cap_mesh<Point_3> given;
       std::map<std::size_t, std::size_t> local;
-      given_nodes.emplace_back();
+      std::vector<std::vector<std::size_t>>& nodes_of = on_target ? given_target_nodes : given_nodes;
+      nodes_of.emplace_back();
       for(const Quad& q : quads_on_surface(other, side_of(k, other).first, p))
       {
         Quad l;
@@ -343,13 +366,18 @@ private:
           if(inserted.second)
           {
             given.points.push_back(points_[q[i]]);
-            given_nodes.back().push_back(q[i]);
+            nodes_of.back().push_back(q[i]);
           }
           l[i] = inserted.first->second;
         }
         given.quads.push_back(l);
       }
       report_.interfaces[k].quadrilaterals = given.quads.size();
+      if(on_target)
+      {
+        settings.given_target_meshes.push_back(std::move(given));
+        continue;
+      }
       // The cap around a neighbour's face grades from that face's edges: a pin meshed finer (its
       // own size, lowered for its small circle) would otherwise meet the plate's coarser quads
       // in one step (measured on the randomized pins of make_assemblies.py --family: min 0.35-0.69).
@@ -362,7 +390,8 @@ private:
         }
       settings.given_source_meshes.push_back(std::move(given));
     }
-    if(!incoming.empty()) settings.source_near = point_on(p, side_of(incoming.front(), p).first);
+    if(!source_incoming.empty()) settings.source_near = point_on(p, side_of(source_incoming.front(), p).first);
+    if(!target_incoming.empty()) settings.target_near = point_on(p, side_of(target_incoming.front(), p).first);
 
     Part_visitor<Visitor> visitor{visitor_, part_name(p)};
     Solid_sweep_report& report = report_.parts[p];
@@ -374,29 +403,43 @@ private:
       throw Sweep_error(e.code(), part_name(p) + ": " + e.what());
     }
 
-    // The surfaces shared with meshed parts must be on its source cap.
-    std::vector<std::size_t> source_faces;
-    for(std::size_t f = 0; f < report.face_of_triangle.size(); ++f)
-      if(report.face_of_triangle[f] == report.source_face) source_faces.push_back(f);
-    for(std::size_t k : incoming)
+    // The surfaces shared with meshed parts must be on its caps, as given.
+    for(const bool target : {false, true})
     {
-      const auto mine = side_of(k, p).first;
-      if(!std::includes(source_faces.begin(), source_faces.end(), mine.begin(), mine.end()))
-        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                          part_name(p) + ": its face shared with " + part_name(side_of(k, p).second) +
-                            " is not on its source cap (" + report.description + "); a part takes the surfaces it "
-                            "shares with parts meshed before it on its source cap only: given target caps and "
-                            "linking sides are not supported yet");
+      const std::size_t cap = target ? report.target_face : report.source_face;
+      std::vector<std::size_t> cap_faces;
+      for(std::size_t f = 0; f < report.face_of_triangle.size(); ++f)
+        if(report.face_of_triangle[f] == cap) cap_faces.push_back(f);
+      for(std::size_t k : target ? target_incoming : source_incoming)
+      {
+        const auto mine = side_of(k, p).first;
+        if(!std::includes(cap_faces.begin(), cap_faces.end(), mine.begin(), mine.end()))
+          throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                            part_name(p) + ": its face shared with " + part_name(side_of(k, p).second) + " is not on its " +
+                              (target ? "target" : "source") + " cap (" + report.description + "); a part takes the "
+                              "surfaces it shares with parts meshed before it on its caps only: given linking sides are "
+                              "not supported yet");
+      }
     }
 
     // Its nodes into the assembly's: the source cap's given nodes are the neighbours'.
+    // The target cap (the last level, cap node i at m N + i) keeps the given target nodes.
     const auto& given_of = sweep.given_node_of_source_node();
+    const auto& given_on_target = sweep.given_node_of_target_node();
+    const std::size_t cap_nodes = given_of.size(), target_level = hexahedra.number_of_vertices() - cap_nodes;
+    CGAL_assertion(target_level % cap_nodes == 0);
     std::vector<std::size_t> node(hexahedra.number_of_vertices());
     for(std::size_t i = 0; i < node.size(); ++i)
     {
-      if(i < given_of.size() && given_of[i].first != std::size_t(-1))
+      if(i < cap_nodes && given_of[i].first != std::size_t(-1))
       {
         node[i] = given_nodes[given_of[i].first][given_of[i].second];
+        continue;
+      }
+      if(i >= target_level && given_on_target[i - target_level].first != std::size_t(-1))
+      {
+        const auto& at = given_on_target[i - target_level];
+        node[i] = given_target_nodes[at.first][at.second];
         continue;
       }
       node[i] = points_.size();

@@ -77,6 +77,46 @@ inline std::vector<std::vector<std::size_t>> border_loops_of_quads(const std::ve
   return loops;
 }
 
+// Whether two closed loops of the plane cross or touch: where a neighbour's mesh brought onto a
+// cap would overlap another one or the cap's border.
+template <class Point_2>
+bool uv_loops_cross(const std::vector<Point_2>& a, const std::vector<Point_2>& b)
+{
+  const auto xy = [](const Point_2& p) { return Eigen::Vector2d(CGAL::to_double(p.x()), CGAL::to_double(p.y())); };
+  const auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u[0] * v[1] - u[1] * v[0]; };
+  for(std::size_t i = 0; i < a.size(); ++i)
+  {
+    const Eigen::Vector2d p = xy(a[i]), q = xy(a[(i + 1) % a.size()]);
+    for(std::size_t j = 0; j < b.size(); ++j)
+    {
+      const Eigen::Vector2d r = xy(b[j]), s = xy(b[(j + 1) % b.size()]);
+      const double d1 = cross(q - p, r - p), d2 = cross(q - p, s - p), d3 = cross(s - r, p - r), d4 = cross(s - r, q - r);
+      if(d1 * d2 <= 0 && d3 * d4 <= 0 && (std::max)(p[0], q[0]) >= (std::min)(r[0], s[0]) &&
+         (std::max)(r[0], s[0]) >= (std::min)(p[0], q[0]) && (std::max)(p[1], q[1]) >= (std::min)(r[1], s[1]) &&
+         (std::max)(r[1], s[1]) >= (std::min)(p[1], q[1]))
+        return true;
+    }
+  }
+  return false;
+}
+
+// Whether `x` lies inside the closed loop (even-odd rule).
+template <class Point_2>
+bool is_inside_uv_loop(const Point_2& x, const std::vector<Point_2>& loop)
+{
+  const double x0 = CGAL::to_double(x.x()), x1 = CGAL::to_double(x.y());
+  bool in = false;
+  for(std::size_t i = 0; i < loop.size(); ++i)
+  {
+    const Point_2& u = loop[i];
+    const Point_2& v = loop[(i + 1) % loop.size()];
+    const double u0 = CGAL::to_double(u.x()), u1 = CGAL::to_double(u.y());
+    const double v0 = CGAL::to_double(v.x()), v1 = CGAL::to_double(v.y());
+    if((u1 > x1) != (v1 > x1) && x0 < u0 + (x1 - u1) / (v1 - u1) * (v0 - u0)) in = !in;
+  }
+  return in;
+}
+
 // Where `p` lies on a polyline: the position nearest to it and its distance.
 inline std::pair<Polyline_position, double> nearest_position_on_polyline(const std::vector<Eigen::Vector3d>& polyline,
                                                                          const Eigen::Vector3d& p)

@@ -59,6 +59,10 @@ struct Solid_sweep_settings
   // Quadrilaterals that neighbours in an assembly made on parts of the source cap (see
   // Given_cap_mesh.h): kept node for node; the rest of the cap is meshed around them.
   std::vector<Given_cap_mesh<Point_3>> given_source_meshes;
+  // Quadrilaterals that neighbours made inside the target cap (a crank pin's end on an arm's far
+  // face): brought to the source cap through the inverse of eq. 14 and meshed there too, so that
+  // the projected target takes their nodes as they are.
+  std::vector<Given_cap_mesh<Point_3>> given_target_meshes;
   double default_size_diagonal = 0; // the default size's diagonal (an assembly's); 0: the solid's
   Feature_edges<Point_3> feature_edges; // faces split here too (an assembly's shared surfaces)
   bool swap_caps = false; // the recognized caps swapped: the target as the source
@@ -145,6 +149,9 @@ public:
   // For each node of the source cap (level 0 of the mesh `run()` returns), the given mesh and
   // its node that it is, or (-1, -1) for a node of this sweep's own.
   const std::vector<std::pair<std::size_t, std::size_t>>& given_node_of_source_node() const { return given_node_of_source_node_; }
+  // For each node of the source cap, the given target mesh and its node that the node's image on
+  // the target cap (level m of the mesh) is, or (-1, -1).
+  const std::vector<std::pair<std::size_t, std::size_t>>& given_node_of_target_node() const { return given_node_of_target_node_; }
 
 private:
   // Band_correspondence::BETTER_OF_BOTH: the affine pairing first, the closest one when the
@@ -376,6 +383,8 @@ private:
       }
     }
   }
+
+  static Eigen::Vector2d to_eigen_2(const Point_2& p) { return Eigen::Vector2d(CGAL::to_double(p.x()), CGAL::to_double(p.y())); }
 
   static Eigen::Vector3d to_vector(const Point_3& p)
   {
@@ -708,7 +717,7 @@ private:
       if(area > 0) ratio = std::min(4 * mean_ratio, std::max(0.25 * mean_ratio, 1 / std::sqrt(area)));
       break;
     }
-    return size_field_(*x) * ratio;
+    return (cap_size_field_ ? *cap_size_field_ : size_field_)(*x) * ratio;
   }
 
   // Step 1: the source cap's quadrilaterals in its parameter space, and their quality.
@@ -734,11 +743,14 @@ private:
     const Paired_boundary_angles target_angles{interior_angles_of_uv_loops(target_loops_uv_)};
     const auto size_at = [&](const Point_2& p) { return size_in_uv(p, mean_ratio, step); };
     given_node_of_source_node_.clear();
-    if(settings_.given_source_meshes.empty())
+    given_node_of_target_node_.clear();
+    bring_given_target_meshes_to_source();
+    if(source_given_.empty())
       make_quad_mesh_of_uv_domain(source_mesh_, source_loops_uv_, size_at, *source_cap_, target_angles);
     else
       mesh_source_cap_around_given_meshes(size_at, target_angles);
     given_node_of_source_node_.resize(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
+    given_node_of_target_node_.resize(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
     report_.source_quads = source_mesh_.number_of_faces();
     double worst = 1, sum = 0;
     for(auto f : source_mesh_.faces())
@@ -818,10 +830,11 @@ private:
   template <class SizeAt>
   void mesh_source_cap_around_given_meshes(const SizeAt& size_at, const Paired_boundary_angles& target_angles)
   {
-    const auto& given = settings_.given_source_meshes;
+    const auto& given = source_given_;
+    const std::size_t own_meshes = settings_.given_source_meshes.size(); // the others come from the target
     const double tolerance = 1e-6 * solid_diagonal();
     std::vector<std::vector<Point_2>> given_uv(given.size());
-    for(std::size_t g = 0; g < given.size(); ++g)
+    for(std::size_t g = 0; g < own_meshes; ++g)
       for(const Point_3& p : given[g].points)
       {
         const auto at = uv_of_point_on_patch(*source_cap_, p);
@@ -833,6 +846,9 @@ private:
         }
         given_uv[g].push_back(at.first);
       }
+    for(std::size_t g = own_meshes; g < given.size(); ++g) given_uv[g] = target_meshes_source_uv_[g - own_meshes];
+    std::vector<Given_loop> imprints = imprint_loops_;
+    imprints.insert(imprints.end(), target_imprint_loops_.begin(), target_imprint_loops_.end());
     std::vector<std::vector<Point_2>> loops;
     Paired_boundary_angles paired;
     for(std::size_t b = 0; b < curves_.size(); ++b)
@@ -842,14 +858,14 @@ private:
         paired.angles.push_back(target_angles.angles[b]);
       }
     const std::size_t band_loops = loops.size();
-    if(imprint_loops_.empty() && band_loops > 0 && band_loops < curves_.size())
+    if(imprints.empty() && band_loops > 0 && band_loops < curves_.size())
       throw given_mesh_error("cover some of the cap's boundary loops and leave others: they would cover a hole of the cap");
-    for(const Given_loop& imprint : imprint_loops_)
+    for(const Given_loop& imprint : imprints)
     {
       loops.emplace_back();
       for(std::size_t node : imprint.nodes) loops.back().push_back(given_uv[imprint.mesh][node]);
     }
-    if(!imprint_loops_.empty())
+    if(!imprints.empty())
     {
       const std::vector<std::vector<double>> own = interior_angles_of_uv_loops(loops);
       paired.angles.insert(paired.angles.end(), own.begin() + band_loops, own.end());
@@ -864,7 +880,7 @@ private:
     for(std::size_t g = 0; g < given.size(); ++g) vertex_of[g].assign(given[g].points.size(), Mesh::null_vertex());
     for(std::size_t k = band_loops; k < loops.size(); ++k)
     {
-      const Given_loop& imprint = imprint_loops_[k - band_loops];
+      const Given_loop& imprint = imprints[k - band_loops];
       for(std::size_t i = 0; i < imprint.nodes.size(); ++i)
       {
         const Vertex_index v(Vertex_index(rest.loop_first_vertex[k] + i));
@@ -918,6 +934,123 @@ private:
       msg << "and the cap's own cover " << area / cap_area << " of the cap's area (they overlap or leave a gap)";
       throw given_mesh_error(msg.str());
     }
+    // The nodes brought from the target are this sweep's own on the source cap; their images on
+    // the target are the neighbours' nodes.
+    given_node_of_target_node_.assign(given_node_of_source_node_.size(), {std::size_t(-1), std::size_t(-1)});
+    for(std::size_t v = 0; v < given_node_of_source_node_.size(); ++v)
+    {
+      auto& at = given_node_of_source_node_[v];
+      if(at.first == std::size_t(-1) || at.first < own_meshes) continue;
+      given_node_of_target_node_[v] = {at.first - own_meshes, at.second};
+      at = {std::size_t(-1), std::size_t(-1)};
+    }
+  }
+
+  static Sweep_error given_target_mesh_error(const std::string& what)
+  {
+    return Sweep_error(Error_code::ASSEMBLY_MISMATCH, "the neighbour's quadrilaterals on the target cap " + what);
+  }
+
+  // A neighbour's mesh inside the target cap is brought to the source cap through the inverse of
+  // the map of eq. 14, fitted as the mesher fits it (on the caps' boundary nodes), and the source
+  // cap is meshed around that image as around an imprint of its own: the projection of eq. 14
+  // then takes the image back onto the neighbour's mesh, whose nodes the target cap keeps exactly
+  // (Sweep_mesher_3::fix_target_node()). An affine image of the neighbour's quads is as good as
+  // they are wherever eq. 14 fits the caps well (an extruded or tapered arm).
+  void bring_given_target_meshes_to_source()
+  {
+    source_given_ = settings_.given_source_meshes;
+    cap_size_field_.reset();
+    target_imprint_loops_.clear();
+    target_meshes_source_uv_.clear();
+    target_meshes_target_uv_.clear();
+    const auto& given = settings_.given_target_meshes;
+    if(given.empty()) return;
+    if(ring_strip_band_) throw given_target_mesh_error("fall into the narrow ring around the source cap's imprint");
+    std::vector<Eigen::Vector2d> source_uv, target_uv;
+    for(std::size_t l = 0; l < source_loops_uv_.size(); ++l)
+      for(std::size_t j = 0; j < source_loops_uv_[l].size(); ++j)
+      {
+        source_uv.push_back(to_eigen_2(source_loops_uv_[l][j]));
+        target_uv.push_back(to_eigen_2(target_loops_uv_[l][j]));
+      }
+    const Parametric_affine_map_2 psi = fit_parametric_affine_map(source_uv, target_uv); // eq. (14)
+    const Eigen::Matrix2d inverse = psi.linear_part.inverse();
+    const double tolerance = 1e-6 * solid_diagonal();
+    std::vector<std::vector<Eigen::Vector3d>> target_border;
+    for(const auto& band : curves_)
+      for(const Face_curves& c : band) target_border.push_back(polyline_of(solid_, c.top));
+    std::vector<std::vector<Point_2>> other_loops = source_loops_uv_; // what the images must not cross
+    for(const Given_loop& imprint : imprint_loops_)
+    {
+      other_loops.emplace_back();
+      for(std::size_t node : imprint.nodes)
+        other_loops.back().push_back(uv_of_point_on_patch(*source_cap_, settings_.given_source_meshes[imprint.mesh].points[node]).first);
+    }
+    for(std::size_t g = 0; g < given.size(); ++g)
+    {
+      const std::vector<std::vector<std::size_t>> loops = border_loops_of_quads(given[g].quads);
+      if(loops.empty()) throw given_target_mesh_error("have no simple border");
+      Given_cap_mesh<Point_3> image;
+      image.quads = given[g].quads;
+      target_meshes_source_uv_.emplace_back();
+      target_meshes_target_uv_.emplace_back();
+      for(const Point_3& p : given[g].points)
+      {
+        const auto at = uv_of_point_on_patch(*target_cap_, p);
+        if(at.second > tolerance)
+        {
+          std::ostringstream msg;
+          msg << "do not lie on it (a node is " << at.second / solid_diagonal() << " of the part's diagonal away)";
+          throw given_target_mesh_error(msg.str());
+        }
+        const Eigen::Vector2d back = inverse * (to_eigen_2(at.first) - psi.target_centroid) + psi.source_centroid;
+        const Point_2 su(back[0], back[1]);
+        const std::optional<Point_3> x = source_cap_->point_if_in_domain(su);
+        if(!x)
+          throw given_target_mesh_error("come outside the source cap when brought there through the inverse of eq. 14 "
+                                        "(the caps are too far from affine images of each other there)");
+        image.points.push_back(*x);
+        target_meshes_source_uv_.back().push_back(su);
+        target_meshes_target_uv_.back().push_back(at.first);
+      }
+      for(const std::vector<std::size_t>& loop : loops)
+      {
+        for(std::size_t node : loop)
+          for(const auto& border : target_border)
+            if(nearest_position_on_polyline(border, to_vector(given[g].points[node])).second < tolerance)
+              throw given_target_mesh_error("reach the target cap's border (a neighbour's face there must be the whole "
+                                            "target cap or inside it; not supported yet)");
+        std::vector<Point_2> uv_loop;
+        for(std::size_t node : loop) uv_loop.push_back(target_meshes_source_uv_.back()[node]);
+        for(std::size_t k = 0; k < other_loops.size(); ++k)
+        {
+          // The image may lie inside a border loop of the cap (its outer one) but contain none.
+          const bool border = k < source_loops_uv_.size();
+          const bool overlap = uv_loops_cross(uv_loop, other_loops[k]) || is_inside_uv_loop(other_loops[k].front(), uv_loop) ||
+                               (!border && is_inside_uv_loop(uv_loop.front(), other_loops[k]));
+          if(!overlap) continue;
+          throw given_target_mesh_error(border ? "cross or cover the source cap's border when brought there through the "
+                                                 "inverse of eq. 14"
+                                               : "overlap the neighbour's quadrilaterals on the source cap when brought there "
+                                                 "through the inverse of eq. 14 (their imprints overlap across the sweep: "
+                                                 "not supported yet)");
+        }
+        other_loops.push_back(uv_loop);
+        target_imprint_loops_.push_back({source_given_.size(), loop});
+      }
+      source_given_.push_back(std::move(image));
+    }
+    // The cap grades from the images' edges, as from a neighbour's face on it.
+    std::vector<Local_element_size<Point_3>> sizes = settings_.local_sizes;
+    for(const Given_loop& imprint : target_imprint_loops_)
+      for(std::size_t i = 0; i < imprint.nodes.size(); ++i)
+      {
+        const Point_3& a = source_given_[imprint.mesh].points[imprint.nodes[i]];
+        const Point_3& b = source_given_[imprint.mesh].points[imprint.nodes[(i + 1) % imprint.nodes.size()]];
+        sizes.push_back({CGAL::midpoint(a, b), std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)))});
+      }
+    cap_size_field_.emplace(h_, sizes, settings_.size_grading);
   }
 
   // Steps 2 and 4: the paper's projection and inner layers, then the optimization.
@@ -927,6 +1060,12 @@ private:
     // A source cap shared with parts meshed before keeps their nodes: only a cap of its own
     // may have its inner nodes moved by the optimization.
     if(settings_.given_source_meshes.empty()) mesher_.set_source_cap_surface(*source_cap_);
+    for(std::size_t v = 0; v < given_node_of_target_node_.size(); ++v)
+    {
+      const auto& at = given_node_of_target_node_[v];
+      if(at.first == std::size_t(-1)) continue;
+      mesher_.fix_target_node(v, target_meshes_target_uv_[at.first][at.second], settings_.given_target_meshes[at.first].points[at.second]);
+    }
     mesher_.set_target_cap(*target_cap_, target_loops_uv_);
     mesher_.set_target_smoothing(settings_.target_smoothing);
     mesher_.set_loop_misfit_correction(settings_.loop_misfit_correction);
@@ -964,6 +1103,7 @@ private:
   std::vector<std::vector<Face_curves>> curves_;
   double h_ = 0;
   Element_size_field_3<Point_3> size_field_;
+  std::optional<Element_size_field_3<Point_3>> cap_size_field_; // with the target's given meshes' images
   std::vector<std::vector<std::size_t>> counts_; // intervals of each face's cap sides, by band
   std::size_t m_ = 0;
   Band_correspondence correspondence_ = Band_correspondence::AFFINE_CAPS;
@@ -981,7 +1121,11 @@ private:
   std::vector<std::vector<std::optional<std::vector<Polyline_position>>>> given_bottoms_; // by band and face
   std::vector<Given_loop> imprint_loops_;
   std::optional<std::size_t> ring_strip_band_; // the band whose ring to the imprint is one row of quads
-  std::vector<std::pair<std::size_t, std::size_t>> given_node_of_source_node_;
+  std::vector<std::pair<std::size_t, std::size_t>> given_node_of_source_node_, given_node_of_target_node_;
+  // The source cap's given meshes: the neighbours' on it, then the images of those on the target.
+  std::vector<Given_cap_mesh<Point_3>> source_given_;
+  std::vector<Given_loop> target_imprint_loops_; // the images' border loops, as imprints
+  std::vector<std::vector<Point_2>> target_meshes_source_uv_, target_meshes_target_uv_; // by given target mesh
 };
 
 // Forwards `stop_requested()` but not the stages: a retry's stages are not reported.
@@ -1005,7 +1149,8 @@ template <class Point_3, class Visitor>
 Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
                                        Solid_sweep_report& report, Visitor& visitor)
 {
-  const bool may_swap = !settings.source_near && !settings.target_near && settings.given_source_meshes.empty() && !settings.swap_caps;
+  const bool may_swap = !settings.source_near && !settings.target_near && settings.given_source_meshes.empty() &&
+                        settings.given_target_meshes.empty() && !settings.swap_caps;
   const Solid_sweep_report before = report;
   std::optional<Hexahedral_mesh_3<Point_3>> first;
   std::optional<Sweep_error> first_error;

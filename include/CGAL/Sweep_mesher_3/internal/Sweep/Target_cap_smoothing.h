@@ -128,10 +128,13 @@ inline void untangle_from_harmonic_map(const std::vector<Point>& source_uv, std:
 /// \param outside `outside[i]` is `true` when node `i` could not be lifted onto the target
 /// \param policy when to smooth
 /// \param smooth_below with `WHEN_NEEDED`, smooth also when the worst quad in uv is below this
+/// \param fixed_nodes inner nodes kept where they are, as the boundary nodes (a neighbour's mesh
+///   inside the target cap)
 inline Target_smoothing_report smooth_target_cap_parameters(const Cap_quad_mesh& source,
                                                             std::vector<Eigen::Vector2d>& target_uv,
                                                             const std::vector<bool>& outside, Target_smoothing policy,
-                                                            double smooth_below = 0.)
+                                                            double smooth_below = 0.,
+                                                            const std::vector<std::size_t>& fixed_nodes = {})
 {
   using internal::quad_smoothing::Point;
   using internal::target_untangling::folded_quads;
@@ -143,6 +146,7 @@ inline Target_smoothing_report smooth_target_cap_parameters(const Cap_quad_mesh&
   std::vector<bool> fixed(uv.size(), false);
   for(const auto& loop : source.boundary_loops)
     for(std::size_t v : loop) fixed[v] = true;
+  for(std::size_t v : fixed_nodes) fixed[v] = true;
 
   Target_smoothing_report report;
   report.folded_before = folded_quads(uv, quads).size();
