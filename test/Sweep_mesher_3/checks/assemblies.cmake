@@ -4,7 +4,8 @@
 # as the report counts them, no duplicate nodes, boundary on the exterior, interfaces on the
 # shared triangles), one BlockId and one MSH physical volume per part, no inverted hexahedron,
 # min scaled Jacobian >= 0.3, volume within 1 %; the assemblies that must be refused (curved
-# contacts not imprinted, a part meeting meshed parts on two faces, overlaps) exit 1 with their
+# contacts not imprinted, a part meeting meshed parts on two whole faces, discs that overlap across
+# a crank arm, overlaps) exit 1 with their
 # reason and write nothing. The "_not_imprinted" ones are the same parts triangulated one by
 # one, which sweep_mesh imprints where they touch over planes.
 if(TARGET sweep_mesh)
@@ -29,4 +30,16 @@ if(TARGET sweep_mesh)
   add_test(NAME assembly_family_not_imprinted
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 40 --not-imprinted)
   set_tests_properties(assembly_family_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()
+
+# assembly_family_cranks: 12 random cranks (make_assemblies.py --family 12 --kinds crank: one or
+# two throws, box or stadium arms, pins at random angles and offsets), each arm taking a journal's
+# mesh on its source cap and a pin's inside its target cap; imprinted, then triangulated one by
+# one, with the same checks.
+if(TARGET sweep_mesh)
+  add_test(NAME assembly_family_cranks
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds crank)
+  add_test(NAME assembly_family_cranks_not_imprinted
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds crank --not-imprinted)
+  set_tests_properties(assembly_family_cranks assembly_family_cranks_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

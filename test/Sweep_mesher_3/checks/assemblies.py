@@ -2,7 +2,8 @@
 """The bundled assemblies (examples/Sweep_mesher_3/data/assemblies, made by make_assemblies.py)
 through sweep_mesh's assembly mode, each checked by readers we did not write:
 
-    /usr/bin/python3 assemblies.py --sweep-mesh PATH [--data DIR] [--only NAME,...] [--family N [--not-imprinted]]
+    /usr/bin/python3 assemblies.py --sweep-mesh PATH [--data DIR] [--only NAME,...]
+                                   [--family N [--not-imprinted] [--kinds KIND,...]]
 
 A supported assembly must exit 0 and its VTU (read by VTK, quality by Verdict) must be one
 conformal mesh: every quadrilateral face shared by at most two hexahedra; the faces between two
@@ -263,12 +264,15 @@ def main():
                     help="make the first N assemblies of the randomized family (make_assemblies.py --family) and check those")
     ap.add_argument("--not-imprinted", action="store_true",
                     help="with --family: the parts triangulated one by one (make_assemblies.py --not-imprinted)")
+    ap.add_argument("--kinds", default="",
+                    help="with --family: the kinds, in turn (make_assemblies.py --kinds; e.g. crank)")
     args = ap.parse_args()
     family_dir = None
     if args.family:
         family_dir = tempfile.mkdtemp(prefix="assembly_family_")
         subprocess.run([sys.executable, os.path.join(DATA, "make_assemblies.py"), "--family", str(args.family),
-                        "--out", family_dir] + (["--not-imprinted"] if args.not_imprinted else []),
+                        "--out", family_dir] + (["--not-imprinted"] if args.not_imprinted else []) +
+                       (["--kinds", args.kinds] if args.kinds else []),
                        check=True, capture_output=True)
         args.data = family_dir
     assemblies = json.load(open(os.path.join(args.data, "assemblies.json")))

@@ -137,7 +137,17 @@ def crank():
     occ.addBox(-0.7, -0.7, 2.2, 2.9, 1.4, 0.4)
     occ.addCylinder(0, 0, 2.6, 0, 0, 1.0, 0.5)
     return dict(description="a crank in the manner of the paper's example 9: journal, arm, offset pin, arm, journal; "
-                            "each arm carries the journal's disc on one cap and the pin's on the other")
+                            "each arm carries the journal's disc on one cap and the pin's on the other",
+                paper=dict(example=9, hexahedra=15800, arguments=["--size", "0.07"]))
+
+
+def crank_with_overlapping_discs():
+    occ = gmsh.model.occ
+    occ.addCylinder(0, 0, 0, 0, 0, 1.0, 0.5)
+    occ.addBox(-0.7, -0.7, 1.0, 2.0, 1.4, 0.4)
+    occ.addCylinder(0.7, 0, 1.4, 0, 0, 0.8, 0.4)
+    return dict(description="a journal, an arm and a pin whose discs overlap across the arm (offset 0.7 < 0.5 + 0.4)",
+                supported=False, reason_words=["overlap", "across the sweep", "not supported yet"])
 
 
 def tilted(builder):
@@ -170,6 +180,7 @@ ASSEMBLIES = [
     ("boxes_2x2", boxes_2x2, True),
     ("gear", gear, True),
     ("crank", crank, True),
+    ("crank_with_overlapping_discs", crank_with_overlapping_discs, True),
     ("stacked_cylinders_not_imprinted", stacked_cylinders, False),
     ("crank_not_imprinted", crank, False),
     ("segmented_tube_not_imprinted", segmented_tube, False),
@@ -262,8 +273,58 @@ def random_row(rng):
     return dict(description="%d boxes in a row" % n)
 
 
+def random_crank(rng):
+    """Journals, arms and pins along z: one or two throws, each pin at its own angle; the arms are
+    boxes or stadiums (a box between two half discs), and each carries a journal's (or the
+    previous pin's) disc on one cap and a pin's (or the next journal's) on the other, apart
+    across the sweep."""
+    occ = gmsh.model.occ
+    throws = rng.randint(1, 2)
+    rj = rng.uniform(0.3, 0.6)
+    z = 0.0
+
+    def cylinder(x, y, length, r):
+        nonlocal z
+        occ.addCylinder(x, y, z, 0, 0, length, r)
+        z += length
+
+    def arm(a, b, ra, rb, thickness, stadium):
+        """An arm from the disc (a, ra) to the disc (b, rb), both inside it with a margin."""
+        nonlocal z
+        margin = 0.12 + 0.2 * rng.random()
+        w = max(ra, rb) + margin
+        dx, dy = b[0] - a[0], b[1] - a[1]
+        length = math.hypot(dx, dy)
+        angle = math.atan2(dy, dx)
+        if stadium:
+            c1 = occ.addCylinder(0, 0, z, 0, 0, thickness, w)
+            c2 = occ.addCylinder(length, 0, z, 0, 0, thickness, w)
+            bx = occ.addBox(0, -w, z, length, 2 * w, thickness)
+            body, _ = occ.fuse([(3, bx)], [(3, c1), (3, c2)])
+        else:
+            body = [(3, occ.addBox(-w, -w, z, length + 2 * w, 2 * w, thickness))]
+        occ.rotate(body, 0, 0, 0, 0, 0, 1, angle)
+        occ.translate(body, a[0], a[1], 0)
+        z += thickness
+
+    cylinder(0, 0, rng.uniform(0.4, 1.0), rj)
+    for t in range(throws):
+        rp = rng.uniform(0.2, 0.5)
+        offset = rj + rp + rng.uniform(0.15, 0.8)
+        theta = rng.uniform(0, 2 * math.pi)
+        pin = (offset * math.cos(theta), offset * math.sin(theta))
+        stadium = rng.random() < 0.5
+        thickness = rng.uniform(0.2, 0.5)
+        arm((0, 0), pin, rj, rp, thickness, stadium)
+        cylinder(pin[0], pin[1], rng.uniform(0.3, 0.9), rp)
+        arm((0, 0), pin, rj, rp, thickness, stadium)
+        cylinder(0, 0, rng.uniform(0.3, 1.0), rj)
+    return dict(description="a crank of %d throw%s, journals of radius %.3f" % (throws, "s" if throws > 1 else "", rj))
+
+
 FAMILY_KINDS = [("stack", random_stack), ("pins", random_pins), ("tube", random_tube), ("gear", random_gear),
-                ("row", random_row)]
+                ("row", random_row), ("crank", random_crank)]
+DEFAULT_FAMILY_KINDS = ["stack", "pins", "tube", "gear", "row"]
 
 
 def triangles_of_volume(volume, index_of_tag):
@@ -339,7 +400,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=HERE)
     ap.add_argument("--family", type=int, default=0, metavar="N",
-                    help="write N random assemblies instead (case k: kind k %% 5, random.Random(k))")
+                    help="write N random assemblies instead (case k: kind k modulo the number of kinds, random.Random(k))")
+    ap.add_argument("--kinds", default=",".join(DEFAULT_FAMILY_KINDS),
+                    help="with --family: the kinds, in turn (default %(default)s; also: crank)")
     ap.add_argument("--not-imprinted", action="store_true",
                     help="with --family: each part triangulated on its own (the gears, whose teeth touch the hub "
                          "along its curved wall, are then to be refused)")
@@ -348,8 +411,9 @@ def main():
     if args.family:
         import random
         assemblies = []
+        kinds = [(kind, dict(FAMILY_KINDS)[kind]) for kind in args.kinds.split(",")]
         for k in range(args.family):
-            kind, maker = FAMILY_KINDS[k % len(FAMILY_KINDS)]
+            kind, maker = kinds[k % len(kinds)]
             rng = random.Random(k)
             build_case = (lambda m, r: (lambda: m(r)))(maker, rng)
             if args.not_imprinted and kind == "gear":
