@@ -359,6 +359,39 @@ void test_assemblies()
     SWEEP_CHECK(report.meshing_order.front() == 0 && report.interfaces.size() == 2);
     SWEEP_CHECK(SW::compute_quality_summary(mesh).min_scaled_jacobian > 0.99);
   }
+  // A crank (the paper's example 9): journal, arm, pin, arm, journal. Each arm carries a
+  // journal's disc on its source cap and the pin's inside its target cap; the pin's mesh is
+  // brought to the arm's source through the inverse of eq. 14, so that the arm's projected
+  // target takes the pin's nodes as they are: no two nodes at one point, the discs inside.
+  {
+    const std::vector<Mesh> parts = assembly_parts("crank", 5);
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    // The arms (parts 2 and 4) go after the journals and the pin.
+    SWEEP_CHECK(report.meshing_order.size() == 5 && report.meshing_order[3] % 2 == 1 && report.meshing_order[4] % 2 == 1);
+    SWEEP_CHECK(report.interfaces.size() == 4);
+    std::size_t interface_quads = 0;
+    for(const auto& i : report.interfaces)
+    {
+      SWEEP_CHECK(i.role == "cap imprinted on a cap");
+      interface_quads += i.quadrilaterals;
+    }
+    // Each disc is a cap of its journal or pin: the journals' source caps and the pin's two caps.
+    SWEEP_CHECK(interface_quads == report.parts[0].source_quads + report.parts[4].source_quads + 2 * report.parts[2].source_quads);
+    std::set<Point_3> distinct(mesh.points().begin(), mesh.points().end());
+    SWEEP_CHECK(distinct.size() == mesh.number_of_vertices());
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    std::cout << "  crank: " << mesh.number_of_hexahedra() << " hexahedra, min " << quality.min_scaled_jacobian << ", "
+              << interface_quads << " quadrilaterals on the discs" << std::endl;
+    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.65); // measured 0.698
+    double volume = 0;
+    for(const Mesh& part : parts) volume += CGAL::Polygon_mesh_processing::volume(part);
+    SWEEP_CHECK(std::abs(enclosed_volume(mesh) / volume - 1) < 0.01);
+    // A pin whose disc overlaps the journal's across the arm cannot be brought to its source.
+    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(assembly_parts("crank_with_overlapping_discs", 3)),
+                            "their imprints overlap across the sweep");
+  }
   // Refused, with the parts named: touching along curved faces without sharing triangles; a
   // part that meets meshed parts on two faces; a part given twice (its triangles bound both on
   // the same side); two boxes that overlap.
@@ -367,7 +400,8 @@ void test_assemblies()
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(apart), "touch along a curved surface");
     SWEEP_CHECK(code_of_refusal([&] { CGAL::make_assembly_sweep_mesh_3(apart); }) == SW::Error_code::ASSEMBLY_MISMATCH);
     const std::vector<Mesh> square = assembly_parts("boxes_2x2", 4);
-    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(square), "part 4 meets parts meshed before it on two of its faces");
+    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(square),
+                            "part 4 meets parts meshed before it on two of its faces, and each is a whole face of it");
     const std::vector<Mesh> twice{square[0], square[0]};
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(twice), "parts 1 and 2 overlap");
     const std::vector<Mesh> overlapping = assembly_parts("overlapping_boxes", 2);

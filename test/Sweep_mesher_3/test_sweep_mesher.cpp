@@ -393,6 +393,62 @@ void test_bad_input()
 
 } // namespace
 
+// Target nodes fixed by Sweep_mesher_3::fix_target_node() (a neighbour's mesh inside the target
+// cap in an assembly) stay exactly where they were put through the target smoothing and the
+// optimization, while the other inner nodes of the target cap move.
+void test_fixed_target_nodes()
+{
+  Affine_family translation{[](double) { return Eigen::Matrix3d::Identity().eval(); },
+                            [](double t) { return Eigen::Vector3d(0.3 * t, -0.2 * t, 2. * t); }};
+  const Loft loft = translation.loft();
+  const Surface_mesh source = disc_mesh(loft.source, 6, 4);
+  const std::size_t m = 5, N = source.number_of_vertices();
+  Mesher free_mesher;
+  SW::Hexahedral_optimization_options never;
+  never.policy = SW::Mesh_optimization::NEVER;
+  free_mesher.set_mesh_optimization(never);
+  sweep(loft, source, m, free_mesher);
+  std::vector<bool> on_loop(N, false);
+  for(const auto& loop : free_mesher.source_boundary_loops())
+    for(std::size_t i : loop) on_loop[i] = true;
+  // Two inner nodes moved in the target's parameter space, on the target cap.
+  std::vector<std::pair<std::size_t, Point_3>> fixed;
+  Mesher mesher;
+  for(std::size_t i = 0; i < N && fixed.size() < 2; ++i)
+  {
+    if(on_loop[i] || i % 5 != 0) continue;
+    const Point_2 uv(free_mesher.target_parameter(i).x() + 0.03, free_mesher.target_parameter(i).y() - 0.02);
+    const Point_3 at = Surface(loft.target).point(uv);
+    mesher.fix_target_node(i, uv, at);
+    fixed.emplace_back(i, at);
+  }
+  SWEEP_CHECK(fixed.size() == 2);
+  mesher.set_target_smoothing(SW::Target_smoothing::ALWAYS);
+  SW::Hexahedral_optimization_options always;
+  always.policy = SW::Mesh_optimization::ALWAYS;
+  always.optimize_below = 1.0; // every cell below the bar: every free node may move
+  mesher.set_mesh_optimization(always);
+  const Hex_mesh mesh = sweep(loft, source, m, mesher);
+  SWEEP_CHECK(mesher.target_smoothing_report().smoothed);
+  for(const auto& f : fixed)
+  {
+    SWEEP_CHECK(mesh.points()[m * N + f.first] == f.second);
+    SWEEP_CHECK(mesher.target_point(f.first) == f.second);
+  }
+  // The others were free to move: some target inner node is not where the free sweep has it.
+  std::size_t moved = 0;
+  for(std::size_t i = 0; i < N; ++i)
+    if(!on_loop[i] && (to_vector(mesher.target_point(i)) - to_vector(free_mesher.target_point(i))).norm() > 1e-9) ++moved;
+  std::cout << "fixed target nodes: " << fixed.size() << " kept exactly, " << moved << " other target nodes moved" << std::endl;
+  SWEEP_CHECK(moved > fixed.size());
+  check_valid(mesh, 0.3, "fixed target nodes");
+
+  // A node that does not exist is named.
+  Mesher bad;
+  bad.fix_target_node(N + 3, Point_2(0, 0), Point_3(0, 0, 2));
+  SWEEP_CHECK_THROWS_WITH(sweep(loft, source, m, bad), "which does not exist");
+}
+
 int main()
 {
   test_exactness();
@@ -400,6 +456,7 @@ int main()
   test_curved_caps();
   test_holed_cap_and_orientation();
   test_user_supplied_source_mesh();
+  test_fixed_target_nodes();
   test_bad_input();
   return sweep_test::finish("test_sweep_mesher");
 }

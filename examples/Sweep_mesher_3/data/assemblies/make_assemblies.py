@@ -94,6 +94,24 @@ def boxes_around_a_corner():
                             "each neighbour starts from the face it shares with it")
 
 
+def bridged_boxes():
+    occ = gmsh.model.occ
+    occ.addBox(0, 0, 0, 1, 1, 1)
+    occ.addBox(1, 0, 0, 1, 1, 1)
+    occ.addBox(0, 0, 1, 2, 1, 0.5)
+    return dict(description="two boxes side by side bridged by a third across both tops: the bridge's source cap "
+                            "is the two tops' quadrilaterals, one given mesh")
+
+
+def pillars_and_beam():
+    occ = gmsh.model.occ
+    occ.addBox(0, 0, 0, 1, 1, 1)
+    occ.addBox(2, 0, 0, 1, 1, 1)
+    occ.addBox(0, 0, 1, 3, 1, 0.5)
+    return dict(description="two pillars apart under a beam: each pillar's top reaches part of the beam's border",
+                supported=False, reason_words=["reaches part of a cap's border", "not supported yet"])
+
+
 def boxes_2x2():
     occ = gmsh.model.occ
     for x in (0, 1):
@@ -178,6 +196,8 @@ ASSEMBLIES = [
     ("boxes_in_a_row", boxes_in_a_row, True),
     ("boxes_around_a_corner", boxes_around_a_corner, True),
     ("boxes_2x2", boxes_2x2, True),
+    ("bridged_boxes", bridged_boxes, True),
+    ("pillars_and_beam", pillars_and_beam, True),
     ("gear", gear, True),
     ("crank", crank, True),
     ("crank_with_overlapping_discs", crank_with_overlapping_discs, True),
@@ -189,6 +209,7 @@ ASSEMBLIES = [
     ("box_tower_not_imprinted", box_tower, False),
     ("boxes_in_a_row_not_imprinted", boxes_in_a_row, False),
     ("boxes_around_a_corner_not_imprinted", boxes_around_a_corner, False),
+    ("bridged_boxes_not_imprinted", bridged_boxes, False),
     ("gear_not_imprinted", lambda: not_imprinted_curved(gear), False),
     ("overlapping_boxes", overlapping_boxes, False),
 ]

@@ -347,48 +347,78 @@ private:
                             part_name(side_of(source_incoming.front(), p).second) + " on one, " + part_name(side_of(k, p).second) +
                             " on another): a target cap given whole, or a given linking side, is not supported yet");
     // The given meshes: the meshed neighbours' quadrilaterals on the shared surfaces (on a cap or
-    // a linking side of theirs), node for node.
+    // a linking side of theirs), node for node. Surfaces on one cap that share nodes (the tops of
+    // two boxes side by side under a third) are one given mesh, so that its border, not theirs,
+    // is what meets the cap's boundary.
     std::vector<std::vector<std::size_t>> given_nodes, given_target_nodes;
-    for(std::size_t k : incoming)
+    for(const bool on_target : {false, true})
     {
-      const bool on_target = std::count(target_incoming.begin(), target_incoming.end(), k) > 0;
-      const std::size_t other = side_of(k, p).second;
-      Given_cap_mesh<Point_3> given;
-      std::map<std::size_t, std::size_t> local;
-      std::vector<std::vector<std::size_t>>& nodes_of = on_target ? given_target_nodes : given_nodes;
-      nodes_of.emplace_back();
-      for(const Quad& q : quads_on_surface(other, side_of(k, other).first, p))
+      const std::vector<std::size_t>& surfaces = on_target ? target_incoming : source_incoming;
+      std::vector<std::vector<Quad>> quads_of;
+      for(std::size_t k : surfaces)
       {
-        Quad l;
-        for(int i = 0; i < 4; ++i)
-        {
-          const auto inserted = local.emplace(q[i], given.points.size());
-          if(inserted.second)
+        const std::size_t other = side_of(k, p).second;
+        quads_of.push_back(quads_on_surface(other, side_of(k, other).first, p));
+        report_.interfaces[k].quadrilaterals = quads_of.back().size();
+      }
+      std::vector<std::size_t> group(surfaces.size());
+      for(std::size_t s = 0; s < group.size(); ++s) group[s] = s;
+      const auto root = [&](std::size_t s) {
+        while(group[s] != s) s = group[s] = group[group[s]];
+        return s;
+      };
+      std::map<std::size_t, std::size_t> surface_of_node;
+      for(std::size_t s = 0; s < surfaces.size(); ++s)
+        for(const Quad& q : quads_of[s])
+          for(std::size_t v : q)
           {
-            given.points.push_back(points_[q[i]]);
-            nodes_of.back().push_back(q[i]);
+            const auto found = surface_of_node.emplace(v, s);
+            if(!found.second) group[root(s)] = root(found.first->second);
           }
-          l[i] = inserted.first->second;
-        }
-        given.quads.push_back(l);
-      }
-      report_.interfaces[k].quadrilaterals = given.quads.size();
-      if(on_target)
+      for(std::size_t r = 0; r < surfaces.size(); ++r)
       {
-        settings.given_target_meshes.push_back(std::move(given));
-        continue;
-      }
-      // The cap around a neighbour's face grades from that face's edges: a pin meshed finer (its
-      // own size, lowered for its small circle) would otherwise meet the plate's coarser quads
-      // in one step (measured on the randomized pins of make_assemblies.py --family: min 0.35-0.69).
-      for(const std::vector<std::size_t>& loop : border_loops_of_quads(given.quads))
-        for(std::size_t i = 0; i < loop.size(); ++i)
+        if(root(r) != r) continue;
+        Given_cap_mesh<Point_3> given;
+        std::vector<std::size_t> nodes;
+        std::map<std::size_t, std::size_t> local;
+        for(std::size_t s = 0; s < surfaces.size(); ++s)
         {
-          const Point_3& a = given.points[loop[i]];
-          const Point_3& b = given.points[loop[(i + 1) % loop.size()]];
-          settings.local_sizes.push_back({CGAL::midpoint(a, b), std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)))});
+          if(root(s) != r) continue;
+          for(const Quad& q : quads_of[s])
+          {
+            Quad l;
+            for(int i = 0; i < 4; ++i)
+            {
+              const auto inserted = local.emplace(q[i], given.points.size());
+              if(inserted.second)
+              {
+                given.points.push_back(points_[q[i]]);
+                nodes.push_back(q[i]);
+              }
+              l[i] = inserted.first->second;
+            }
+            given.quads.push_back(l);
+          }
         }
-      settings.given_source_meshes.push_back(std::move(given));
+        if(on_target)
+        {
+          settings.given_target_meshes.push_back(std::move(given));
+          given_target_nodes.push_back(std::move(nodes));
+          continue;
+        }
+        // The cap around a neighbour's face grades from that face's edges: a pin meshed finer (its
+        // own size, lowered for its small circle) would otherwise meet the plate's coarser quads
+        // in one step (measured on the randomized pins of make_assemblies.py --family: min 0.35-0.69).
+        for(const std::vector<std::size_t>& loop : border_loops_of_quads(given.quads))
+          for(std::size_t i = 0; i < loop.size(); ++i)
+          {
+            const Point_3& a = given.points[loop[i]];
+            const Point_3& b = given.points[loop[(i + 1) % loop.size()]];
+            settings.local_sizes.push_back({CGAL::midpoint(a, b), std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)))});
+          }
+        settings.given_source_meshes.push_back(std::move(given));
+        given_nodes.push_back(std::move(nodes));
+      }
     }
     if(!source_incoming.empty()) settings.source_near = point_on(p, side_of(source_incoming.front(), p).first);
     if(!target_incoming.empty()) settings.target_near = point_on(p, side_of(target_incoming.front(), p).first);
