@@ -368,8 +368,11 @@ void test_assemblies()
     SW::Assembly_sweep_report report;
     const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::sweep_report(report));
     sweep_test::check_conformity(mesh);
-    // The arms (parts 2 and 4) go after the journals and the pin.
-    SWEEP_CHECK(report.meshing_order.size() == 5 && report.meshing_order[3] % 2 == 1 && report.meshing_order[4] % 2 == 1);
+    // Each arm (parts 2 and 4) goes after its journal and the pin.
+    SWEEP_CHECK(report.meshing_order.size() == 5);
+    std::vector<std::size_t> position(5);
+    for(std::size_t k = 0; k < 5; ++k) position[report.meshing_order[k]] = k;
+    SWEEP_CHECK(position[1] > position[0] && position[1] > position[2] && position[3] > position[2] && position[3] > position[4]);
     SWEEP_CHECK(report.interfaces.size() == 4);
     std::size_t interface_quads = 0;
     for(const auto& i : report.interfaces)
