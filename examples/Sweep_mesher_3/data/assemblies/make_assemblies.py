@@ -108,8 +108,25 @@ def pillars_and_beam():
     occ.addBox(0, 0, 0, 1, 1, 1)
     occ.addBox(2, 0, 0, 1, 1, 1)
     occ.addBox(0, 0, 1, 3, 1, 0.5)
-    return dict(description="two pillars apart under a beam: each pillar's top reaches part of the beam's border",
-                supported=False, reason_words=["reaches part of a cap's border", "not supported yet"])
+    return dict(description="two pillars apart under a beam: each pillar's top reaches part of the beam's border, "
+                            "the rest of the beam's source cap is meshed between them")
+
+
+def pillar_under_the_middle():
+    occ = gmsh.model.occ
+    occ.addBox(1, 0, 0, 1, 1, 1)
+    occ.addBox(0, 0, 1, 3, 1, 0.5)
+    return dict(description="a pillar under the middle of a beam, as deep as the beam: the rest of the beam's cap is "
+                            "two pieces, each meshed on its own")
+
+
+def rib_on_plate_edge():
+    occ = gmsh.model.occ
+    occ.addBox(0, 0, 0, 3, 2, 0.4)
+    occ.addBox(0, 0, 0.4, 3, 0.3, 0.8)
+    occ.addCylinder(2.0, 1.2, 0.4, 0, 0, 0.6, 0.35)
+    return dict(description="a plate with a rib along one edge (flush with it) and a pin: the rib's foot reaches the "
+                            "plate's border along three sides, the pin's disc lies inside")
 
 
 def boxes_2x2():
@@ -198,6 +215,8 @@ ASSEMBLIES = [
     ("boxes_2x2", boxes_2x2, True),
     ("bridged_boxes", bridged_boxes, True),
     ("pillars_and_beam", pillars_and_beam, True),
+    ("pillar_under_the_middle", pillar_under_the_middle, True),
+    ("rib_on_plate_edge", rib_on_plate_edge, True),
     ("gear", gear, True),
     ("crank", crank, True),
     ("crank_with_overlapping_discs", crank_with_overlapping_discs, True),
@@ -210,6 +229,8 @@ ASSEMBLIES = [
     ("boxes_in_a_row_not_imprinted", boxes_in_a_row, False),
     ("boxes_around_a_corner_not_imprinted", boxes_around_a_corner, False),
     ("bridged_boxes_not_imprinted", bridged_boxes, False),
+    ("pillars_and_beam_not_imprinted", pillars_and_beam, False),
+    ("rib_on_plate_edge_not_imprinted", rib_on_plate_edge, False),
     ("gear_not_imprinted", lambda: not_imprinted_curved(gear), False),
     ("overlapping_boxes", overlapping_boxes, False),
 ]
@@ -343,8 +364,47 @@ def random_crank(rng):
     return dict(description="a crank of %d throw%s, journals of radius %.3f" % (throws, "s" if throws > 1 else "", rj))
 
 
+def random_beam(rng):
+    """A beam on 2 to 4 pillars at random places along it (0.2 apart at least, the first and last
+    flush with the beam's ends or not): each pillar as deep as the beam (its top reaches the
+    beam's border on two or three sides), flush with one face of it, or inset (0.15 from its
+    faces at least: narrower gaps than an element are a limit of the cap mesher, not the test)."""
+    occ = gmsh.model.occ
+    n = rng.randint(2, 4)
+    length, depth = rng.uniform(2.5, 5), rng.uniform(0.6, 1.4)
+    pillar_height, thickness = rng.uniform(0.5, 1.5), rng.uniform(0.2, 0.6)
+    widths = [rng.uniform(0.3, 0.8) for _ in range(n)]
+    ends = [0.0 if rng.random() < 0.5 else rng.uniform(0.15, 0.4) for _ in range(2)]
+    room = length - ends[0] - ends[1] - 0.2 * (n - 1) - 0.1  # the pillars and their gaps fit in the beam
+    if sum(widths) > room:
+        widths = [w * room / sum(widths) for w in widths]
+    free = length - sum(widths) - ends[0] - ends[1] - 0.2 * (n - 1)
+    # The free length goes to the gaps, and to the far end when the last pillar is not flush with it.
+    pieces = n if ends[1] > 0 else n - 1
+    cuts = sorted(rng.uniform(0, free) for _ in range(pieces - 1))
+    gaps = [0.2 + b - a for a, b in zip([0.0] + cuts, cuts + [free])][:n - 1]
+    x = ends[0]
+    styles = []
+    for k in range(n):
+        style = rng.choice(["deep", "flush", "inset"])
+        if style == "deep":
+            y0, d = 0.0, depth
+        elif style == "flush":
+            d = min(rng.uniform(0.3, 0.8) * depth, depth - 0.15)
+            y0 = 0.0 if rng.random() < 0.5 else depth - d
+        else:
+            d = min(rng.uniform(0.3, 0.7) * depth, depth - 0.3)
+            y0 = rng.uniform(0.15, depth - d - 0.15)
+        occ.addBox(x, y0, 0, widths[k], d, pillar_height)
+        styles.append(style)
+        x += widths[k] + (gaps[k] if k < n - 1 else 0)
+    occ.addBox(0, 0, pillar_height, length, depth, thickness)
+    return dict(description="a beam %.2f x %.2f x %.2f on %d pillars (%s)" % (length, depth, thickness, n, ", ".join(styles)))
+
+
 FAMILY_KINDS = [("stack", random_stack), ("pins", random_pins), ("tube", random_tube), ("gear", random_gear),
-                ("row", random_row), ("crank", random_crank)]
+                ("row", random_row), ("crank", random_crank),
+                ("beam", random_beam)]
 DEFAULT_FAMILY_KINDS = ["stack", "pins", "tube", "gear", "row"]
 
 
@@ -423,7 +483,7 @@ def main():
     ap.add_argument("--family", type=int, default=0, metavar="N",
                     help="write N random assemblies instead (case k: kind k modulo the number of kinds, random.Random(k))")
     ap.add_argument("--kinds", default=",".join(DEFAULT_FAMILY_KINDS),
-                    help="with --family: the kinds, in turn (default %(default)s; also: crank)")
+                    help="with --family: the kinds, in turn (default %(default)s; also: crank, beam)")
     ap.add_argument("--not-imprinted", action="store_true",
                     help="with --family: each part triangulated on its own (the gears, whose teeth touch the hub "
                          "along its curved wall, are then to be refused)")

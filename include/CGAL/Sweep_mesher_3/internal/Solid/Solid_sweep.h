@@ -32,7 +32,9 @@
 #include <array>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -111,6 +113,13 @@ class Solid_sweep
   {
     std::vector<Vertex_index> bottom, top, left, right;
     bool annular = false;
+  };
+
+  // A given mesh's border loop that lies inside the source cap.
+  struct Given_loop
+  {
+    std::size_t mesh;
+    std::vector<std::size_t> nodes;
   };
 
 public:
@@ -413,16 +422,23 @@ private:
     given_bottoms_.assign(curves_.size(), {});
     for(std::size_t b = 0; b < curves_.size(); ++b) given_bottoms_[b].assign(curves_[b].size(), std::nullopt);
     imprint_loops_.clear();
+    partial_given_ = false;
+    partial_on_face_.clear();
+    given_border_edges_.clear();
+    bottom_given_nodes_.assign(curves_.size(), {});
+    for(std::size_t b = 0; b < curves_.size(); ++b) bottom_given_nodes_[b].assign(curves_[b].size(), {});
     const auto& given = settings_.given_source_meshes;
     if(given.empty()) return;
     const double tolerance = 1e-7 * solid_diagonal();
     std::vector<std::vector<std::vector<Eigen::Vector3d>>> bottom(curves_.size());
     std::vector<std::vector<std::vector<std::pair<double, Polyline_position>>>> on_curve(curves_.size());
+    std::vector<std::vector<std::vector<Given_node_on_curve>>> identified(curves_.size());
     for(std::size_t b = 0; b < curves_.size(); ++b)
       for(const Face_curves& c : curves_[b])
       {
         bottom[b].push_back(polyline_of(solid_, c.bottom));
         on_curve[b].emplace_back();
+        identified[b].emplace_back();
       }
     for(std::size_t g = 0; g < given.size(); ++g)
     {
@@ -443,16 +459,39 @@ private:
               const std::vector<double> length = cumulative_arc_lengths(bottom[b][q]);
               const Polyline_position& x = at.first;
               on_curve[b][q].emplace_back((1 - x.t) * length[x.segment] + x.t * length[x.segment + 1], x);
+              identified[b][q].push_back({on_curve[b][q].back().first, x, g, node});
               found = true;
             }
           on_border += found ? 1 : 0;
         }
         if(on_border == 0) imprint_loops_.push_back({g, loop});
-        else if(on_border != loop.size())
-          throw given_mesh_error("touch the cap's boundary at " + std::to_string(on_border) + " of their " +
-                                 std::to_string(loop.size()) + " border nodes only (a shared face that reaches part of a "
-                                 "cap's border is not supported yet)");
+        else if(on_border != loop.size()) partial_given_ = true;
+        for(std::size_t i = 0; i < loop.size(); ++i)
+          given_border_edges_.insert(border_edge_key(g, loop[i], loop[(i + 1) % loop.size()]));
       }
+    }
+    // A given mesh that reaches part of the cap's border (a pillar's top under a beam): the
+    // cap's boundary nodes and the rest of the cap are made once the element size is known
+    // (fill_partly_given_bottoms(), mesh_rest_of_partly_given_cap()).
+    if(partial_given_)
+    {
+      imprint_loops_.clear();
+      for(std::size_t b = 0; b < curves_.size(); ++b)
+        for(std::size_t q = 0; q < curves_[b].size(); ++q)
+          if(!identified[b][q].empty() && curves_[b][q].annular)
+            throw given_mesh_error("reach part of a closed boundary loop of the cap (a shared face that reaches part of a "
+                                   "cap's border is supported along mappable linking faces only)");
+      for(auto& band : identified)
+        for(auto& nodes : band)
+        {
+          std::sort(nodes.begin(), nodes.end(), [](const auto& x, const auto& y) { return x.s < y.s; });
+          std::vector<Given_node_on_curve> distinct;
+          for(const auto& node : nodes)
+            if(distinct.empty() || node.s - distinct.back().s > tolerance) distinct.push_back(node);
+          nodes.swap(distinct);
+        }
+      partial_on_face_ = std::move(identified);
+      return;
     }
     for(std::size_t b = 0; b < curves_.size(); ++b)
     {
@@ -533,6 +572,7 @@ private:
     double linking_length = 0;
     std::size_t linking_edges = 0;
     counts_.clear();
+    if(partial_given_) fill_partly_given_bottoms();
     for(const auto& band_curves : curves_)
     {
       // In elements of the local size: the counts below are then for a unit size. The finer
@@ -560,6 +600,148 @@ private:
            : std::max<std::size_t>(1, std::size_t(std::llround(linking_length / double(linking_edges) / h_)));
     report_.layers = m_;
     choose_ring_strip();
+  }
+
+  // The bottom nodes of the linking faces where given meshes reach part of the cap's border:
+  // the given nodes where the given meshes' border runs along the face, and between them (and
+  // to the face's corners) nodes of this sweep's own, as many as the local size asks. Each loop
+  // that will bound the rest of the cap must have an even number of edges (a quad mesh needs
+  // it): where one is odd, its longest gap gets one more node.
+  void fill_partly_given_bottoms()
+  {
+    const double tolerance = 1e-7 * solid_diagonal();
+    struct Face_stops
+    {
+      std::vector<Given_node_on_curve> stops;
+      std::vector<std::size_t> gap_nodes; // own intervals of each run between stops; 0: a given run
+      std::vector<double> length;
+    };
+    std::vector<std::vector<Face_stops>> faces(curves_.size());
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+      for(std::size_t q = 0; q < curves_[b].size(); ++q)
+      {
+        faces[b].emplace_back();
+        const std::vector<Given_node_on_curve>& nodes = partial_on_face_[b][q];
+        if(nodes.empty()) continue;
+        Face_stops& f = faces[b].back();
+        const std::vector<Eigen::Vector3d> polyline = polyline_of(solid_, curves_[b][q].bottom);
+        f.length = cumulative_arc_lengths(polyline);
+        const double total = f.length.back();
+        const Given_node_on_curve corner{0., Polyline_position{0, 0.}, std::size_t(-1), std::size_t(-1)};
+        if(nodes.front().s > tolerance) f.stops.push_back(corner);
+        f.stops.insert(f.stops.end(), nodes.begin(), nodes.end());
+        if(nodes.back().s < total - tolerance) f.stops.push_back({total, corner.x, std::size_t(-1), std::size_t(-1)});
+        f.stops.front().x = Polyline_position{0, 0.};
+        f.stops.back().x = Polyline_position{polyline.size() - 2, 1.};
+        f.gap_nodes.assign(f.stops.size() - 1, 0);
+        for(std::size_t k = 0; k + 1 < f.stops.size(); ++k)
+        {
+          const Given_node_on_curve &a = f.stops[k], &c = f.stops[k + 1];
+          if(a.mesh != std::size_t(-1) && a.mesh == c.mesh && given_border_edges_.count(border_edge_key(a.mesh, a.node, c.node)))
+            continue;
+          const Polyline_position at = position_at_arc_length_fraction(f.length, 0.5 * (a.s + c.s) / total);
+          const Eigen::Vector3d x = (1 - at.t) * polyline[at.segment] + at.t * polyline[at.segment + 1];
+          f.gap_nodes[k] = std::max<std::size_t>(1, std::size_t(std::llround((c.s - a.s) / local_size(x))));
+        }
+      }
+    make_rest_loops_even(faces);
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+      for(std::size_t q = 0; q < curves_[b].size(); ++q)
+      {
+        const Face_stops& f = faces[b][q];
+        if(f.stops.empty()) continue;
+        std::vector<Polyline_position> positions;
+        std::vector<std::pair<std::size_t, std::size_t>> identities;
+        for(std::size_t k = 0; k < f.stops.size(); ++k)
+        {
+          positions.push_back(f.stops[k].x);
+          identities.emplace_back(f.stops[k].mesh, f.stops[k].node);
+          if(k + 1 == f.stops.size()) break;
+          for(std::size_t i = 1; i < f.gap_nodes[k]; ++i)
+          {
+            const double at = f.stops[k].s + (f.stops[k + 1].s - f.stops[k].s) * double(i) / double(f.gap_nodes[k]);
+            positions.push_back(position_at_arc_length_fraction(f.length, at / f.length.back()));
+            identities.emplace_back(std::size_t(-1), std::size_t(-1));
+          }
+        }
+        given_bottoms_[b][q] = positions;
+        bottom_given_nodes_[b][q] = identities;
+      }
+  }
+
+  // The loops of the rest of the cap as a graph before its own nodes exist: given nodes and the
+  // faces' corners, joined by the faces' gaps (as many edges as their own intervals), by the faces
+  // without given nodes (even counts, so that they do not change a loop's parity) and by the
+  // given meshes' border edges that do not run along the cap's boundary. Each cycle with an odd
+  // number of edges gets one more node in its longest gap.
+  template <class FaceStops>
+  void make_rest_loops_even(std::vector<std::vector<FaceStops>>& faces) const
+  {
+    typedef std::pair<std::size_t, std::size_t> Node; // (given mesh, node), or (own_base, solid vertex)
+    const std::size_t own_base = std::size_t(-1) / 2;
+    struct Edge
+    {
+      Node a, c;
+      std::size_t edges;        // its number of mesh edges (parity only, for the even faces)
+      std::size_t b, q, k;      // the gap it is, or b = -1
+      double length;
+    };
+    std::vector<Edge> edges;
+    std::set<std::array<std::size_t, 3>> along_border;
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+      for(std::size_t q = 0; q < curves_[b].size(); ++q)
+      {
+        const Face_curves& c = curves_[b][q];
+        const Node first(own_base, std::size_t(c.bottom.front())), last(own_base, std::size_t(c.bottom.back()));
+        const auto& f = faces[b][q];
+        if(f.stops.empty())
+        {
+          edges.push_back({first, last, 0, std::size_t(-1), 0, 0, 0.});
+          continue;
+        }
+        const auto node_of = [&](std::size_t k) {
+          const Given_node_on_curve& s = f.stops[k];
+          return s.mesh != std::size_t(-1) ? Node(s.mesh, s.node) : (k == 0 ? first : last);
+        };
+        for(std::size_t k = 0; k + 1 < f.stops.size(); ++k)
+        {
+          if(f.gap_nodes[k] == 0)
+            along_border.insert(border_edge_key(f.stops[k].mesh, f.stops[k].node, f.stops[k + 1].node));
+          else
+            edges.push_back({node_of(k), node_of(k + 1), f.gap_nodes[k], b, q, k, f.stops[k + 1].s - f.stops[k].s});
+        }
+      }
+    for(const std::array<std::size_t, 3>& e : given_border_edges_)
+      if(!along_border.count(e)) edges.push_back({Node(e[0], e[1]), Node(e[0], e[2]), 1, std::size_t(-1), 0, 0, 0.});
+    std::map<Node, std::vector<std::size_t>> at;
+    for(std::size_t e = 0; e < edges.size(); ++e)
+    {
+      at[edges[e].a].push_back(e);
+      at[edges[e].c].push_back(e);
+    }
+    for(const auto& entry : at)
+      if(entry.second.size() != 2)
+        throw given_mesh_error("meet the cap's border, or each other, at single nodes (not supported yet)");
+    std::vector<bool> used(edges.size(), false);
+    for(std::size_t start = 0; start < edges.size(); ++start)
+    {
+      if(used[start]) continue;
+      std::size_t total = 0, longest = std::size_t(-1), e = start;
+      Node node = edges[start].a;
+      do
+      {
+        used[e] = true;
+        total += edges[e].edges;
+        if(edges[e].b != std::size_t(-1) && (longest == std::size_t(-1) || edges[e].length > edges[longest].length)) longest = e;
+        node = edges[e].a == node ? edges[e].c : edges[e].a;
+        const std::vector<std::size_t>& next = at.at(node);
+        e = next[0] == e ? next[1] : next[0];
+      } while(e != start);
+      if(total % 2 == 0) continue;
+      if(longest == std::size_t(-1))
+        throw given_mesh_error("leave a region of the cap with an odd number of boundary edges and no free side to fix it");
+      ++faces[edges[longest].b][edges[longest].q].gap_nodes[edges[longest].k];
+    }
   }
 
   // A single imprint inside a round cap (a shaft's end disc on a slightly wider one) leaves a
@@ -678,11 +860,13 @@ private:
   {
     source_loops_uv_.clear();
     target_loops_uv_.clear();
+    source_loop_given_nodes_.clear();
     for(std::size_t b = 0; b < curves_.size(); ++b)
     {
       std::vector<typename Mesher::Linking_side> sides;
       source_loops_uv_.emplace_back();
       target_loops_uv_.emplace_back();
+      source_loop_given_nodes_.emplace_back();
       for(std::size_t q = 0; q < curves_[b].size(); ++q)
       {
         const Face_curves& c = curves_[b][q];
@@ -693,6 +877,10 @@ private:
         // Each side's bottom (top) but its last node, which starts the next side.
         source_loops_uv_.back().insert(source_loops_uv_.back().end(), source_uv.begin(), source_uv.end() - 1);
         target_loops_uv_.back().insert(target_loops_uv_.back().end(), target_uv.begin(), target_uv.end() - 1);
+        const auto& identities = bottom_given_nodes_.empty() ? std::vector<std::pair<std::size_t, std::size_t>>() : bottom_given_nodes_[b][q];
+        for(std::size_t i = 0; i + 1 < source_uv.size(); ++i)
+          source_loop_given_nodes_.back().push_back(i < identities.size() ? identities[i]
+                                                                          : std::make_pair(std::size_t(-1), std::size_t(-1)));
       }
       mesher_.add_linking_band(sides);
     }
@@ -849,46 +1037,63 @@ private:
     for(std::size_t g = own_meshes; g < given.size(); ++g) given_uv[g] = target_meshes_source_uv_[g - own_meshes];
     std::vector<Given_loop> imprints = imprint_loops_;
     imprints.insert(imprints.end(), target_imprint_loops_.begin(), target_imprint_loops_.end());
+    // The loops that bound the rest of the cap, and the given node (mesh, node) that each of
+    // their nodes is, or (-1, -1) for a node of the cap's own.
     std::vector<std::vector<Point_2>> loops;
+    std::vector<std::vector<std::pair<std::size_t, std::size_t>>> loop_nodes;
     Paired_boundary_angles paired;
-    for(std::size_t b = 0; b < curves_.size(); ++b)
-      if(!given_bottoms_[b].front())
-      {
-        loops.push_back(source_loops_uv_[b]);
-        paired.angles.push_back(target_angles.angles[b]);
-      }
-    const std::size_t band_loops = loops.size();
-    if(imprints.empty() && band_loops > 0 && band_loops < curves_.size())
-      throw given_mesh_error("cover some of the cap's boundary loops and leave others: they would cover a hole of the cap");
-    for(const Given_loop& imprint : imprints)
+    if(partial_given_)
     {
-      loops.emplace_back();
-      for(std::size_t node : imprint.nodes) loops.back().push_back(given_uv[imprint.mesh][node]);
+      rest_loops_of_partly_given_cap(given_uv, imprints, loops, loop_nodes);
+      paired.angles = interior_angles_of_uv_loops(loops);
     }
-    if(!imprints.empty())
+    else
     {
-      const std::vector<std::vector<double>> own = interior_angles_of_uv_loops(loops);
-      paired.angles.insert(paired.angles.end(), own.begin() + band_loops, own.end());
+      for(std::size_t b = 0; b < curves_.size(); ++b)
+        if(!given_bottoms_[b].front())
+        {
+          loops.push_back(source_loops_uv_[b]);
+          loop_nodes.emplace_back(loops.back().size(), std::make_pair(std::size_t(-1), std::size_t(-1)));
+          paired.angles.push_back(target_angles.angles[b]);
+        }
+      const std::size_t band_loops = loops.size();
+      if(imprints.empty() && band_loops > 0 && band_loops < curves_.size())
+        throw given_mesh_error("cover some of the cap's boundary loops and leave others: they would cover a hole of the cap");
+      for(const Given_loop& imprint : imprints)
+      {
+        loops.emplace_back();
+        loop_nodes.emplace_back();
+        for(std::size_t node : imprint.nodes)
+        {
+          loops.back().push_back(given_uv[imprint.mesh][node]);
+          loop_nodes.back().emplace_back(imprint.mesh, node);
+        }
+      }
+      if(!imprints.empty())
+      {
+        const std::vector<std::vector<double>> own = interior_angles_of_uv_loops(loops);
+        paired.angles.insert(paired.angles.end(), own.begin() + band_loops, own.end());
+      }
     }
     source_mesh_ = Mesh();
     Quad_mesh_of_uv_domain_report rest;
     if(ring_strip_band_) rest = mesh_ring_strip(loops);
+    else if(partial_given_ && !loops.empty()) rest = mesh_pieces_of_rest(loops, size_at, paired);
     else if(!loops.empty()) rest = make_quad_mesh_of_uv_domain(source_mesh_, loops, size_at, *source_cap_, paired);
     auto uv = source_mesh_.template add_property_map<Vertex_index, Point_2>("v:uv", Point_2(0, 0)).first;
     given_node_of_source_node_.assign(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
     std::vector<std::vector<Vertex_index>> vertex_of(given.size());
     for(std::size_t g = 0; g < given.size(); ++g) vertex_of[g].assign(given[g].points.size(), Mesh::null_vertex());
-    for(std::size_t k = band_loops; k < loops.size(); ++k)
-    {
-      const Given_loop& imprint = imprints[k - band_loops];
-      for(std::size_t i = 0; i < imprint.nodes.size(); ++i)
+    for(std::size_t k = 0; k < loops.size(); ++k)
+      for(std::size_t i = 0; i < loop_nodes[k].size(); ++i)
       {
+        const auto [mesh, node] = loop_nodes[k][i];
+        if(mesh == std::size_t(-1)) continue;
         const Vertex_index v(Vertex_index(rest.loop_first_vertex[k] + i));
-        vertex_of[imprint.mesh][imprint.nodes[i]] = v;
-        source_mesh_.point(v) = given[imprint.mesh].points[imprint.nodes[i]];
-        given_node_of_source_node_[std::size_t(v)] = {imprint.mesh, imprint.nodes[i]};
+        vertex_of[mesh][node] = v;
+        source_mesh_.point(v) = given[mesh].points[node];
+        given_node_of_source_node_[std::size_t(v)] = {mesh, node};
       }
-    }
     // The given quads turn the way the cap's own do (counterclockwise in uv when there are none).
     double own_sign = 1;
     for(auto f : source_mesh_.faces())
@@ -944,6 +1149,145 @@ private:
       given_node_of_target_node_[v] = {at.first - own_meshes, at.second};
       at = {std::size_t(-1), std::size_t(-1)};
     }
+  }
+
+  // The rest of a cap that given meshes cover in part, reaching its border (two pillars' tops
+  // under a beam): it is bounded by the cap's boundary edges that no given mesh runs along and by
+  // the given meshes' border edges that do not run along the cap's boundary, chained into loops
+  // (in any direction: the cap mesher orients them); the images of the target's given meshes
+  // are holes of it. It must be one region: the largest loop holds the others.
+  void rest_loops_of_partly_given_cap(const std::vector<std::vector<Point_2>>& given_uv, const std::vector<Given_loop>& images,
+                                      std::vector<std::vector<Point_2>>& loops,
+                                      std::vector<std::vector<std::pair<std::size_t, std::size_t>>>& loop_nodes) const
+  {
+    typedef std::pair<std::size_t, std::size_t> Node; // (given mesh, node), or (own_base + band, index on its loop)
+    const std::size_t own_base = std::size_t(-1) / 2;
+    const auto node_of = [&](std::size_t b, std::size_t i) {
+      const Node& given = source_loop_given_nodes_[b][i];
+      return given.first != std::size_t(-1) ? given : Node(own_base + b, i);
+    };
+    const auto uv_of = [&](const Node& n) {
+      return n.first < own_base ? given_uv[n.first][n.second] : source_loops_uv_[n.first - own_base][n.second];
+    };
+    std::map<Node, std::vector<Node>> neighbours;
+    const auto add_edge = [&](const Node& a, const Node& c) {
+      neighbours[a].push_back(c);
+      neighbours[c].push_back(a);
+    };
+    std::set<std::array<std::size_t, 3>> along_border;
+    for(std::size_t b = 0; b < source_loops_uv_.size(); ++b)
+      for(std::size_t i = 0; i < source_loops_uv_[b].size(); ++i)
+      {
+        const Node a = node_of(b, i), c = node_of(b, (i + 1) % source_loops_uv_[b].size());
+        if(a.first < own_base && a.first == c.first && given_border_edges_.count(border_edge_key(a.first, a.second, c.second)))
+          along_border.insert(border_edge_key(a.first, a.second, c.second));
+        else
+          add_edge(a, c);
+      }
+    for(const std::array<std::size_t, 3>& e : given_border_edges_)
+      if(!along_border.count(e)) add_edge(Node(e[0], e[1]), Node(e[0], e[2]));
+    for(const auto& entry : neighbours)
+      if(entry.second.size() != 2)
+        throw given_mesh_error("meet the cap's border, or each other, at single nodes (not supported yet)");
+    std::set<Node> visited;
+    for(const auto& entry : neighbours)
+    {
+      if(visited.count(entry.first)) continue;
+      loops.emplace_back();
+      loop_nodes.emplace_back();
+      Node previous = entry.first, at = entry.first;
+      do
+      {
+        visited.insert(at);
+        loops.back().push_back(uv_of(at));
+        loop_nodes.back().push_back(at.first < own_base ? at : Node(std::size_t(-1), std::size_t(-1)));
+        const std::vector<Node>& next = neighbours.at(at);
+        const Node step = (loops.back().size() > 1 && next[0] == previous) ? next[1] : next[0];
+        previous = at;
+        at = step;
+      } while(at != entry.first);
+    }
+    for(const Given_loop& image : images)
+    {
+      loops.emplace_back();
+      loop_nodes.emplace_back();
+      for(std::size_t node : image.nodes)
+      {
+        loops.back().push_back(given_uv[image.mesh][node]);
+        loop_nodes.back().emplace_back(image.mesh, node);
+      }
+    }
+  }
+
+  // The pieces of the rest of a cap (a pillar under the middle of a beam leaves two): each outer
+  // loop (inside no other) with the loops that lie inside it and in no smaller outer loop.
+  static std::vector<std::vector<std::size_t>> pieces_of_rest(const std::vector<std::vector<Point_2>>& loops)
+  {
+    std::vector<std::size_t> outers;
+    for(std::size_t k = 0; k < loops.size(); ++k)
+    {
+      bool inside_another = false;
+      for(std::size_t l = 0; l < loops.size() && !inside_another; ++l)
+        inside_another = l != k && is_inside_uv_loop(loops[k].front(), loops[l]);
+      if(!inside_another) outers.push_back(k);
+    }
+    std::vector<std::vector<std::size_t>> pieces;
+    for(std::size_t k : outers) pieces.push_back({k});
+    for(std::size_t k = 0; k < loops.size(); ++k)
+    {
+      if(std::count(outers.begin(), outers.end(), k)) continue;
+      std::size_t best = outers.size();
+      for(std::size_t o = 0; o < outers.size(); ++o)
+        if(is_inside_uv_loop(loops[k].front(), loops[outers[o]]) &&
+           (best == outers.size() || std::abs(signed_area(loops[outers[o]])) < std::abs(signed_area(loops[outers[best]]))))
+          best = o;
+      if(best == outers.size()) throw given_mesh_error("leave loops of the cap's rest inside each other (not supported)");
+      pieces[best].push_back(k);
+    }
+    return pieces;
+  }
+
+  // The cap mesher on each piece of the rest, into the source mesh; the report's loop k is loop k
+  // of `loops`.
+  template <class SizeAt>
+  Quad_mesh_of_uv_domain_report mesh_pieces_of_rest(const std::vector<std::vector<Point_2>>& loops, const SizeAt& size_at,
+                                                    const Paired_boundary_angles& paired)
+  {
+    const std::vector<std::vector<std::size_t>> pieces = pieces_of_rest(loops);
+    if(pieces.size() == 1 && pieces.front().size() == loops.size() && pieces.front().front() == 0)
+      return make_quad_mesh_of_uv_domain(source_mesh_, loops, size_at, *source_cap_, paired);
+    Quad_mesh_of_uv_domain_report all;
+    all.loop_first_vertex.assign(loops.size(), 0);
+    auto uv = source_mesh_.template add_property_map<Vertex_index, Point_2>("v:uv", Point_2(0, 0)).first;
+    for(const std::vector<std::size_t>& piece : pieces)
+    {
+      std::vector<std::vector<Point_2>> piece_loops;
+      Paired_boundary_angles piece_paired;
+      for(std::size_t k : piece)
+      {
+        piece_loops.push_back(loops[k]);
+        piece_paired.angles.push_back(paired.angles[k]);
+      }
+      Mesh part;
+      const Quad_mesh_of_uv_domain_report r = make_quad_mesh_of_uv_domain(part, piece_loops, size_at, *source_cap_, piece_paired);
+      const auto part_uv = part.template property_map<Vertex_index, Point_2>("v:uv").first;
+      const std::size_t offset = source_mesh_.number_of_vertices();
+      for(Vertex_index v : part.vertices()) uv[source_mesh_.add_vertex(part.point(v))] = part_uv[v];
+      for(auto f : part.faces())
+      {
+        std::vector<Vertex_index> corners;
+        for(Vertex_index v : vertices_around_face(part.halfedge(f), part)) corners.push_back(Vertex_index(offset + std::size_t(v)));
+        if(source_mesh_.add_face(corners) == Mesh::null_face()) throw given_mesh_error("leave pieces whose quads could not be joined");
+      }
+      for(std::size_t i = 0; i < piece.size(); ++i) all.loop_first_vertex[piece[i]] = offset + r.loop_first_vertex[i];
+      all.number_of_quads += r.number_of_quads;
+    }
+    return all;
+  }
+
+  static std::array<std::size_t, 3> border_edge_key(std::size_t mesh, std::size_t a, std::size_t b)
+  {
+    return {mesh, (std::min)(a, b), (std::max)(a, b)};
   }
 
   static Sweep_error given_target_mesh_error(const std::string& what)
@@ -1112,14 +1456,22 @@ private:
   Mesher mesher_;
   std::vector<std::vector<Point_2>> source_loops_uv_, target_loops_uv_;
   Mesh source_mesh_;
-  // A given mesh's border loop that lies inside the source cap.
-  struct Given_loop
-  {
-    std::size_t mesh;
-    std::vector<std::size_t> nodes;
-  };
   std::vector<std::vector<std::optional<std::vector<Polyline_position>>>> given_bottoms_; // by band and face
   std::vector<Given_loop> imprint_loops_;
+  // Given meshes that reach part of the cap's border: their nodes on each face's bottom curve
+  // (arc length, position, mesh, node), their border edges, and the given node of each bottom
+  // node and of each source loop node ((-1, -1) for the sweep's own).
+  struct Given_node_on_curve
+  {
+    double s;
+    Polyline_position x;
+    std::size_t mesh, node;
+  };
+  bool partial_given_ = false;
+  std::vector<std::vector<std::vector<Given_node_on_curve>>> partial_on_face_;
+  std::set<std::array<std::size_t, 3>> given_border_edges_;
+  std::vector<std::vector<std::vector<std::pair<std::size_t, std::size_t>>>> bottom_given_nodes_;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> source_loop_given_nodes_;
   std::optional<std::size_t> ring_strip_band_; // the band whose ring to the imprint is one row of quads
   std::vector<std::pair<std::size_t, std::size_t>> given_node_of_source_node_, given_node_of_target_node_;
   // The source cap's given meshes: the neighbours' on it, then the images of those on the target.
