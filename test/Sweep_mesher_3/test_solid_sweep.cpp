@@ -395,6 +395,29 @@ void test_assemblies()
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(assembly_parts("crank_with_overlapping_discs", 3)),
                             "their imprints overlap across the sweep");
   }
+  // Neighbours' faces that reach part of a cap's border: two pillars apart under a beam. The
+  // beam's source cap takes both pillars' tops as they are and meshes the rest between them;
+  // a pillar under the middle leaves the rest in two pieces, each meshed on its own.
+  for(const auto& [name, parts_count] : {std::make_pair("pillars_and_beam", 3), std::make_pair("pillar_under_the_middle", 2)})
+  {
+    const std::vector<Mesh> parts = assembly_parts(name, std::size_t(parts_count));
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    std::set<Point_3> distinct(mesh.points().begin(), mesh.points().end());
+    SWEEP_CHECK(distinct.size() == mesh.number_of_vertices());
+    // The beam (the last part) is meshed last; its source cap holds the pillars' top quads.
+    SWEEP_CHECK(report.meshing_order.back() == parts.size() - 1);
+    std::size_t interface_quads = 0;
+    for(const auto& i : report.interfaces) interface_quads += i.quadrilaterals;
+    SWEEP_CHECK(report.parts.back().source_quads > interface_quads);
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    std::cout << "  " << name << ": " << mesh.number_of_hexahedra() << " hexahedra, min " << quality.min_scaled_jacobian << std::endl;
+    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.6); // measured 0.667 for both
+    double volume = 0;
+    for(const Mesh& part : parts) volume += CGAL::Polygon_mesh_processing::volume(part);
+    SWEEP_CHECK(std::abs(enclosed_volume(mesh) / volume - 1) < 1e-6);
+  }
   // Refused, with the parts named: touching along curved faces without sharing triangles; a
   // part that meets meshed parts on two faces; a part given twice (its triangles bound both on
   // the same side); two boxes that overlap.

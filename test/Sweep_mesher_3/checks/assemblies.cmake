@@ -43,3 +43,15 @@ if(TARGET sweep_mesh)
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds crank --not-imprinted)
   set_tests_properties(assembly_family_cranks assembly_family_cranks_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()
+
+# assembly_family_beams: 12 random beams on 2 to 4 pillars (make_assemblies.py --family 12 --kinds
+# beam: pillars as deep as the beam, flush with one of its faces, or inset; the end ones flush
+# with the beam's ends or not), so that the pillars' tops reach part of the beam's cap border;
+# imprinted, then triangulated one by one, with the same checks.
+if(TARGET sweep_mesh)
+  add_test(NAME assembly_family_beams
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds beam)
+  add_test(NAME assembly_family_beams_not_imprinted
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds beam --not-imprinted)
+  set_tests_properties(assembly_family_beams assembly_family_beams_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()
