@@ -1020,20 +1020,9 @@ private:
   {
     const auto& given = source_given_;
     const std::size_t own_meshes = settings_.given_source_meshes.size(); // the others come from the target
-    const double tolerance = 1e-6 * solid_diagonal();
     std::vector<std::vector<Point_2>> given_uv(given.size());
     for(std::size_t g = 0; g < own_meshes; ++g)
-      for(const Point_3& p : given[g].points)
-      {
-        const auto at = uv_of_point_on_patch(*source_cap_, p);
-        if(at.second > tolerance)
-        {
-          std::ostringstream msg;
-          msg << "do not lie on it (a node is " << at.second / solid_diagonal() << " of the part's diagonal away)";
-          throw given_mesh_error(msg.str());
-        }
-        given_uv[g].push_back(at.first);
-      }
+      for(const Point_3& p : given[g].points) given_uv[g].push_back(uv_of_given_node(*source_cap_, p, given_mesh_error));
     for(std::size_t g = own_meshes; g < given.size(); ++g) given_uv[g] = target_meshes_source_uv_[g - own_meshes];
     std::vector<Given_loop> imprints = imprint_loops_;
     imprints.insert(imprints.end(), target_imprint_loops_.begin(), target_imprint_loops_.end());
@@ -1059,16 +1048,7 @@ private:
       const std::size_t band_loops = loops.size();
       if(imprints.empty() && band_loops > 0 && band_loops < curves_.size())
         throw given_mesh_error("cover some of the cap's boundary loops and leave others: they would cover a hole of the cap");
-      for(const Given_loop& imprint : imprints)
-      {
-        loops.emplace_back();
-        loop_nodes.emplace_back();
-        for(std::size_t node : imprint.nodes)
-        {
-          loops.back().push_back(given_uv[imprint.mesh][node]);
-          loop_nodes.back().emplace_back(imprint.mesh, node);
-        }
-      }
+      append_given_loops(imprints, given_uv, loops, loop_nodes);
       if(!imprints.empty())
       {
         const std::vector<std::vector<double>> own = interior_angles_of_uv_loops(loops);
@@ -1207,14 +1187,23 @@ private:
         at = step;
       } while(at != entry.first);
     }
-    for(const Given_loop& image : images)
+    append_given_loops(images, given_uv, loops, loop_nodes);
+  }
+
+  // Appends given meshes' border loops inside the cap (imprints, or the images of the target's
+  // given meshes) to the loops of the cap's rest, their nodes being the given ones.
+  static void append_given_loops(const std::vector<Given_loop>& given_loops, const std::vector<std::vector<Point_2>>& given_uv,
+                                 std::vector<std::vector<Point_2>>& loops,
+                                 std::vector<std::vector<std::pair<std::size_t, std::size_t>>>& loop_nodes)
+  {
+    for(const Given_loop& loop : given_loops)
     {
       loops.emplace_back();
       loop_nodes.emplace_back();
-      for(std::size_t node : image.nodes)
+      for(std::size_t node : loop.nodes)
       {
-        loops.back().push_back(given_uv[image.mesh][node]);
-        loop_nodes.back().emplace_back(image.mesh, node);
+        loops.back().push_back(given_uv[loop.mesh][node]);
+        loop_nodes.back().emplace_back(loop.mesh, node);
       }
     }
   }
@@ -1290,6 +1279,20 @@ private:
     return {mesh, (std::min)(a, b), (std::max)(a, b)};
   }
 
+  // The parameter of a given node on a cap; a node that is not on it is refused with `error`.
+  template <class MakeError>
+  Point_2 uv_of_given_node(const Patch_surface& cap, const Point_3& p, const MakeError& error) const
+  {
+    const auto at = uv_of_point_on_patch(cap, p);
+    if(at.second > 1e-6 * solid_diagonal())
+    {
+      std::ostringstream msg;
+      msg << "do not lie on it (a node is " << at.second / solid_diagonal() << " of the part's diagonal away)";
+      throw error(msg.str());
+    }
+    return at.first;
+  }
+
   static Sweep_error given_target_mesh_error(const std::string& what)
   {
     return Sweep_error(Error_code::ASSEMBLY_MISMATCH, "the neighbour's quadrilaterals on the target cap " + what);
@@ -1341,14 +1344,8 @@ private:
       target_meshes_target_uv_.emplace_back();
       for(const Point_3& p : given[g].points)
       {
-        const auto at = uv_of_point_on_patch(*target_cap_, p);
-        if(at.second > tolerance)
-        {
-          std::ostringstream msg;
-          msg << "do not lie on it (a node is " << at.second / solid_diagonal() << " of the part's diagonal away)";
-          throw given_target_mesh_error(msg.str());
-        }
-        const Eigen::Vector2d back = inverse * (to_eigen_2(at.first) - psi.target_centroid) + psi.source_centroid;
+        const Point_2 target_uv_of_node = uv_of_given_node(*target_cap_, p, given_target_mesh_error);
+        const Eigen::Vector2d back = inverse * (to_eigen_2(target_uv_of_node) - psi.target_centroid) + psi.source_centroid;
         const Point_2 su(back[0], back[1]);
         const std::optional<Point_3> x = source_cap_->point_if_in_domain(su);
         if(!x)
@@ -1356,7 +1353,7 @@ private:
                                         "(the caps are too far from affine images of each other there)");
         image.points.push_back(*x);
         target_meshes_source_uv_.back().push_back(su);
-        target_meshes_target_uv_.back().push_back(at.first);
+        target_meshes_target_uv_.back().push_back(target_uv_of_node);
       }
       for(const std::vector<std::size_t>& loop : loops)
       {
