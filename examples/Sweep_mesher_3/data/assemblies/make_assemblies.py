@@ -185,6 +185,16 @@ def crank_with_overlapping_discs():
                 supported=False, reason_words=["overlap", "across the sweep", "not supported yet"])
 
 
+def shaft_with_a_collar():
+    occ = gmsh.model.occ
+    occ.addCylinder(0, 0, 0, 0, 0, 1.0, 0.4)
+    occ.addCylinder(0, 0, 1.0, 0, 0, 0.3, 1.0)
+    occ.addCylinder(0, 0, 1.3, 0, 0, 1.0, 0.6)
+    return dict(description="a shaft with a collar (radii 0.4, 1 and 0.6): the collar carries both shafts' discs, "
+                            "one inside the other across it", supported=False,
+                reason_words=["overlap across the sweep", "not supported yet"])
+
+
 def tilted(builder):
     """The assembly turned by 0.7 rad about (1, 2, 3) and moved: no plane of it is axis-aligned."""
     info = builder()
@@ -220,6 +230,7 @@ ASSEMBLIES = [
     ("gear", gear, True),
     ("crank", crank, True),
     ("crank_with_overlapping_discs", crank_with_overlapping_discs, True),
+    ("shaft_with_a_collar", shaft_with_a_collar, True),
     ("stacked_cylinders_not_imprinted", stacked_cylinders, False),
     ("crank_not_imprinted", crank, False),
     ("segmented_tube_not_imprinted", segmented_tube, False),
