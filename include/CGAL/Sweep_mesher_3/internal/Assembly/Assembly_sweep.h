@@ -406,16 +406,9 @@ private:
           given_target_nodes.push_back(std::move(nodes));
           continue;
         }
-        // The cap around a neighbour's face grades from that face's edges: a pin meshed finer (its
-        // own size, lowered for its small circle) would otherwise meet the plate's coarser quads
-        // in one step (measured on the randomized pins of make_assemblies.py --family: min 0.35-0.69).
-        for(const std::vector<std::size_t>& loop : border_loops_of_quads(given.quads))
-          for(std::size_t i = 0; i < loop.size(); ++i)
-          {
-            const Point_3& a = given.points[loop[i]];
-            const Point_3& b = given.points[loop[(i + 1) % loop.size()]];
-            settings.local_sizes.push_back({CGAL::midpoint(a, b), std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)))});
-          }
+        // The cap around a neighbour's face grades from that face's edges (measured on the
+        // randomized pins of make_assemblies.py --family: min 0.35-0.69 without it).
+        add_border_edge_sizes(given, settings.local_sizes);
         settings.given_source_meshes.push_back(std::move(given));
         given_nodes.push_back(std::move(nodes));
       }

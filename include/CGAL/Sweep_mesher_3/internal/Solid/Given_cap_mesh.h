@@ -8,6 +8,7 @@
 // meshes meet node for node. Here: the given mesh, its border loops, and where its nodes lie on
 // the solid's curves and faces.
 
+#include <CGAL/Sweep_mesher_3/Element_size_field.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
 
 #include <CGAL/number_utils.h>
@@ -75,6 +76,21 @@ inline std::vector<std::vector<std::size_t>> border_loops_of_quads(const std::ve
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+// The size wanted along a given mesh's border: each border edge's length at its midpoint, so
+// that the cap around it grades from its edges (a pin meshed finer than the plate it stands on
+// would otherwise meet the plate's coarser quads in one step).
+template <class Point_3>
+void add_border_edge_sizes(const Given_cap_mesh<Point_3>& given, std::vector<Local_element_size<Point_3>>& sizes)
+{
+  for(const std::vector<std::size_t>& loop : border_loops_of_quads(given.quads))
+    for(std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const Point_3& a = given.points[loop[i]];
+      const Point_3& b = given.points[loop[(i + 1) % loop.size()]];
+      sizes.push_back({CGAL::midpoint(a, b), std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)))});
+    }
 }
 
 // Whether two closed loops of the plane cross or touch: where a neighbour's mesh brought onto a

@@ -1384,13 +1384,8 @@ private:
     }
     // The cap grades from the images' edges, as from a neighbour's face on it.
     std::vector<Local_element_size<Point_3>> sizes = settings_.local_sizes;
-    for(const Given_loop& imprint : target_imprint_loops_)
-      for(std::size_t i = 0; i < imprint.nodes.size(); ++i)
-      {
-        const Point_3& a = source_given_[imprint.mesh].points[imprint.nodes[i]];
-        const Point_3& b = source_given_[imprint.mesh].points[imprint.nodes[(i + 1) % imprint.nodes.size()]];
-        sizes.push_back({CGAL::midpoint(a, b), std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)))});
-      }
+    for(std::size_t g = settings_.given_source_meshes.size(); g < source_given_.size(); ++g)
+      add_border_edge_sizes(source_given_[g], sizes);
     cap_size_field_.emplace(h_, sizes, settings_.size_grading);
   }
 
