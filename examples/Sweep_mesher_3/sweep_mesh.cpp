@@ -454,6 +454,15 @@ std::vector<std::array<double, 3>> picture_points(const SW::Hexahedral_mesh_3<Po
   return points;
 }
 
+// The renderer's own cell type (it knows nothing of the mesher's index type).
+std::vector<std::array<std::size_t, 8>> picture_hexahedra(const SW::Hexahedral_mesh_3<Point_3>& mesh)
+{
+  std::vector<std::array<std::size_t, 8>> hexahedra(mesh.number_of_hexahedra());
+  for(std::size_t c = 0; c < hexahedra.size(); ++c)
+    std::copy(mesh.hexahedra()[c].begin(), mesh.hexahedra()[c].end(), hexahedra[c].begin());
+  return hexahedra;
+}
+
 // The picture's size and view, as the options ask.
 Sweep_mesher_3_picture::Hex_mesh_picture_options picture_options(const Options& options)
 {
@@ -474,7 +483,7 @@ void write_assembly_picture(const Options& options, const SW::Hexahedral_mesh_3<
   title << mesh.number_of_blocks() << " parts: " << quality.number_of_hexahedra << " hexahedra, scaled Jacobian min "
         << std::fixed << std::setprecision(2) << quality.min_scaled_jacobian << " mean " << quality.mean_scaled_jacobian;
   picture.title = title.str();
-  P::write_hex_mesh_picture(options.picture, picture_points(mesh), mesh.hexahedra(), {}, {}, picture);
+  P::write_hex_mesh_picture(options.picture, picture_points(mesh), picture_hexahedra(mesh), {}, {}, picture);
 }
 #endif
 
@@ -581,8 +590,9 @@ void write_picture(const Options& options, const SW::Hexahedral_mesh_3<Point_3>&
   picture.title = title.str();
   // Node i of layer k is k * N + i (Hexahedra_from_layers.h).
   const std::size_t nodes_per_layer = mesh.number_of_vertices() / (layers + 1);
-  P::write_hex_mesh_picture(options.picture, points, mesh.hexahedra(), scaled_jacobians,
-                            P::layers_of_swept_cells(mesh.hexahedra(), nodes_per_layer), picture);
+  const std::vector<std::array<std::size_t, 8>> hexahedra = picture_hexahedra(mesh);
+  P::write_hex_mesh_picture(options.picture, points, hexahedra, scaled_jacobians,
+                            P::layers_of_swept_cells(hexahedra, nodes_per_layer), picture);
 }
 #endif
 

@@ -234,6 +234,8 @@ public:
     std::vector<std::size_t> loop_node_to_cap_node;
     for(const auto& loop : source_->boundary_loops)
       loop_node_to_cap_node.insert(loop_node_to_cap_node.end(), loop.begin(), loop.end());
+    Sweep_3::internal::check_number_of_vertices_fits<Hexahedral_mesh>((boundary_.levels.intervals + 1) *
+                                                                      source_->number_of_nodes());
     Hexahedral_mesh hexahedra;
     std::optional<Sweep_3::Boundary_residual_correction> correction;
     if(correct_loop_misfit_)

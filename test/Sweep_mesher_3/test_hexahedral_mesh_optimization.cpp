@@ -27,7 +27,7 @@ template <class Place>
 Mesh make_block(int n, Place place)
 {
   Mesh mesh;
-  const auto node = [n](int i, int j, int k) { return std::size_t((k * (n + 1) + j) * (n + 1) + i); };
+  const auto node = [n](int i, int j, int k) { return Mesh::Index((k * (n + 1) + j) * (n + 1) + i); };
   for(int k = 0; k <= n; ++k)
     for(int j = 0; j <= n; ++j)
       for(int i = 0; i <= n; ++i) mesh.points().push_back(place(i, j, k));
@@ -39,7 +39,7 @@ Mesh make_block(int n, Place place)
                                     node(i, j, k + 1), node(i + 1, j, k + 1), node(i + 1, j + 1, k + 1),
                                     node(i, j + 1, k + 1)});
         const std::size_t h = mesh.hexahedra().size() - 1;
-        const auto face = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
+        const auto face = [&](Mesh::Index a, Mesh::Index b, Mesh::Index c, Mesh::Index d) {
           mesh.boundary_quads().push_back({{a, b, c, d}, SM::Boundary_tag::LINKING_SIDE, 0, h});
         };
         if(k == 0) face(node(i, j, 0), node(i, j + 1, 0), node(i + 1, j + 1, 0), node(i + 1, j, 0));

@@ -167,14 +167,15 @@ std::array<double, 8> corner_jacobians(const Hex_mesh& mesh, const Hex_mesh::Hex
 
 void check_square_sweep(const Hex_mesh& mesh)
 {
-  const std::size_t N = 9;
+  const Hex_mesh::Index N = 9;
   SWEEP_CHECK(mesh.number_of_hexahedra() == 8);
   // Cell k * 4 + f joins the counterclockwise quad f of layer k to the same quad of layer k + 1.
   const SW::Cap_quad_mesh ccw = square_cap(false);
-  for(std::size_t k = 0; k < 2; ++k)
+  for(Hex_mesh::Index k = 0; k < 2; ++k)
     for(std::size_t f = 0; f < 4; ++f)
     {
-      const auto& q = ccw.quads[f];
+      std::array<Hex_mesh::Index, 4> q;
+      std::copy(ccw.quads[f].begin(), ccw.quads[f].end(), q.begin());
       const Hex_mesh::Hexahedron expected = {k * N + q[0], k * N + q[1], k * N + q[2], k * N + q[3],
                                              (k + 1) * N + q[0], (k + 1) * N + q[1], (k + 1) * N + q[2], (k + 1) * N + q[3]};
       SWEEP_CHECK(mesh.hexahedra()[k * 4 + f] == expected);
@@ -213,8 +214,9 @@ void check_square_sweep(const Hex_mesh& mesh)
       if(b.patch < 8) ++faces_of_patch[b.patch];
       // Patch e is the edge e of the clockwise loop, from node a to node b.
       const std::vector<std::size_t>& loop = ccw.boundary_loops[0];
-      const std::size_t a = loop[b.patch % 8], c = loop[(b.patch + 1) % 8], layer = b.hexahedron / 4;
-      const std::array<std::size_t, 4> expected = {layer * N + c, layer * N + a, (layer + 1) * N + a, (layer + 1) * N + c};
+      const Hex_mesh::Index a = Hex_mesh::Index(loop[b.patch % 8]), c = Hex_mesh::Index(loop[(b.patch + 1) % 8]),
+                            layer = Hex_mesh::Index(b.hexahedron / 4);
+      const std::array<Hex_mesh::Index, 4> expected = {layer * N + c, layer * N + a, (layer + 1) * N + a, (layer + 1) * N + c};
       SWEEP_CHECK(b.vertices == expected);
     }
     else SWEEP_CHECK(false);

@@ -43,7 +43,7 @@ using CGAL::Sweep_3::Sweep_error;
 
 constexpr std::size_t NX = 3, NY = 2, NZ = 2;
 
-std::size_t grid_vertex(std::size_t i, std::size_t j, std::size_t k)
+Mesh::Index grid_vertex(std::size_t i, std::size_t j, std::size_t k)
 {
   return i + (NX + 1) * (j + (NY + 1) * k);
 }

@@ -5,8 +5,13 @@
 
 #include <CGAL/license/Sweep_mesher_3.h>
 
+#include <CGAL/Sweep_mesher_3/Sweep_error.h>
+
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -22,21 +27,39 @@ enum class Boundary_tag : unsigned char
 };
 
 /// \ingroup PkgSweepMesher3Quality
+/// The integer type of the vertex indices of `Hexahedral_mesh_3`: 32 bits, or 64 bits when the
+/// macro `CGAL_SWEEP_MESHER_3_64_BIT_INDICES` is defined before any header of the package.
+#ifdef CGAL_SWEEP_MESHER_3_64_BIT_INDICES
+typedef std::uint64_t Hexahedral_mesh_index;
+#else
+typedef std::uint32_t Hexahedral_mesh_index;
+#endif
+
+/// \ingroup PkgSweepMesher3Quality
 /// An all-hexahedral mesh: points, 8-node cells and tagged boundary quadrilaterals.
 ///
 /// Cells use the VTK_HEXAHEDRON node order: nodes 0-3 are the bottom face, ordered so that
 /// its right-hand normal points into the cell, and node `i+4` lies above node `i`.
 /// Boundary quadrilaterals are ordered so that their right-hand normal points out of the mesh.
+///
+/// Vertex indices are 32-bit unsigned integers (`Index`, `Hexahedral_mesh_index`): the cells,
+/// most of a large mesh's memory, take half of what `std::size_t` indices take. A mesh of more
+/// vertices than `max_number_of_vertices()` (2^32 - 1) is refused with
+/// `Error_code::MESH_TOO_LARGE`, unless `CGAL_SWEEP_MESHER_3_64_BIT_INDICES` is defined.
 template <class Point_3_>
 class Hexahedral_mesh_3
 {
 public:
   typedef Point_3_ Point_3;
-  typedef std::array<std::size_t, 8> Hexahedron;
+  typedef Hexahedral_mesh_index Index;
+  typedef std::array<Index, 8> Hexahedron;
+
+  /// The largest number of vertices `Index` can number.
+  static constexpr std::size_t max_number_of_vertices() { return std::size_t(std::numeric_limits<Index>::max()); }
 
   struct Boundary_quad
   {
-    std::array<std::size_t, 4> vertices; ///< outward oriented
+    std::array<Index, 4> vertices; ///< outward oriented
     Boundary_tag tag;
     std::size_t patch;      ///< linking side index for sides, 0 for the caps
     std::size_t hexahedron; ///< the cell this face belongs to
@@ -81,6 +104,22 @@ private:
   std::vector<Boundary_quad> boundary_quads_;
   std::vector<std::size_t> block_ids_;
 };
+
+namespace internal {
+
+// Before a mesh of `vertices` vertices is built: refuse it when its indices cannot number them.
+template <class Hexahedral_mesh>
+void check_number_of_vertices_fits(std::size_t vertices)
+{
+  if(vertices <= Hexahedral_mesh::max_number_of_vertices()) return;
+  throw Sweep_error(Error_code::MESH_TOO_LARGE,
+                    "the mesh would have " + std::to_string(vertices) + " vertices, more than the " +
+                      std::to_string(Hexahedral_mesh::max_number_of_vertices()) +
+                      " its " + std::to_string(8 * sizeof(typename Hexahedral_mesh::Index)) +
+                      "-bit indices can number (use a larger element size, or define CGAL_SWEEP_MESHER_3_64_BIT_INDICES)");
+}
+
+} // namespace internal
 
 } // namespace Sweep_3
 } // namespace CGAL

@@ -169,7 +169,7 @@ public:
   void move(std::size_t v, const Vec& p) { x_[v] = p; }
   const std::vector<Vec>& positions() const { return x_; }
   void set_positions(const std::vector<Vec>& x) { x_ = x; }
-  const std::array<std::size_t, 8>& cell(std::size_t c) const { return hexahedra_[c]; }
+  const std::array<Hexahedral_mesh_index, 8>& cell(std::size_t c) const { return hexahedra_[c]; }
   const std::size_t* cells_begin(std::size_t v) const { return cells_.data() + first_[v]; }
   const std::size_t* cells_end(std::size_t v) const { return cells_.data() + first_[v + 1]; }
 
@@ -280,7 +280,7 @@ public:
   static constexpr std::size_t none = std::size_t(-1);
 
 private:
-  const std::vector<std::array<std::size_t, 8>>& hexahedra_;
+  const std::vector<std::array<Hexahedral_mesh_index, 8>>& hexahedra_;
   std::vector<Vec> x_;
   std::vector<std::size_t> first_, cells_;
   mutable std::vector<double> frame_values_; // soft_worst_around's buffer

@@ -44,7 +44,8 @@ enum class Error_code
   FOLDED_TARGET_CAP,            ///< the projected target cap mesh folds and the target smoothing could not unfold it
   PARAMETER_OUTSIDE_DOMAIN,     ///< a surface was evaluated at a parameter outside its bounded domain
   ASSEMBLY_MISMATCH,            ///< the parts of an assembly do not fit together as conformal sweeps (overlap, unmatched or unsupported shared surfaces)
-  CANCELLED                     ///< the visitor asked to stop (`SweepMesherVisitor_3::stop_requested()`)
+  CANCELLED,                    ///< the visitor asked to stop (`SweepMesherVisitor_3::stop_requested()`)
+  MESH_TOO_LARGE                ///< the mesh would have more vertices than `Hexahedral_mesh_3::Index` can number
 };
 
 /// \ingroup PkgSweepMesher3Errors

@@ -33,7 +33,7 @@ void check_conformity(const CGAL::Sweep_3::Hexahedral_mesh_3<Point_3>& mesh)
   std::map<std::pair<std::size_t, std::size_t>, int> directed;
   for(const auto& q : mesh.boundary_quads())
   {
-    std::array<std::size_t, 4> key = q.vertices;
+    std::array<std::size_t, 4> key = {q.vertices[0], q.vertices[1], q.vertices[2], q.vertices[3]};
     std::sort(key.begin(), key.end());
     SWEEP_CHECK(uses[key] == 1);
     for(int c = 0; c < 4; ++c) ++directed[{q.vertices[c], q.vertices[(c + 1) % 4]}];

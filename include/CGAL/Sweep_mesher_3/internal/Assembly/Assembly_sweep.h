@@ -468,19 +468,22 @@ private:
       node[i] = points_.size();
       points_.push_back(hexahedra.point(i));
     }
+    check_number_of_vertices_fits<Hexahedral_mesh_3<Point_3>>(points_.size());
+    typedef typename Hexahedral_mesh_3<Point_3>::Index Index;
     for(const auto& h : hexahedra.hexahedra())
     {
       typename Hexahedral_mesh_3<Point_3>::Hexahedron g;
-      for(int i = 0; i < 8; ++i) g[i] = node[h[i]];
+      for(int i = 0; i < 8; ++i) g[i] = Index(node[h[i]]);
       hexahedra_.push_back(g);
       blocks_.push_back(p + 1);
     }
     const std::size_t first_hexahedron = hexahedra_.size() - hexahedra.number_of_hexahedra();
     for(auto quad : hexahedra.boundary_quads())
     {
-      for(std::size_t& v : quad.vertices) v = node[v];
+      Quad nodes;
+      for(int i = 0; i < 4; ++i) quad.vertices[i] = Index(nodes[i] = node[quad.vertices[i]]);
       quad.hexahedron += first_hexahedron;
-      quads_of_part_[p].push_back(quad.vertices);
+      quads_of_part_[p].push_back(nodes);
       boundary_quads_.push_back(quad);
     }
     report_.hexahedra_of_part[p] = hexahedra.number_of_hexahedra();
@@ -491,10 +494,10 @@ private:
   // surface) are inside the assembly and leave its boundary.
   Hexahedral_mesh_3<Point_3> merged_mesh()
   {
-    std::map<Quad, std::vector<std::size_t>> by_nodes;
+    std::map<std::array<Hexahedral_mesh_index, 4>, std::vector<std::size_t>> by_nodes;
     for(std::size_t q = 0; q < boundary_quads_.size(); ++q)
     {
-      Quad key = boundary_quads_[q].vertices;
+      std::array<Hexahedral_mesh_index, 4> key = boundary_quads_[q].vertices;
       std::sort(key.begin(), key.end());
       by_nodes[key].push_back(q);
     }

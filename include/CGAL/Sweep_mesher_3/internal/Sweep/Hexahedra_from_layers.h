@@ -64,11 +64,16 @@ bool assemble_hexahedra(const Cap_quad_mesh& cap, std::size_t intervals,
                         const std::vector<std::vector<std::size_t>>& side_patch_of_edge,
                         Hexahedral_mesh_3<Point_3>& mesh, const Traits& traits)
 {
-  const std::size_t N = cap.number_of_nodes(), F = cap.quads.size(), m = intervals;
+  typedef typename Hexahedral_mesh_3<Point_3>::Index Index;
+  const std::size_t F = cap.quads.size(), m = intervals;
+  const Index N = Index(cap.number_of_nodes());
   CGAL_precondition(mesh.points().size() == (m + 1) * N);
+  internal::check_number_of_vertices_fits<Hexahedral_mesh_3<Point_3>>(mesh.points().size());
 
   const bool reversed = internal::sweep_orientation_of_quads(cap, mesh.points(), traits) < 0;
-  std::vector<std::array<std::size_t, 4>> bottoms(cap.quads);
+  std::vector<std::array<Index, 4>> bottoms(F);
+  for(std::size_t f = 0; f < F; ++f)
+    for(int c = 0; c < 4; ++c) bottoms[f][c] = Index(cap.quads[f][c]);
   if(reversed)
     for(auto& q : bottoms) std::swap(q[1], q[3]);
 
@@ -78,7 +83,7 @@ bool assemble_hexahedra(const Cap_quad_mesh& cap, std::size_t intervals,
   for(std::size_t k = 0; k < m; ++k)
     for(const auto& q : bottoms)
     {
-      const std::size_t lo = k * N, hi = (k + 1) * N;
+      const Index lo = Index(k * N), hi = Index((k + 1) * N);
       cells.push_back({lo + q[0], lo + q[1], lo + q[2], lo + q[3], hi + q[0], hi + q[1], hi + q[2], hi + q[3]});
     }
 
@@ -93,7 +98,7 @@ bool assemble_hexahedra(const Cap_quad_mesh& cap, std::size_t intervals,
   for(std::size_t f = 0; f < F; ++f)
   {
     const auto& q = bottoms[f];
-    const std::size_t top = m * N;
+    const Index top = Index(m * N);
     faces.push_back({{top + q[0], top + q[1], top + q[2], top + q[3]}, Boundary_tag::TARGET_CAP, 0, (m - 1) * F + f});
   }
 
@@ -120,8 +125,8 @@ bool assemble_hexahedra(const Cap_quad_mesh& cap, std::size_t intervals,
       if(found == patch_of_directed_edge.end()) continue;
       for(std::size_t k = 0; k < m; ++k)
       {
-        const std::size_t lo = k * N, hi = (k + 1) * N;
-        const std::size_t a = q[c], b = q[(c + 1) % 4];
+        const Index lo = Index(k * N), hi = Index((k + 1) * N);
+        const Index a = q[c], b = q[(c + 1) % 4];
         faces.push_back({{lo + a, lo + b, hi + b, hi + a}, Boundary_tag::LINKING_SIDE, found->second, k * F + f});
       }
     }
