@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """How sweep_mesh's cost grows with the mesh: the paper's spring from 10^4 to 10^7 hexahedra.
 
-    /usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py [--build DIR] [--repeat N]
-        [--targets 1e4,1e5,...] [--threads 1,2]
+    /usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py [--build DIR | --sweep-mesh EXE]
+        [--repeat N] [--targets 1e4,1e5,...] [--threads 1,2]
 
 The same input (examples/Sweep_mesher_3/data/paper/spring.off, 17,800 triangles) is meshed at
 element sizes chosen for about --targets hexahedra (one correction of the size after a first
-run), with each --threads count (sweep_mesh --threads). Each run is its own process: the stage
+run, made at 10^6 hexahedra at most and scaled by the cube root), with each --threads count (sweep_mesh --threads). Each run is its own process: the stage
 times come from its JSON report (best of --repeat runs), the peak resident memory from GNU time
 (`/usr/bin/time -f %M`, the largest of the runs). Time per hexahedron is also given relative to
 the smallest run with the same thread count, the baseline. The output mesh goes to a temporary
@@ -52,16 +52,23 @@ def main():
     parser.add_argument("--repeat", type=int, default=3, help="runs per size (best time, largest memory)")
     parser.add_argument("--targets", default=TARGETS, help="hexahedra counts aimed at, comma separated")
     parser.add_argument("--threads", default="1,2", help="thread counts, comma separated")
+    parser.add_argument("--sweep-mesh", help="a Release sweep_mesh to use instead of building one in --build")
+    parser.add_argument("--no-results", action="store_true", help="print the table, leave RESULTS.md alone")
     args = parser.parse_args()
     targets = [float(t) for t in args.targets.split(",")]
     thread_counts = [int(t) for t in args.threads.split(",")]
-    build_release_target(ROOT, args.build, "sweep_mesh")
-    sweep_mesh = os.path.join(args.build, "examples", "Sweep_mesher_3", "sweep_mesh")
+    sweep_mesh = args.sweep_mesh
+    if not sweep_mesh:
+        build_release_target(ROOT, args.build, "sweep_mesh")
+        sweep_mesh = os.path.join(args.build, "examples", "Sweep_mesher_3", "sweep_mesh")
 
     rows = []
     with tempfile.TemporaryDirectory() as out_dir:
         for target in targets:
-            size = 0.048 * (22740.0 / target) ** (1.0 / 3.0)  # the paper's example 1 at size 0.048
+            # The paper's example 1 at size 0.048, corrected by a first run of at most 10^6
+            # hexahedra (the count grows as size^-3: layers times cap quadrilaterals).
+            calibration = min(target, 1e6)
+            size = 0.048 * (22740.0 / calibration) ** (1.0 / 3.0)
             first = run(sweep_mesh, size, out_dir, thread_counts[-1])
             size *= (first["hexahedra"] / target) ** (1.0 / 3.0)
             for threads in thread_counts:
@@ -101,8 +108,21 @@ def main():
             % (threads, "" if threads == 1 else "s", largest["hexahedra"], totals[-1],
                largest["peak_kib"] * 1024.0 / largest["hexahedra"],
                slope(hexes, totals), slope(hexes, meshing), slope(hexes, [r["peak_kib"] for r in mine])))
+    # Each stage's growth: the slope over all sizes (fixed costs flatten it), and between the two
+    # largest runs, where the mesh dominates (the aim is at most 1.05).
+    stage_lines = ["| Stage | Threads | slope, all sizes | slope, two largest |", "|---|---|---|---|"]
+    for threads in thread_counts:
+        mine = [r for r in rows if r["threads"] == threads]
+        hexes = [r["hexahedra"] for r in mine]
+        for stage in stages:
+            times = [max(r["stage_seconds"].get(stage, 0.0), 1e-4) for r in mine]
+            stage_lines.append("| %s | %d | %.2f | %.2f |" % (stage, threads, slope(hexes, times),
+                                                           slope(hexes[-2:], times[-2:]) if len(mine) > 1 else 0.0))
     print("\n".join(lines))
+    print("\n".join(stage_lines))
     print("\n".join(verdicts))
+    if args.no_results:
+        return 0
     replace_results_section(os.path.join(HERE, "RESULTS.md"), MARKER, [
         MARKER, "## sweep_mesh scaling on the spring (10^4 to 10^7 hexahedra, one and two threads)", "",
         "`/usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py --repeat %d --targets %s --threads %s` "
@@ -113,7 +133,8 @@ def main():
         "17,800 triangles, parameterizing the 3 faces) does not grow with the mesh. The meshes written "
         "with one and with two threads are byte for byte the same."
         % (args.repeat, args.targets, args.threads, args.repeat), "", machine_line(), ""]
-        + lines + [""] + ["- " + v for v in verdicts] + [""])
+        + lines + [""] + ["- " + v for v in verdicts] + ["", "Growth of each stage (log-log slope of its time "
+        "against hexahedra; times below 0.1 ms count as 0.1 ms):", ""] + stage_lines + [""])
     return 0
 
 

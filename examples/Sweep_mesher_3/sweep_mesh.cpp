@@ -20,7 +20,10 @@
 #include <tbb/global_control.h>
 #endif
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -32,6 +35,10 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h> // isatty
+#endif
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point_3;
@@ -487,9 +494,71 @@ void write_assembly_picture(const Options& options, const SW::Hexahedral_mesh_3<
 }
 #endif
 
+// A one-line progress bar of the stage at work, on the terminal (stderr): the library's long
+// stages say how far they are (the visitor's progress()), the program's own say that they run.
+// Nothing when stderr is not a terminal (piped, redirected) or with --quiet.
+class Progress_line
+{
+public:
+  explicit Progress_line(bool enabled) : enabled_(enabled) {}
+  void show(const std::string& stage, double fraction)
+  {
+    if(!enabled_) return;
+    const int percent = int(std::lround(100 * std::clamp(fraction, 0., 1.)));
+    if(shown_ && stage == stage_ && percent == percent_) return;
+    const int width = 30, filled = percent * width / 100;
+    std::cerr << "\r\033[K" << stage << " [" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
+              << percent << " %" << std::flush;
+    stage_ = stage;
+    percent_ = percent;
+    shown_ = true;
+  }
+  void working(const std::string& stage)
+  {
+    if(!enabled_) return;
+    std::cerr << "\r\033[K" << stage << " ..." << std::flush;
+    shown_ = true;
+    percent_ = -1;
+  }
+  void clear()
+  {
+    if(!shown_) return;
+    std::cerr << "\r\033[K" << std::flush;
+    shown_ = false;
+  }
+
+private:
+  bool enabled_;
+  bool shown_ = false;
+  std::string stage_;
+  int percent_ = -1;
+};
+
+bool stderr_is_a_terminal()
+{
+#if defined(__unix__) || defined(__APPLE__)
+  return isatty(fileno(stderr)) != 0;
+#else
+  return false;
+#endif
+}
+
+// The stage lines and times as the work goes, and the progress bar (the visitor is copied: it
+// holds references).
+template <class StageDone>
+struct Stage_printer : SW::Default_sweep_visitor
+{
+  const StageDone& print;
+  Progress_line& bar;
+  Stage_printer(const StageDone& p, Progress_line& b) : print(p), bar(b) {}
+  void after_stage(const std::string& stage, const std::string& summary) const { print(stage, summary); }
+  void progress(const std::string& stage, double fraction) const { bar.show(stage, fraction); }
+};
+
 // Several inputs: the parts of an assembly, one conformal mesh.
 template <class StageDone>
-int mesh_assembly(const Options& options, const StageDone& stage_done, std::vector<std::pair<std::string, double>>& stage_seconds)
+int mesh_assembly(const Options& options, const StageDone& stage_done, Progress_line& bar,
+                  std::vector<std::pair<std::string, double>>& stage_seconds)
 {
   std::vector<std::string> inputs{options.input};
   inputs.insert(inputs.end(), options.more_inputs.begin(), options.more_inputs.end());
@@ -501,12 +570,6 @@ int mesh_assembly(const Options& options, const StageDone& stage_done, std::vect
       const SW::Solid_input_report input = SW::read_solid(inputs[p], parts[p]);
       stage_done("read part " + std::to_string(p + 1), input.summary());
     }
-    struct Stage_printer : SW::Default_sweep_visitor
-    {
-      const StageDone& print;
-      explicit Stage_printer(const StageDone& p) : print(p) {}
-      void after_stage(const std::string& stage, const std::string& summary) const { print(stage, summary); }
-    };
     const Sweep_choices& c = options.sweep;
     SW::Assembly_sweep_report assembly;
     const SW::Hexahedral_mesh_3<Point_3> mesh =
@@ -520,11 +583,13 @@ int mesh_assembly(const Options& options, const StageDone& stage_done, std::vect
                                                 .band_correspondence(c.band_correspondence)
                                                 .validate_input(false)
                                                 .sweep_report(assembly)
-                                                .visitor(Stage_printer(stage_done)));
+                                                .visitor(Stage_printer<StageDone>(stage_done, bar)));
+    bar.working("quality");
     std::vector<double> scaled_jacobians;
     const SW::Quality_summary quality = SW::compute_quality_summary(mesh, scaled_jacobians);
     const std::vector<Block_quality> blocks = quality_by_block(mesh, scaled_jacobians);
     stage_done("quality", "");
+    bar.working("write");
     SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}}, options.encoding);
     stage_done("write", options.output);
     std::string picture_failure; // the mesh and the report stay even if the picture fails
@@ -558,16 +623,19 @@ int mesh_assembly(const Options& options, const StageDone& stage_done, std::vect
   }
   catch(const SW::Sweep_error& e)
   {
+    bar.clear();
     std::cerr << "sweep_mesh: " << with_file_names(e.what(), inputs) << std::endl;
     return EXIT_FAILURE;
   }
   catch(const std::bad_alloc&)
   {
+    bar.clear();
     std::cerr << "sweep_mesh: out of memory (the mesh asked for is too large for this machine: try a larger --size)" << std::endl;
     return EXIT_FAILURE;
   }
   catch(const std::exception& e)
   {
+    bar.clear();
     std::string what = e.what();
     for(char& ch : what) if(ch == '\n' || ch == '\r') ch = ' ';
     std::cerr << "sweep_mesh: " << what << std::endl;
@@ -614,7 +682,9 @@ int main(int argc, char** argv)
 #endif
   std::vector<std::pair<std::string, double>> stage_seconds;
   auto clock = std::chrono::steady_clock::now();
+  Progress_line bar(!options.quiet && stderr_is_a_terminal());
   const auto stage_done = [&](const std::string& stage, const std::string& what) {
+    bar.clear();
     const auto now = std::chrono::steady_clock::now();
     stage_seconds.emplace_back(stage, std::chrono::duration<double>(now - clock).count());
     clock = now;
@@ -632,22 +702,16 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 #endif
-  if(!options.more_inputs.empty()) return mesh_assembly(options, stage_done, stage_seconds);
+  if(!options.more_inputs.empty()) return mesh_assembly(options, stage_done, bar, stage_seconds);
 
   try
   {
     CGAL::Surface_mesh<Point_3> solid;
+    bar.working("read and validate");
     const SW::Solid_input_report input = SW::read_solid(options.input, solid);
     stage_done("read and validate", input.summary());
 
     SW::Solid_sweep_report sweep;
-    // The stage lines and times as the work goes (the visitor is copied: it holds a reference).
-    struct Stage_printer : SW::Default_sweep_visitor
-    {
-      const decltype(stage_done)& print;
-      explicit Stage_printer(const decltype(stage_done)& p) : print(p) {}
-      void after_stage(const std::string& stage, const std::string& summary) const { print(stage, summary); }
-    };
     const Sweep_choices& c = options.sweep;
     const SW::Hexahedral_mesh_3<Point_3> mesh = [&] {
       try
@@ -665,10 +729,11 @@ int main(int argc, char** argv)
                                                 .band_correspondence(c.band_correspondence)
                                                 .validate_input(false)
                                                 .sweep_report(sweep)
-                                                .visitor(Stage_printer(stage_done)));
+                                                .visitor(Stage_printer<decltype(stage_done)>(stage_done, bar)));
       }
       catch(const SW::Sweep_error& e)
       {
+        bar.clear();
         // The report has the faces at sharp edges when no sweep was found.
         if(!options.faces.empty() && e.code() == SW::Error_code::NOT_SWEEPABLE)
           SW::IO::write_surface_faces_VTU(options.faces, solid, sweep.face_of_triangle);
@@ -684,9 +749,11 @@ int main(int argc, char** argv)
       stage_done("write faces", options.faces);
     }
 
+    bar.working("quality");
     std::vector<double> scaled_jacobians;
     const SW::Quality_summary quality = SW::compute_quality_summary(mesh, scaled_jacobians);
     stage_done("quality", "");
+    bar.working("write");
     SW::IO::write_hexahedral_mesh(options.output, mesh, {{"scaled_jacobian", scaled_jacobians}}, options.encoding);
     stage_done("write", options.output);
     std::string picture_failure; // the mesh and the report stay even if the picture fails
@@ -715,6 +782,7 @@ int main(int argc, char** argv)
   }
   catch(const SW::Sweep_error& e)
   {
+    bar.clear();
     // read_solid() names the file; the later stages do not, and a refusal always does.
     const std::string what = e.what();
     std::cerr << "sweep_mesh: " << (what.compare(0, options.input.size() + 1, options.input + ":") == 0 ? "" : options.input + ": ")
@@ -723,12 +791,14 @@ int main(int argc, char** argv)
   }
   catch(const std::bad_alloc&) // read_solid() checks the file's counts: only a mesh too large for the memory gets here
   {
+    bar.clear();
     std::cerr << "sweep_mesh: " << options.input << ": out of memory (the mesh asked for is too large for this "
                  "machine: try a larger --size)" << std::endl;
     return EXIT_FAILURE;
   }
   catch(const std::exception& e) // a stage's own precondition: still a clean refusal, no output
   {
+    bar.clear();
     std::string what = e.what(); // CGAL's precondition texts span lines: a refusal is one line
     for(char& c : what) if(c == '\n' || c == '\r') c = ' ';
     std::cerr << "sweep_mesh: " << options.input << ": " << what << std::endl;

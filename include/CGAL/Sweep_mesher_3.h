@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -127,6 +128,10 @@ public:
   /// `set_source_cap_surface()` gave its surface; the minimum scaled Jacobian never decreases). By default when a hexahedron is inverted or the minimum is below 0.5; with
   /// `Sweep_3::Mesh_optimization::NEVER` the nodes are the layers' exactly.
   void set_mesh_optimization(const Sweep_3::Hexahedral_optimization_options& options) { optimization_ = options; }
+
+  /// Sets a function that `mesh()` calls with the fraction of the inner layers computed (about
+  /// 50 times, in the calling thread), for a progress display; the mesh does not depend on it.
+  void set_layers_progress(std::function<void(double)> progress) { layers_progress_ = std::move(progress); }
 
   /// Sets the source cap's surface (optional). With it, the optimization may move the source
   /// cap's inner nodes on that surface, as it moves the target cap's on the target surface;
@@ -243,7 +248,7 @@ public:
     level_reports_ = Sweep_3::compute_layers(boundary_.levels, loop_node_to_cap_node, source_->points,
                                              target_.points, hexahedra.points(), traits_,
                                              Sweep_3::default_min_reciprocal_condition,
-                                             correction ? &*correction : nullptr); // eq. (27)-(28)
+                                             correction ? &*correction : nullptr, layers_progress_); // eq. (27)-(28)
     source_reversed_ = Sweep_3::assemble_hexahedra(*source_, boundary_.levels.intervals,
                                                    boundary_.side_patch_of_edge, hexahedra, traits_);
     optimization_report_ = Sweep_3::internal::hex_optimization::optimize(
@@ -431,6 +436,7 @@ private:
   double smooth_target_below_ = 0.;
   bool correct_loop_misfit_ = true;
   Sweep_3::Hexahedral_optimization_options optimization_;
+  std::function<void(double)> layers_progress_;
 
   Sweep_3::Sweep_boundary boundary_;
   Sweep_3::Parametric_affine_map_2 psi_;

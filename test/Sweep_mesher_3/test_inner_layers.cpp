@@ -303,11 +303,40 @@ void test_boundary_residual_correction()
   SWEEP_CHECK(moved < 0 && moved > -0.05); // towards the pushed node, by less than its push
 }
 
+// The progress callback: the levels in rounds, fractions increasing to 1, the same layers.
+void test_layers_progress()
+{
+  SW::Sweep_levels levels;
+  const std::vector<Eigen::Vector3d> cap = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.4, 0.6, 0}};
+  const std::vector<std::size_t> loop = {0, 1, 2, 3};
+  levels.loop_nodes = loop.size();
+  levels.intervals = 120;
+  for(std::size_t k = 0; k <= levels.intervals; ++k)
+  {
+    const double t = double(k) / double(levels.intervals), angle = 0.8 * t, scale = 1 + 0.5 * t * t;
+    for(std::size_t c : loop)
+      levels.nodes.push_back(Eigen::Vector3d(scale * (std::cos(angle) * cap[c].x() - std::sin(angle) * cap[c].y()),
+                                             scale * (std::sin(angle) * cap[c].x() + std::cos(angle) * cap[c].y()), 3 * t));
+  }
+  std::vector<Eigen::Vector3d> target;
+  for(std::size_t c : loop) target.push_back(levels.node(levels.intervals, c));
+  target.push_back(Eigen::Vector3d(0.5, 0.5, 3)); // not the affine image: the blend matters
+  std::vector<K::Point_3> plain, reported;
+  SW::compute_layers(levels, loop, cap, target, plain, K());
+  std::vector<double> fractions;
+  SW::compute_layers(levels, loop, cap, target, reported, K(), SW::default_min_reciprocal_condition, nullptr,
+                     [&](double done) { fractions.push_back(done); });
+  SWEEP_CHECK(plain == reported);
+  SWEEP_CHECK(fractions.size() == 50 && fractions.back() == 1.);
+  for(std::size_t i = 1; i < fractions.size(); ++i) SWEEP_CHECK(fractions[i] > fractions[i - 1]);
+}
+
 } // namespace
 
 int main()
 {
   test_boundary_residual_correction();
+  test_layers_progress();
   test_layers_fallback();
   test_assemble_hexahedra();
   return sweep_test::finish("test_inner_layers");

@@ -449,8 +449,31 @@ void test_fixed_target_nodes()
   SWEEP_CHECK_THROWS_WITH(sweep(loft, source, m, bad), "which does not exist");
 }
 
+// The 32-bit indices number 2^32 - 1 vertices; one more is refused with its code and the way out.
+void test_index_range()
+{
+  SWEEP_CHECK(sizeof(Hex_mesh::Index) == 4 && sizeof(Hex_mesh::Hexahedron) == 32);
+  SWEEP_CHECK(Hex_mesh::max_number_of_vertices() == 4294967295u);
+  CGAL::Sweep_3::internal::check_number_of_vertices_fits<Hex_mesh>(Hex_mesh::max_number_of_vertices());
+  bool refused = false;
+  try
+  {
+    CGAL::Sweep_3::internal::check_number_of_vertices_fits<Hex_mesh>(Hex_mesh::max_number_of_vertices() + 1);
+  }
+  catch(const CGAL::Sweep_3::Sweep_error& e)
+  {
+    refused = e.code() == CGAL::Sweep_3::Error_code::MESH_TOO_LARGE &&
+              std::string(e.what()) == "the mesh would have 4294967296 vertices, more than the 4294967295 its 32-bit "
+                                       "indices can number (use a larger element size, or define "
+                                       "CGAL_SWEEP_MESHER_3_64_BIT_INDICES)";
+    if(!refused) std::cout << "unexpected refusal: " << e.what() << std::endl;
+  }
+  SWEEP_CHECK(refused);
+}
+
 int main()
 {
+  test_index_range();
   test_exactness();
   test_elliptic_loft();
   test_curved_caps();

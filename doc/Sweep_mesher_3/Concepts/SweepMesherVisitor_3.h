@@ -27,4 +27,11 @@ public:
   code is `CGAL::Sweep_3::Error_code::CANCELLED` (nothing is returned).
   */
   bool stop_requested() const;
+
+  /*!
+  optional: called during the long stage `stage` with the fraction of it done, from 0 to 1, in
+  the thread that called the mesher (for `"project and sweep"`: about 50 times, as the inner
+  layers are computed). A visitor without this member is simply not told.
+  */
+  void progress(const std::string& stage, double fraction);
 };

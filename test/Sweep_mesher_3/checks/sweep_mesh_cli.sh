@@ -175,6 +175,25 @@ assert one["hexahedra"] > 1000 and one["inverted"] == 0, one["hexahedra"]
 print(sys.argv[1], "and", sys.argv[2], ": the same figures,", one["hexahedra"], "hexahedra")
 PY
 done
+# Progress: on a terminal (a pseudo-terminal from util-linux's script) the inner layers show a bar
+# that reaches 100 % and the long stages of the program say they run; piped, stderr stays empty;
+# the mesh is the same byte for byte.
+spring_arguments="$paper/spring.off --size 0.04 --threads 1"
+script -q -e -c "$sweep_mesh $spring_arguments -o $scratch/spring_tty.vtu" "$scratch/tty.log" > /dev/null
+[[ $? -eq 0 ]] || fail "progress: the run on a terminal did not exit 0"
+grep -qF "project and sweep [" "$scratch/tty.log" || fail "progress: no bar for the inner layers on a terminal"
+grep -qF "] 100 %" "$scratch/tty.log" || fail "progress: the bar does not reach 100 %"
+grep -qF "write ..." "$scratch/tty.log" || fail "progress: the write stage is not announced"
+cmp -s "$scratch/spring_tty.vtu" "$scratch/spring_1.vtu" || fail "progress: the mesh made on a terminal differs"
+# shellcheck disable=SC2086
+"$sweep_mesh" $spring_arguments -o "$scratch/spring_piped.vtu" > "$scratch/stdout" 2> "$scratch/stderr"
+[[ -s "$scratch/stderr" ]] && fail "progress: stderr not empty when it is not a terminal: $(head -c 200 "$scratch/stderr")"
+grep -q $'\r' "$scratch/stdout" && fail "progress: a carriage return in the piped stage lines"
+grep -qF "project and sweep" "$scratch/stdout" || fail "progress: the stage lines are missing when piped"
+script -q -e -c "$sweep_mesh $spring_arguments -o $scratch/spring_quiet.vtu --quiet" "$scratch/quiet.log" > /dev/null
+grep -qF "project and sweep" "$scratch/quiet.log" && fail "progress: output with --quiet"
+echo "progress: bar on a terminal, nothing when piped or --quiet, the same mesh"
+
 expect_usage_error() { # arguments..., then the expected phrase
   local phrase=${*: -1}
   "$sweep_mesh" "${@:1:$#-1}" > /dev/null 2> "$scratch/stderr"

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -78,6 +79,26 @@ inline std::string xml_escaped(const std::string& text)
 
 namespace internal {
 
+// Whether the connectivity and offsets fit VTK's Int32 (half the bytes of Int64): vertex
+// indices below 2^31 and 8 h offsets below 2^31, true of every mesh of fewer than 268 million
+// hexahedra.
+template <class Point_3>
+bool VTU_indices_fit_Int32(const Hexahedral_mesh_3<Point_3>& mesh)
+{
+  const std::size_t largest = std::size_t(std::numeric_limits<std::int32_t>::max());
+  return mesh.number_of_vertices() <= largest && 8 * mesh.number_of_hexahedra() <= largest;
+}
+
+// The index `v` as the VTU file's integer type.
+template <class Sink>
+void put_VTU_index(Sink& sink, std::size_t v, bool int32)
+{
+  if(int32)
+    sink.put(std::int32_t(v));
+  else
+    sink.put(std::int64_t(v));
+}
+
 // The raw appended blocks of a binary VTU file, in the order of the DataArrays' offsets: each a
 // UInt64 byte count, then the bytes.
 template <class Point_3>
@@ -95,11 +116,13 @@ void write_VTU_appended_data(std::ostream& os, const Hexahedral_mesh_3<Point_3>&
       sink.put(double(CGAL::to_double(p.y())));
       sink.put(double(CGAL::to_double(p.z())));
     }
-    sink.put(std::uint64_t(64 * h));
+    const bool int32 = VTU_indices_fit_Int32(mesh);
+    const std::size_t index_bytes = int32 ? 4 : 8;
+    sink.put(std::uint64_t(8 * index_bytes * h));
     for(const auto& hexahedron : mesh.hexahedra())
-      for(std::size_t v : hexahedron) sink.put(std::int64_t(v));
-    sink.put(std::uint64_t(8 * h));
-    for(std::size_t k = 0; k < h; ++k) sink.put(std::int64_t(8 * (k + 1)));
+      for(std::size_t v : hexahedron) put_VTU_index(sink, v, int32);
+    sink.put(std::uint64_t(index_bytes * h));
+    for(std::size_t k = 0; k < h; ++k) put_VTU_index(sink, 8 * (k + 1), int32);
     sink.put(std::uint64_t(h));
     for(std::size_t k = 0; k < h; ++k) sink.put(std::uint8_t(12)); // VTK_HEXAHEDRON
     for(const Cell_scalar_field& field : cell_fields)
@@ -164,8 +187,11 @@ void write_VTU_to(std::ostream& os, const std::string& filename,
   }
   os << "      </Points>\n";
 
+  const bool int32 = internal::VTU_indices_fit_Int32(mesh);
+  const char* const index_type = int32 ? "Int32" : "Int64";
+  const std::size_t index_bytes = int32 ? 4 : 8;
   os << "      <Cells>\n        ";
-  array("Int64", "connectivity", 1, 64 * h);
+  array(index_type, "connectivity", 1, 8 * index_bytes * h);
   if(!binary)
   {
     for(const auto& hexahedron : mesh.hexahedra())
@@ -181,7 +207,7 @@ void write_VTU_to(std::ostream& os, const std::string& filename,
     os << end_ascii_array;
   }
   os << "        ";
-  array("Int64", "offsets", 1, 8 * h);
+  array(index_type, "offsets", 1, index_bytes * h);
   if(!binary)
   {
     for(std::size_t k = 0; k < h; ++k)
@@ -248,7 +274,8 @@ void write_VTU_to(std::ostream& os, const std::string& filename,
 
 /// \ingroup PkgSweepMesher3IO
 /// Writes `mesh` as a VTK XML UnstructuredGrid (`.vtu`): the hexahedra as VTK_HEXAHEDRON cells
-/// (type 12, the node order of `Hexahedral_mesh_3`), the points as doubles, and one Float64
+/// (type 12, the node order of `Hexahedral_mesh_3`; connectivity and offsets as Int32, or Int64
+/// for meshes of more than 2^31 - 1 vertices or 2^28 hexahedra), the points as doubles, and one Float64
 /// cell-data array per entry of `cell_fields`, then, for an assembly's mesh, the Int32 array
 /// `BlockId` (`Hexahedral_mesh_3::block_ids()`). `File_encoding::BINARY` (the default) puts the
 /// arrays in one raw appended block (UInt64 sizes, the machine's byte order, as VTK, ParaView and

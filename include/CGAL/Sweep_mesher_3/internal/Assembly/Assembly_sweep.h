@@ -12,6 +12,7 @@
 #include <CGAL/Sweep_mesher_3/Assembly_sweep_report.h>
 #include <CGAL/Sweep_mesher_3/Hexahedral_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/Sweep_visitor.h>
 #include <CGAL/Sweep_mesher_3/internal/Assembly/Imprint_parts.h>
 #include <CGAL/Sweep_mesher_3/internal/Assembly/Shared_surfaces.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Solid_sweep.h>
@@ -44,6 +45,7 @@ struct Part_visitor
   std::string part;
   void after_stage(const std::string& stage, const std::string& summary) { visitor.after_stage(part + ": " + stage, summary); }
   bool stop_requested() const { return visitor.stop_requested(); }
+  void progress(const std::string& stage, double fraction) { report_progress(visitor, part + ": " + stage, fraction); }
 };
 
 template <class Point_3, class Visitor>

@@ -17,6 +17,7 @@
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Loop_discretization.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_of_uv_domain.h>
 #include <CGAL/Sweep_mesher_3/Solid_sweep_report.h>
+#include <CGAL/Sweep_mesher_3/Sweep_visitor.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Sweep_topology.h>
 #include <CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Annular_correspondence.h>
@@ -1406,6 +1407,8 @@ private:
     mesher_.set_target_smoothing(settings_.target_smoothing);
     mesher_.set_loop_misfit_correction(settings_.loop_misfit_correction);
     mesher_.set_mesh_optimization(settings_.optimization);
+    if(Has_progress<Visitor>::value && !quiet_stages_)
+      mesher_.set_layers_progress([this](double done) { report_progress(visitor_, "project and sweep", done); });
     Hexahedral_mesh_3<Point_3> hexahedra = mesher_.mesh();
     report_.target_smoothing = mesher_.target_smoothing_report();
     report_.optimization = mesher_.optimization_report();

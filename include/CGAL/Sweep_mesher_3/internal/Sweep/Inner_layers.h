@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
 
 #include <sstream>
 #include <vector>
@@ -106,6 +107,9 @@ inline Blended_level_map blend_level_maps(const Level_affine_map_3& from_source,
 /// With `correction`, the misfit of the blended map at the level's loop nodes is spread over the
 /// inner nodes (`Boundary_residual_correction`); without it the layers are eq. (28) exactly.
 ///
+/// With `progress`, the levels are computed in about 50 rounds (each in parallel) and
+/// `progress(fraction done)` is called after each, in the calling thread; the layers are the same.
+///
 /// \throws Sweep_error with `DEGENERATE_LOOPS_3` when both fits of a level are singular,
 /// `TOO_FEW_LEVELS` when m < 1, `NON_FINITE_RESULT` on a non-finite node.
 ///
@@ -120,7 +124,8 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
                const std::vector<Eigen::Vector3d>& target_nodes,
                std::vector<typename Traits::Point_3>& layer_points, const Traits& traits,
                double min_reciprocal_condition = default_min_reciprocal_condition,
-               const Boundary_residual_correction* correction = nullptr)
+               const Boundary_residual_correction* correction = nullptr,
+               const std::function<void(double)>& progress = {})
 {
   const std::size_t m = levels.intervals, N = source_nodes.size(), n = levels.loop_nodes;
   if(m < 1)
@@ -221,8 +226,16 @@ compute_layers(const Sweep_levels& levels, const std::vector<std::size_t>& loop_
       return; // the later levels of this block are not needed
     }
   };
-  internal::parallel_for_blocks(m > 1 ? m - 1 : 0, (std::max)(std::size_t(1), std::size_t(65536) / (N + 1)),
-                                [&](std::size_t first, std::size_t last) { make_layers(first + 1, last + 1); });
+  const std::size_t inner_levels = m > 1 ? m - 1 : 0, grain = (std::max)(std::size_t(1), std::size_t(65536) / (N + 1));
+  const std::size_t rounds = progress ? (std::min)(inner_levels, std::size_t(50)) : std::size_t(1);
+  for(std::size_t r = 0; r < rounds; ++r)
+  {
+    const std::size_t begin = inner_levels * r / rounds, end = inner_levels * (r + 1) / rounds;
+    internal::parallel_for_blocks(end - begin, grain, [&](std::size_t first, std::size_t last) {
+      make_layers(begin + first + 1, begin + last + 1);
+    });
+    if(progress) progress(double(end) / double(inner_levels));
+  }
   for(const std::exception_ptr& error : level_error)
     if(error)
     {
