@@ -2,6 +2,7 @@
 """sweep_mesh against Gmsh's own structured extrusion, on the same volumes.
 
     /usr/bin/python3 benchmark/Sweep_mesher_3/compare_sweep_with_gmsh_extrusion.py [--build DIR]
+        [--sweep-mesh EXE] [--scale HEXAHEDRA[,HEXAHEDRA...]]
 
 For each volume Gmsh builds the section, meshes it with quadrilaterals (Frontal-Delaunay +
 Blossom, the same options as compare_cap_mesher_with_gmsh.py) and extrudes it with `Layers` and
@@ -13,6 +14,12 @@ size giving about as many hexahedra. Both hex meshes are measured by VTK's vtkMe
 since Gmsh and VTK crash when loaded together) and of the `sweep_mesh` process (reading, finding
 the sweep, meshing, writing, from its JSON report). The table replaces the section
 "sweep vs Gmsh extrusion" of benchmark/Sweep_mesher_3/RESULTS.md.
+
+With --scale, the twisted extrusion alone at about each count of hexahedra (10^7 and up), one
+thread each: Gmsh's generate(3) against the whole sweep_mesh process (reading the boundary
+triangulated at a fixed size, 0.05, as for the table above; meshing and writing the binary VTU), with both peak memories
+(GNU time); the quality is not measured there (the table above compares it). That table replaces
+the section "sweep vs Gmsh extrusion at scale".
 """
 
 import argparse
@@ -164,6 +171,96 @@ def gmsh_child(name, out_json, out_off):
     return 0
 
 
+SCALE_MARKER = "<!-- section: sweep vs Gmsh extrusion at scale -->"
+SCALE_BOUNDARY_SIZE = 0.5 * SECTION_SIZE["twisted_extrusion"]  # the boundary of the table above
+
+
+def gmsh_scale_child(hexahedra, out_json, out_off):
+    """The twisted extrusion with about `hexahedra` cells (elements of size h: the section's
+    1.2 x 0.8 in h-squares, 3 / h layers): Gmsh's time, cell count, and the boundary as OFF."""
+    import gmsh
+    name = "twisted_extrusion"
+    h = (1.2 * 0.8 * 3.0 / hexahedra) ** (1.0 / 3.0)
+    layers = int(round(3.0 / h))
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.option.setNumber("General.NumThreads", 1)
+    gmsh.option.setNumber("Mesh.Algorithm", 6)
+    gmsh.option.setNumber("Mesh.RecombinationAlgorithm", 1)
+    gmsh.option.setNumber("Mesh.RecombineAll", 1)
+    gmsh.model.add(name)
+    geo = gmsh.model.geo
+    sections = build_section(geo, name, h)
+    extrude(geo, name, sections, layers, True)
+    geo.synchronize()
+    start = time.perf_counter()
+    gmsh.model.mesh.generate(3)
+    seconds = time.perf_counter() - start
+    count = sum(len(tags) for t, tags in zip(*gmsh.model.mesh.getElements(3)[:2]) if t == 5)
+    quads = sum(len(tags) for t, tags in zip(*gmsh.model.mesh.getElements(2, sections[0])[:2]) if t == 3)
+    gmsh.finalize()
+    with open(out_json, "w") as f:
+        json.dump(dict(hexahedra=int(count), section_quads=int(quads), layers=layers, seconds=seconds,
+                       size=h, version=gmsh.__version__), f)
+    # The boundary for sweep_mesh, at a fixed size, in a child of its own (Gmsh's memory above
+    # is measured without it).
+    subprocess.run([sys.executable, os.path.abspath(__file__), "--gmsh-child", name, out_json + ".small.json", out_off],
+                   check=True)
+    return 0
+
+
+def scale_runs(args, sweep_mesh, work):
+    """The --scale table: rows of (our report, our wall time, our peak KiB, Gmsh's json, Gmsh's peak KiB)."""
+    rows = []
+    for target in [float(t) for t in args.scale.split(",")]:
+        gjson, off = os.path.join(work, "scale.gmsh.json"), os.path.join(work, "scale.off")
+        done = subprocess.run(["/usr/bin/time", "-f", "%M", sys.executable, os.path.abspath(__file__),
+                               "--gmsh-scale-child", "%d" % target, gjson, off],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, check=True)
+        gmsh_peak = int(done.stderr.strip().splitlines()[-1])
+        g = json.load(open(gjson))
+        out, report = os.path.join(work, "scale.vtu"), os.path.join(work, "scale.json")
+        size = math.sqrt(1.2 * 0.8 / g["section_quads"])
+        for attempt in range(2):
+            start = time.perf_counter()
+            done = subprocess.run(["/usr/bin/time", "-f", "%M", sweep_mesh, off, "-o", out, "--report", report,
+                                   "--size", "%.6g" % size, "--layers", str(g["layers"]), "--threads", "1", "--quiet"],
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, check=True)
+            wall = time.perf_counter() - start
+            r = json.load(open(report))
+            if attempt == 0:
+                size *= math.sqrt(r["source_cap_quadrilaterals"] / g["section_quads"])
+        rows.append((r, wall, int(done.stderr.strip().splitlines()[-1]), g, gmsh_peak))
+        print("%d hexahedra: ours %.2f s %d MiB, Gmsh %d hexahedra %.2f s %d MiB"
+              % (r["hexahedra"], wall, rows[-1][2] // 1024, g["hexahedra"], g["seconds"], gmsh_peak // 1024), flush=True)
+    return rows
+
+
+def write_scale_table(args, rows):
+    table = [SCALE_MARKER, "", "## sweep_mesh vs Gmsh %s structured extrusion at scale" % rows[0][3]["version"], "",
+             "Generated by `/usr/bin/python3 benchmark/Sweep_mesher_3/compare_sweep_with_gmsh_extrusion.py --scale %s`; "
+             "do not edit by hand. %s" % (args.scale, machine_line()), "",
+             "The twisted extrusion (a 1.2 x 0.8 rectangle turned a quarter turn over a height of 3), one thread each. "
+             "Gmsh: `generate(3)` of its quad mesh of the section extruded with `Layers` and `Recombine`, its process's "
+             "peak memory (the Python process holding the model). sweep_mesh: the whole process (read and validate the "
+             "boundary, triangulated by Gmsh at a size of %g, find the sweep, parameterize, mesh, quality, write the "
+             "binary VTU), with the same number of layers and the size giving the section about Gmsh's number of "
+             "quadrilaterals; peak memory by GNU time." % SCALE_BOUNDARY_SIZE, "",
+             "| ours: hexahedra | min SJ | total (s) | of which meshing (s) | write (s) | peak (MiB) | B / hex "
+             "| Gmsh: hexahedra | generate(3) (s) | peak (MiB) | B / hex | time ratio (ours total / Gmsh) "
+             "| time ratio (ours meshing / Gmsh) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r, wall, peak, g, gpeak in rows:
+        st = r["stage_seconds"]
+        meshing = sum(v for k, v in st.items() if k in ("discretize", "mesh source cap", "project and sweep"))
+        table.append("| %d | %.3f | %.2f | %.2f | %.2f | %d | %.0f | %d | %.2f | %d | %.0f | %.2f | %.2f |" % (
+            r["hexahedra"], r["min_scaled_jacobian"], wall, meshing, st.get("write", 0.0), peak // 1024,
+            peak * 1024.0 / r["hexahedra"], g["hexahedra"], g["seconds"], gpeak // 1024,
+            gpeak * 1024.0 / g["hexahedra"], wall / g["seconds"], meshing / g["seconds"]))
+    table.append("")
+    replace_results_section(os.path.join(HERE, "RESULTS.md"), SCALE_MARKER, table)
+
+
 def hex_quality(points, hexes):
     """Verdict hex scaled Jacobian (VTK): (min, mean, inverted count, count). Gmsh orders a
     hexahedron's nodes like VTK, so an inverted element shows as a non-positive value."""
@@ -174,13 +271,22 @@ def hex_quality(points, hexes):
 def main():
     if len(sys.argv) == 5 and sys.argv[1] == "--gmsh-child":
         return gmsh_child(sys.argv[2], sys.argv[3], sys.argv[4])
+    if len(sys.argv) == 5 and sys.argv[1] == "--gmsh-scale-child":
+        return gmsh_scale_child(float(sys.argv[2]), sys.argv[3], sys.argv[4])
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--build", default=os.path.join(ROOT, "build-bench"))
+    parser.add_argument("--sweep-mesh", help="a Release sweep_mesh to use instead of building one in --build")
+    parser.add_argument("--scale", help="hexahedra counts for the twisted extrusion at scale, comma separated")
     args = parser.parse_args()
-    build_release_target(ROOT, args.build, "sweep_mesh")
-    sweep_mesh = os.path.join(args.build, "examples", "Sweep_mesher_3", "sweep_mesh")
+    sweep_mesh = args.sweep_mesh
+    if not sweep_mesh:
+        build_release_target(ROOT, args.build, "sweep_mesh")
+        sweep_mesh = os.path.join(args.build, "examples", "Sweep_mesher_3", "sweep_mesh")
     work = os.path.join(args.build, "benchmark", "Sweep_mesher_3", "extrusions")
     os.makedirs(work, exist_ok=True)
+    if args.scale:
+        write_scale_table(args, scale_runs(args, sweep_mesh, work))
+        return 0
     rows, version = [], "?"
     for name in CASES:
         gjson, off = os.path.join(work, name + ".gmsh.json"), os.path.join(work, name + ".off")

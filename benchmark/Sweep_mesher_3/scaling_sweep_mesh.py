@@ -54,6 +54,8 @@ def main():
     parser.add_argument("--threads", default="1,2", help="thread counts, comma separated")
     parser.add_argument("--sweep-mesh", help="a Release sweep_mesh to use instead of building one in --build")
     parser.add_argument("--no-results", action="store_true", help="print the table, leave RESULTS.md alone")
+    parser.add_argument("--section", default="sweep_mesh scaling",
+                        help="the RESULTS.md section written (another name for a run of its own, e.g. at 10^8)")
     args = parser.parse_args()
     targets = [float(t) for t in args.targets.split(",")]
     thread_counts = [int(t) for t in args.threads.split(",")]
@@ -99,6 +101,11 @@ def main():
         hexes = [r["hexahedra"] for r in mine]
         meshing = [sum(v for k, v in r["stage_seconds"].items() if k not in ("read and validate", "parameterize", "find sweep"))
                    for r in mine]
+        if len(mine) < 2:
+            verdicts.append("%d thread%s: %d hexahedra in %.2f s end to end, %.0f B/hex peak (one size: no growth exponent)."
+                            % (threads, "" if threads == 1 else "s", mine[0]["hexahedra"],
+                               sum(mine[0]["stage_seconds"].values()), mine[0]["peak_kib"] * 1024.0 / mine[0]["hexahedra"]))
+            continue
         totals = [sum(r["stage_seconds"].values()) for r in mine]
         largest = mine[-1]
         verdicts.append(
@@ -114,27 +121,32 @@ def main():
     for threads in thread_counts:
         mine = [r for r in rows if r["threads"] == threads]
         hexes = [r["hexahedra"] for r in mine]
-        for stage in stages:
+        for stage in stages if len(mine) > 1 else []:
             times = [max(r["stage_seconds"].get(stage, 0.0), 1e-4) for r in mine]
             stage_lines.append("| %s | %d | %.2f | %.2f |" % (stage, threads, slope(hexes, times),
-                                                           slope(hexes[-2:], times[-2:]) if len(mine) > 1 else 0.0))
+                                                           slope(hexes[-2:], times[-2:])))
     print("\n".join(lines))
     print("\n".join(stage_lines))
     print("\n".join(verdicts))
     if args.no_results:
         return 0
-    replace_results_section(os.path.join(HERE, "RESULTS.md"), MARKER, [
-        MARKER, "## sweep_mesh scaling on the spring (10^4 to 10^7 hexahedra, one and two threads)", "",
-        "`/usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py --repeat %d --targets %s --threads %s` "
+    marker = "<!-- section: %s -->" % args.section
+    title = ("sweep_mesh scaling on the spring (10^4 to 10^7 hexahedra, one and two threads)" if marker == MARKER
+             else "%s: the spring at %s hexahedra" % (args.section, args.targets))
+    replace_results_section(os.path.join(HERE, "RESULTS.md"), marker, [
+        marker, "## " + title, "",
+        "`/usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py --repeat %d --targets %s --threads %s%s` "
         "(Release build with TBB, one process per run; times: best of %d, from sweep_mesh's JSON report; "
         "peak RSS: largest of the runs, GNU time; output binary VTU). Input: the paper's spring, "
         "`examples/Sweep_mesher_3/data/paper/spring.off`; \"vs baseline\" is the time per hexahedron "
         "relative to the smallest run with the same thread count. The fixed cost (reading and validating "
         "17,800 triangles, parameterizing the 3 faces) does not grow with the mesh. The meshes written "
         "with one and with two threads are byte for byte the same."
-        % (args.repeat, args.targets, args.threads, args.repeat), "", machine_line(), ""]
-        + lines + [""] + ["- " + v for v in verdicts] + ["", "Growth of each stage (log-log slope of its time "
-        "against hexahedra; times below 0.1 ms count as 0.1 ms):", ""] + stage_lines + [""])
+        % (args.repeat, args.targets, args.threads, "" if marker == MARKER else " --section '%s'" % args.section,
+           args.repeat), "", machine_line(), ""]
+        + lines + [""] + ["- " + v for v in verdicts] + [""]
+        + (["Growth of each stage (log-log slope of its time against hexahedra; times below 0.1 ms count as "
+            "0.1 ms):", ""] + stage_lines + [""] if len(stage_lines) > 2 else []))
     return 0
 
 
