@@ -408,6 +408,15 @@ void test_box_and_repairs()
   r = expect_solid(write("one_flipped_face.off", off_text(flipped)), mesh);
   SWEEP_CHECK(r.number_of_faces == 12);
   SWEEP_CHECK_NEAR(r.volume, 24.0, 1e-13);
+  // Only that soup needs orient_polygon_soup(): the topology check says which are consistent.
+  const auto points_of = [](const Soup& soup) {
+    std::vector<K::Point_3> points;
+    for(const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+    return points;
+  };
+  SWEEP_CHECK(CGAL::Sweep_3::internal::check_soup_topology(points_of(box()), box().faces));
+  SWEEP_CHECK(CGAL::Sweep_3::internal::check_soup_topology(points_of(reversed(box())), reversed(box()).faces));
+  SWEEP_CHECK(!CGAL::Sweep_3::internal::check_soup_topology(points_of(flipped), flipped.faces));
 
   r = expect_solid(write("quad_box.obj", obj_text(quad_box())), mesh);
   SWEEP_CHECK(r.format == "OBJ");

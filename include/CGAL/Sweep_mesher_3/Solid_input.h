@@ -161,14 +161,18 @@ struct Soup_edge
 {
   std::size_t a, b;               // a < b
   std::size_t corner_a, corner_b; // the corners of the face at a and at b
+  bool forward;                   // the face runs from a to b
   bool operator<(const Soup_edge& other) const
   {
     return a < other.a || (a == other.a && b < other.b);
   }
 };
 
+// Returns whether the closed 2-manifold soup is already consistently oriented (each edge run
+// once each way), as files written by CAD systems are: then orient_polygon_soup(), a tenth of
+// reading 10^6 triangles, has nothing to do.
 template <class Point_3>
-void check_soup_topology(const std::vector<Point_3>& points,
+bool check_soup_topology(const std::vector<Point_3>& points,
                          const std::vector<std::vector<std::size_t>>& polygons)
 {
   std::vector<std::size_t> first_corner(polygons.size() + 1, 0);
@@ -185,8 +189,8 @@ void check_soup_topology(const std::vector<Point_3>& points,
       const std::size_t i = polygons[f][k], j = polygons[f][(k + 1) % n];
       const std::size_t ci = first_corner[f] + k, cj = first_corner[f] + (k + 1) % n;
       vertex_of_corner[ci] = i;
-      if(i < j) edges.push_back(Soup_edge{i, j, ci, cj});
-      else      edges.push_back(Soup_edge{j, i, cj, ci});
+      if(i < j) edges.push_back(Soup_edge{i, j, ci, cj, true});
+      else      edges.push_back(Soup_edge{j, i, cj, ci, false});
     }
   }
   std::sort(edges.begin(), edges.end());
@@ -195,6 +199,7 @@ void check_soup_topology(const std::vector<Point_3>& points,
   // edges they share; border edges are unions of holes.
   Union_find corners(first_corner.back()), border_vertices(points.size());
   std::size_t non_manifold_edges = 0, border_edges = 0;
+  bool consistently_oriented = true;
   std::string non_manifold_example, border_example;
   std::vector<bool> on_border(points.size(), false);
   for(std::size_t r = 0; r < edges.size();)
@@ -212,6 +217,8 @@ void check_soup_topology(const std::vector<Point_3>& points,
     }
     else if(count > 2 && non_manifold_edges++ == 0)
       non_manifold_example = where() + " is shared by " + std::to_string(count) + " faces";
+    else if(count == 2 && edges[r].forward == edges[r + 1].forward)
+      consistently_oriented = false;
     for(std::size_t t = r + 1; t < s; ++t)
     {
       corners.unite(edges[t].corner_a, edges[r].corner_a);
@@ -258,6 +265,7 @@ void check_soup_topology(const std::vector<Point_3>& points,
         << "; for example the edge " << border_example << ". Close the holes (or weld the points along them)";
     throw Sweep_error(Error_code::OPEN_BOUNDARY, msg.str());
   }
+  return consistently_oriented;
 }
 
 } // namespace internal
@@ -502,12 +510,12 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
   internal::check_degenerate_polygons(points, polygons);
   report.removed_duplicate_faces = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
   report.removed_isolated_vertices = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
-  internal::check_soup_topology(points, polygons);
+  const bool oriented = internal::check_soup_topology(points, polygons);
   // On a closed 2-manifold soup (just checked), a consistent orientation is all that
   // polygon_soup_to_polygon_mesh() still needs, and orient_polygon_soup() reports whether it
   // found one; PMP::is_polygon_soup_a_polygon_mesh() would check it all again (a sixth of the
   // reading of 10^5 triangles).
-  if(!PMP::orient_polygon_soup(points, polygons))
+  if(!oriented && !PMP::orient_polygon_soup(points, polygons))
     throw Sweep_error(Error_code::NON_ORIENTABLE,
                       "the surface is not orientable (like a Klein bottle): no choice of face orientations "
                       "makes every edge be traversed once in each direction, so it bounds no solid");
