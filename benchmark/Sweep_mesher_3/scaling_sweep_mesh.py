@@ -30,16 +30,17 @@ SPRING = os.path.join(ROOT, "examples", "Sweep_mesher_3", "data", "paper", "spri
 TARGETS = "1e4,3e4,1e5,3e5,1e6,3e6,1e7"
 
 
-def run(sweep_mesh, size, out_dir, threads=1):
-    r = run_with_report(sweep_mesh, [SPRING, "--size", "%.6g" % size, "--threads", str(threads),
+def run(sweep_mesh, size, out_dir, threads=1, solid=SPRING):
+    sizing = ["--size", "%.6g" % size] if size else []  # None: sweep_mesh's default size
+    r = run_with_report(sweep_mesh, [solid] + sizing + ["--threads", str(threads),
                                      "-o", os.path.join(out_dir, "spring.vtu"), "--quiet"],
                         os.path.join(out_dir, "spring.json"))
     r["file_bytes"] = os.path.getsize(os.path.join(out_dir, "spring.vtu"))
     return r
 
 
-def measure(sweep_mesh, size, out_dir, repeat, threads):
-    runs = [run(sweep_mesh, size, out_dir, threads) for _ in range(repeat)]
+def measure(sweep_mesh, size, out_dir, repeat, threads, solid):
+    runs = [run(sweep_mesh, size, out_dir, threads, solid) for _ in range(repeat)]
     best = min(runs, key=lambda r: sum(r["stage_seconds"].values()))
     best["peak_kib"] = max(r["peak_kib"] for r in runs)
     best["size"] = size
@@ -54,6 +55,7 @@ def main():
     parser.add_argument("--threads", default="1,2", help="thread counts, comma separated")
     parser.add_argument("--sweep-mesh", help="a Release sweep_mesh to use instead of building one in --build")
     parser.add_argument("--no-results", action="store_true", help="print the table, leave RESULTS.md alone")
+    parser.add_argument("--input", help="another solid than the paper's spring (sized from sweep_mesh's default size)")
     parser.add_argument("--section", default="sweep_mesh scaling",
                         help="the RESULTS.md section written (another name for a run of its own, e.g. at 10^8)")
     args = parser.parse_args()
@@ -70,11 +72,16 @@ def main():
             # The paper's example 1 at size 0.048, corrected by a first run of at most 10^6
             # hexahedra (the count grows as size^-3: layers times cap quadrilaterals).
             calibration = min(target, 1e6)
-            size = 0.048 * (22740.0 / calibration) ** (1.0 / 3.0)
-            first = run(sweep_mesh, size, out_dir, thread_counts[-1])
+            solid = args.input or SPRING
+            if args.input:  # from the default size's count
+                default = run(sweep_mesh, None, out_dir, thread_counts[-1], solid)
+                size = default["element_size"] * (default["hexahedra"] / calibration) ** (1.0 / 3.0)
+            else:
+                size = 0.048 * (22740.0 / calibration) ** (1.0 / 3.0)
+            first = run(sweep_mesh, size, out_dir, thread_counts[-1], solid)
             size *= (first["hexahedra"] / target) ** (1.0 / 3.0)
             for threads in thread_counts:
-                rows.append(measure(sweep_mesh, size, out_dir, args.repeat, threads))
+                rows.append(measure(sweep_mesh, size, out_dir, args.repeat, threads, solid))
                 print("size %.5f, %d threads: %d hexahedra, %.3f s, %d KiB" % (
                     size, threads, rows[-1]["hexahedra"], sum(rows[-1]["stage_seconds"].values()),
                     rows[-1]["peak_kib"]), flush=True)
@@ -131,19 +138,22 @@ def main():
     if args.no_results:
         return 0
     marker = "<!-- section: %s -->" % args.section
+    name = os.path.relpath(args.input, ROOT) if args.input else "the spring"
     title = ("sweep_mesh scaling on the spring (10^4 to 10^7 hexahedra, one and two threads)" if marker == MARKER
-             else "%s: the spring at %s hexahedra" % (args.section, args.targets))
+             else "%s: %s at %s hexahedra" % (args.section, name, args.targets))
     replace_results_section(os.path.join(HERE, "RESULTS.md"), marker, [
         marker, "## " + title, "",
         "`/usr/bin/python3 benchmark/Sweep_mesher_3/scaling_sweep_mesh.py --repeat %d --targets %s --threads %s%s` "
         "(Release build with TBB, one process per run; times: best of %d, from sweep_mesh's JSON report; "
-        "peak RSS: largest of the runs, GNU time; output binary VTU). Input: the paper's spring, "
-        "`examples/Sweep_mesher_3/data/paper/spring.off`; \"vs baseline\" is the time per hexahedron "
-        "relative to the smallest run with the same thread count. The fixed cost (reading and validating "
-        "17,800 triangles, parameterizing the 3 faces) does not grow with the mesh. The meshes written "
+        "peak RSS: largest of the runs, GNU time; output binary VTU). Input: %s; \"vs baseline\" is the time "
+        "per hexahedron relative to the smallest run with the same thread count. The fixed cost (reading and "
+        "validating the triangles, parameterizing the faces) does not grow with the mesh. The meshes written "
         "with one and with two threads are byte for byte the same."
-        % (args.repeat, args.targets, args.threads, "" if marker == MARKER else " --section '%s'" % args.section,
-           args.repeat), "", machine_line(), ""]
+        % (args.repeat, args.targets, args.threads, ("" if marker == MARKER else " --section '%s'" % args.section)
+           + (" --input %s" % os.path.relpath(args.input, ROOT) if args.input else ""), args.repeat,
+           "`%s`" % os.path.relpath(args.input, ROOT) if args.input else
+           "the paper's spring, `examples/Sweep_mesher_3/data/paper/spring.off` (17,800 triangles, 3 faces)"),
+        "", machine_line(), ""]
         + lines + [""] + ["- " + v for v in verdicts] + [""]
         + (["Growth of each stage (log-log slope of its time against hexahedra; times below 0.1 ms count as "
             "0.1 ms):", ""] + stage_lines + [""] if len(stage_lines) > 2 else []))
