@@ -38,11 +38,16 @@ import make_solids as ms  # noqa: E402
 PER_2PI = 24
 
 
+def add_coaxial_cylinders(sections):
+    """Cylinders on the z axis, one on top of the other: (height, radius) from z = 0 up."""
+    z = 0.0
+    for height, radius in sections:
+        gmsh.model.occ.addCylinder(0, 0, z, 0, 0, height, radius)
+        z += height
+
+
 def stacked_cylinders():
-    occ = gmsh.model.occ
-    occ.addCylinder(0, 0, 0, 0, 0, 0.6, 1.0)
-    occ.addCylinder(0, 0, 0.6, 0, 0, 0.5, 0.7)
-    occ.addCylinder(0, 0, 1.1, 0, 0, 0.8, 0.4)
+    add_coaxial_cylinders([(0.6, 1.0), (0.5, 0.7), (0.8, 0.4)])
     return dict(description="three coaxial cylinders stacked along z, radii 1, 0.7 and 0.4: "
                             "each end disc imprinted on the larger cylinder's top")
 
@@ -186,10 +191,7 @@ def crank_with_overlapping_discs():
 
 
 def shaft_with_a_collar():
-    occ = gmsh.model.occ
-    occ.addCylinder(0, 0, 0, 0, 0, 1.0, 0.4)
-    occ.addCylinder(0, 0, 1.0, 0, 0, 0.3, 1.0)
-    occ.addCylinder(0, 0, 1.3, 0, 0, 1.0, 0.6)
+    add_coaxial_cylinders([(1.0, 0.4), (0.3, 1.0), (1.0, 0.6)])
     return dict(description="a shaft with a collar (radii 0.4, 1 and 0.6): the collar carries both shafts' discs, "
                             "one inside the other across it", supported=False,
                 reason_words=["overlap across the sweep", "not supported yet"])
