@@ -41,7 +41,11 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(ROOT, "test", "Sweep_mesher_3", "checks"))
 from benchmark_common import hexahedra_volume, machine_line, read_vtu_hexahedra, replace_results_section, vtu_hex_quality  # noqa: E402
-import nonaffine_family as family  # noqa: E402
+import cad_family  # noqa: E402
+import nonaffine_family  # noqa: E402
+
+FAMILIES = dict(nonaffine=nonaffine_family, cad=cad_family)
+family = nonaffine_family   # --family sets it
 
 MARKER = "<!-- section: nonaffine family -->"
 DEFAULT_BINARIES = [os.path.join(ROOT, "build", d, "examples", "Sweep_mesher_3", "sweep_mesh") for d in ("tests", "release")]
@@ -87,7 +91,9 @@ def run_case(sweep_mesh, case, folder, timeout):
             os.remove(stale)
     command = [sweep_mesh, path, "-o", vtu, "--report", report, "--quiet"]
     record = dict(index=case["index"], kind=case["kind"], file=case["file"], triangles=case["triangles"],
-                  cad_volume=case["cad_volume"], cap_rim_min_angle_deg=case["cap_rim_min_angle_deg"])
+                  cad_volume=case["cad_volume"], sweepable=case.get("sweepable", True))
+    if "cap_rim_min_angle_deg" in case:
+        record["cap_rim_min_angle_deg"] = case["cap_rim_min_angle_deg"]
     start = time.monotonic()
     try:
         done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=timeout)
@@ -109,6 +115,7 @@ def run_case(sweep_mesh, case, folder, timeout):
             r = json.load(f)
         record["target_smoothed"] = r.get("target_smoothed")
         record["report_seconds"] = sum(r.get("stage_seconds", {}).values())
+    record["written"] = os.path.exists(vtu)
     if code in (0, 3) and os.path.exists(vtu):
         record["min_sj"], record["mean_sj"], record["inverted"], record["hexahedra"] = vtu_hex_quality(vtu)
         record["mesh_volume"] = hexahedra_volume(*read_vtu_hexahedra(vtu))
@@ -116,8 +123,15 @@ def run_case(sweep_mesh, case, folder, timeout):
     return record
 
 
-def failures(record, min_scaled_jacobian=MIN_SCALED_JACOBIAN):
-    """Why a case fails --check (empty when it passes)."""
+def failures(record, min_scaled_jacobian=None, volume_tolerance=None):
+    """Why a case fails --check (empty when it passes; the bounds default to the family's). A case
+    that is not sweepable passes when it is refused (exit 1) and nothing is written."""
+    min_scaled_jacobian = min_scaled_jacobian if min_scaled_jacobian is not None else MIN_SCALED_JACOBIAN
+    volume_tolerance = volume_tolerance if volume_tolerance is not None else VOLUME_TOLERANCE
+    if not record["sweepable"]:
+        if record["exit_code"] == 1 and not record.get("written"):
+            return []
+        return ["not sweepable, yet exit code %s%s" % (record["exit_code"], ", a mesh written" if record.get("written") else "")]
     if record["exit_code"] != 0:
         return ["exit code %s (%s): %s" % (record["exit_code"], record["outcome"], record.get("cause", record["message"]))]
     out = []
@@ -125,7 +139,7 @@ def failures(record, min_scaled_jacobian=MIN_SCALED_JACOBIAN):
         out.append("%d inverted hexahedra" % record["inverted"])
     if record["min_sj"] < min_scaled_jacobian:
         out.append("min scaled Jacobian %.3f < %.2f" % (record["min_sj"], min_scaled_jacobian))
-    if abs(record["volume_error"]) > VOLUME_TOLERANCE:
+    if abs(record["volume_error"]) > volume_tolerance:
         out.append("volume %+.2f %% off" % (100 * record["volume_error"]))
     return out
 
@@ -134,10 +148,11 @@ def failures(record, min_scaled_jacobian=MIN_SCALED_JACOBIAN):
 # the family
 # --------------------------------------------------------------------------
 
-def generate_one(folder_index):
+def generate_one(arguments):
     """Writes one case (in a worker process) and returns its metadata."""
-    folder, index = folder_index
-    return family.make_case(index, os.path.join(folder, family.case_name(index) + ".off"))
+    family_name, folder, index = arguments
+    generator = FAMILIES[family_name]
+    return generator.make_case(index, os.path.join(folder, generator.case_name(index) + ".off"))
 
 
 def generate(folder, indices, jobs):
@@ -145,7 +160,7 @@ def generate(folder, indices, jobs):
     records."""
     os.makedirs(folder, exist_ok=True)
     with concurrent.futures.ProcessPoolExecutor(jobs) as pool:
-        records = list(pool.map(generate_one, [(folder, i) for i in indices]))
+        records = list(pool.map(generate_one, [(family.__name__.replace("_family", ""), folder, i) for i in indices]))
     with open(os.path.join(folder, "family.json"), "w") as f:
         json.dump(records, f, indent=1)
     return records
@@ -217,10 +232,13 @@ def tables(records):
     kinds = [k for k in family.KINDS if any(r["kind"] == k for r in records)]
     lines = ["| kind | cases | ok | refused | inverted (exit 3) | crash / timeout | hexahedra, median "
              "| min SJ: min | 5 % | 25 % | median "
-             "| min SJ >= 0.3 | >= 0.5 | volume error: median | 90 % | volume within 1 % | meets --check "
+             "| min SJ >= 0.3 | >= 0.5 | volume error: median | 90 % | volume within " + "%g %%" % (100 * VOLUME_TOLERANCE) +
+             " | meets --check "
              "| time median (s) | max (s) |",
              "|---|" + "---:|" * 18]
     lines.append(summary_row("**all**", records))
+    if any(not r["sweepable"] for r in records):
+        lines.append(summary_row("all sweepable", [r for r in records if r["sweepable"]]))
     lines += [summary_row(k, [r for r in records if r["kind"] == k]) for k in kinds]
     lines += ["", "Min SJ columns: over the cases with a mesh (exit 0 or 3); the shares (>= 0.3, >= 0.5, volume, "
               "--check) are of all cases, a case without a mesh counting as not meeting them. Volume error: "
@@ -237,14 +255,14 @@ def tables(records):
         by_kind = ", ".join("%s %d" % (k, sum(1 for r in rs if r["kind"] == k)) for k in kinds
                             if any(r["kind"] == k for r in rs))
         message = rs[0]["message"].replace("|", "/")
-        rim = [r["cap_rim_min_angle_deg"] for r in rs]
+        rim = [r.get("cap_rim_min_angle_deg", float("nan")) for r in rs]
         lines.append("| %s | %d | %s | %s | %.0f-%.0f | %s |" % (
             cause, len(rs), by_kind, " ".join(str(r["index"]) for r in rs[:12]), min(rim), max(rim),
             message[:160] + ("..." if len(message) > 160 else "")))
     if not causes:
         lines.append("| none | 0 | | | | |")
-    low = [r for r in records if r["cap_rim_min_angle_deg"] < 40.0]
-    lines += ["", "Cap rim min angle: the smallest angle between the normals of the two triangles at an edge of "
+    low = [r for r in records if r.get("cap_rim_min_angle_deg", 90.0) < 40.0]
+    lines += [] if not any("cap_rim_min_angle_deg" in r for r in records) else ["", "Cap rim min angle: the smallest angle between the normals of the two triangles at an edge of "
               "a cap's rim; sweep_mesh splits faces at 40 degrees by default. %d of the %d cases have rim edges "
               "below 40 degrees; of these %d were refused as not sweepable, %d meshed." % (
                   len(low), len(records), sum(1 for r in low if r.get("cause", "").startswith("not sweepable")),
@@ -262,12 +280,17 @@ def tables(records):
 
 
 def main():
+    global family, MIN_SCALED_JACOBIAN, VOLUME_TOLERANCE, MARKER
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--family", choices=sorted(FAMILIES), default="nonaffine",
+                        help="the non-affine sweeps of issue 11 (default) or the CAD parts of issue 10 "
+                        "(test/Sweep_mesher_3/checks/cad_family.py: --check bounds 0.2 and 3 %%, parts that are "
+                        "not sweepable must be refused)")
     parser.add_argument("--sweep-mesh", help="the sweep_mesh program (default: build/tests/..., else build/release/...)")
     parser.add_argument("--first", type=int, default=0, help="first case index")
     parser.add_argument("--count", type=int, default=200, help="number of case indices")
     parser.add_argument("--indices", help="comma-separated case indices (instead of --first/--count)")
-    parser.add_argument("--kinds", help="comma-separated kinds to keep (%s)" % ", ".join(family.KINDS))
+    parser.add_argument("--kinds", help="comma-separated kinds to keep (the family's KINDS)")
     parser.add_argument("--jobs", type=int, default=2, help="cases generated / sweep_mesh runs at a time")
     parser.add_argument("--timeout", type=float, default=120.0, help="seconds per sweep_mesh run")
     where = parser.add_mutually_exclusive_group()
@@ -280,9 +303,14 @@ def main():
     parser.add_argument("--section", default="",
                         help="a name of the RESULTS.md section besides the baseline's (e.g. 'current'), so that both stay")
     parser.add_argument("--check", action="store_true", help="exit 1 unless every case meets the thresholds")
-    parser.add_argument("--min-scaled-jacobian", type=float, default=MIN_SCALED_JACOBIAN,
-                        help="--check's bound on each case's minimum scaled Jacobian (default %(default)s)")
+    parser.add_argument("--min-scaled-jacobian", type=float,
+                        help="--check's bound on each case's minimum scaled Jacobian (default: the family's, %g or %g)"
+                        % (MIN_SCALED_JACOBIAN, cad_family.CHECK_MIN_SCALED_JACOBIAN))
     args = parser.parse_args()
+    family = FAMILIES[args.family]
+    if args.family == "cad":
+        MIN_SCALED_JACOBIAN, VOLUME_TOLERANCE = cad_family.CHECK_MIN_SCALED_JACOBIAN, cad_family.CHECK_VOLUME_TOLERANCE
+        MARKER = "<!-- section: cad family -->"
 
     sweep_mesh = args.sweep_mesh or next((b for b in DEFAULT_BINARIES if os.path.exists(b)), DEFAULT_BINARIES[0])
     if not os.access(sweep_mesh, os.X_OK):
@@ -318,7 +346,8 @@ def main():
     print("\n".join(lines))
 
     if args.write_results:
-        command = "/usr/bin/python3 benchmark/Sweep_mesher_3/run_nonaffine_family.py --sweep-mesh %s --first %d --count %d%s --jobs %d --write-results" % (
+        command = "/usr/bin/python3 benchmark/Sweep_mesher_3/run_nonaffine_family.py%s --sweep-mesh %s --first %d --count %d%s --jobs %d --write-results" % (
+            " --family cad" if args.family == "cad" else "",
             os.path.relpath(sweep_mesh, ROOT) if sweep_mesh.startswith(ROOT) else sweep_mesh, args.first, args.count,
             " --kinds " + args.kinds if args.kinds else "", args.jobs)
         if args.label:
@@ -326,24 +355,25 @@ def main():
         if args.note:
             command += " --note '...'"
         generation_times = [c["seconds"] for c in cases if "seconds" in c]
-        generation_cpu = [c["cpu_seconds"] for c in cases if "cpu_seconds" in c]
+        generation_cpu = [c.get("cpu_seconds", c["seconds"]) for c in cases if "seconds" in c]
         retries = sum(c["retries"] for c in cases)
-        heading = "## sweep_mesh on the non-affine family (issue 11)" + (": " + args.label if args.label else "")
+        heading = ("## sweep_mesh on the CAD part family (issue 10)" if args.family == "cad" else
+                   "## sweep_mesh on the non-affine family (issue 11)") + (": " + args.label if args.label else "")
         marker = MARKER if not args.section else MARKER.replace(" -->", ": %s -->" % args.section)
         replace_results_section(os.path.join(HERE, "RESULTS.md"), marker, [
             marker, heading, "",
             "`%s` (from the repository root). %s%s" % (command, args.note + " " if args.note else "", machine_line()), "",
-            "Cases: `test/Sweep_mesher_3/checks/nonaffine_family.py` indices %d-%d%s, %d cases (%s; its docstring "
+            "Cases: `test/Sweep_mesher_3/checks/%s.py` indices %d-%d%s, %d cases (%s; its docstring "
             "gives the shapes and the parameter ranges), each drawn from `random.Random(index)`, checked (closed, "
-            "manifold, outward, triangulated volume within 1 %% of the CAD volume, sections that do not cut "
-            "themselves; %d redraws in all), %d-%d triangles, scaled, turned and moved at random. Each is meshed by "
+            "manifold, outward, triangulated volume within 1 %% of the CAD volume%s; %d redraws in all), %d-%d "
+            "triangles, scaled, turned and moved at random. Each is meshed by "
             "`sweep_mesh CASE.off -o CASE.vtu --report CASE.json --quiet` (its defaults, see `sweep_mesh --help`), "
             "%d at a time, timeout %g s; the VTU is read back by VTK and measured by its Verdict; the volume "
             "of the hexahedra (24 tetrahedra each) is compared with the CAD volume (divergence theorem on the OCC "
             "faces). Time: the wall time of the sweep_mesh process. Generation: %s s per case (median wall "
             "time, max %.1f s, %d processes; CPU time median %s s, max %s s)." % (
-                indices[0], indices[-1], " of kinds " + args.kinds if args.kinds else "", len(cases),
-                ", ".join(family.KINDS), retries, min(c["triangles"] for c in cases), max(c["triangles"] for c in cases),
+                family.__name__, indices[0], indices[-1], " of kinds " + args.kinds if args.kinds else "", len(cases),
+                ", ".join(family.KINDS), "" if args.family == "cad" else ", sections that do not cut themselves", retries, min(c["triangles"] for c in cases), max(c["triangles"] for c in cases),
                 args.jobs, args.timeout, "%.1f" % percentile(generation_times, 50) if generation_times else "?",
                 max(generation_times) if generation_times else float("nan"), args.jobs,
                 "%.1f" % percentile(generation_cpu, 50) if generation_cpu else "?",

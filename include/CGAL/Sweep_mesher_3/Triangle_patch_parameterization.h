@@ -462,6 +462,33 @@ parameterize_linking_patch(const CGAL::Surface_mesh<Point_3>& mesh,
 }
 
 /// \ingroup PkgSweepMesher3Surfaces
+/// Parameterizes a linking face whose left and right sides are the two sides of one crease (a
+/// band of one face: the side of a teardrop, or of an extruded profile with a single sharp
+/// vertical edge): as a patch it is an annulus, cut along `crease` it is a disc, mapped onto the
+/// unit square as `parameterize_linking_patch()` does, its left side (u from 0 to 1 at v = 0)
+/// along the crease's copy on the side of the faces left of it, its right side (v = 1) along the
+/// other copy. The corners are the crease's ends: `source(crease.front())` at (0,0) and (0,1),
+/// `target(crease.back())` at (1,0) and (1,1).
+/// \tparam Point_3 the point type of the mesh
+/// \param mesh a triangle mesh, outward oriented
+/// \param patch_faces the faces of the linking face: a connected annulus
+/// \param crease a path of interior edges of the patch from one border loop to the other (the
+///        face's left side, from the source cap to the target cap)
+/// \param options the parameterizers to try, the tolerances and the name used in messages
+/// \throws Sweep_error with `Error_code::PARAMETERIZATION_FAILED` when the cut faces are not a
+///         disc or when no parameterizer gave a bijective map
+template <class Point_3>
+Triangle_patch_surface_3<Point_3>
+parameterize_linking_patch_cut_along(const CGAL::Surface_mesh<Point_3>& mesh,
+                                     const std::vector<typename CGAL::Surface_mesh<Point_3>::Face_index>& patch_faces,
+                                     const std::vector<typename CGAL::Surface_mesh<Point_3>::Halfedge_index>& crease,
+                                     const Triangle_patch_parameterization_options& options = Triangle_patch_parameterization_options())
+{
+  internal::Triangle_patch_builder<Point_3> builder(mesh, patch_faces, options);
+  return builder.make_linking_cut_along(patch_faces, crease);
+}
+
+/// \ingroup PkgSweepMesher3Surfaces
 /// Parameterizes a smooth annular band (two border loops) onto the unit square: the band is
 /// cut along a seam, the shortest path of interior edges (Dijkstra, 3D lengths) from the first
 /// loop to the second, whose vertices are duplicated in the patch copy; the cut disc is mapped

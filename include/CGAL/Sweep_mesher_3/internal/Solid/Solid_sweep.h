@@ -351,8 +351,11 @@ private:
         // Counterclockwise seen from outside, from the source corner of its left side.
         const std::array<Vertex_index, 4> corners = {solid_.source(face.left.front()), solid_.target(face.left.back()),
                                                      solid_.target(face.top.back()), solid_.source(face.right.front())};
-        face_surfaces_[b].push_back(parameterize_linking_patch(solid_, faces_of(face.patch), corners,
-                                                               named("linking face", face.patch)));
+        // A band of one face round a crease (a teardrop's tip) has its left side as its right.
+        face_surfaces_[b].push_back(
+          face.left == face.right
+            ? parameterize_linking_patch_cut_along(solid_, faces_of(face.patch), face.left, named("linking face", face.patch))
+            : parameterize_linking_patch(solid_, faces_of(face.patch), corners, named("linking face", face.patch)));
       }
     }
   }
@@ -781,13 +784,18 @@ private:
     // grading: the sweep carries the source cap's mesh to every level, so straight columns
     // need the same fractions.
     const auto top = size_field_.is_uniform() && !given_bottom ? discretize(solid_, c.top, n) : discretize_like(solid_, c.top, bottom);
-    const auto in_face = [&face](Vertex_index v, std::size_t) { return face.uv_of(v); };
+    // A face cut along its crease (parameterize_linking_patch_cut_along()) has two parameters for
+    // each crease vertex: its left side, and the first node of its bottom and top, take the
+    // copy on the left of the crease (AT_S_1), the rest the other one; other faces have one.
+    const auto in_face = [&face](Seam_copy first, Seam_copy rest) {
+      return [&face, first, rest](Vertex_index v, std::size_t index) { return face.uv_of(v, index == 0 ? first : rest); };
+    };
     source_uv = bottom.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return source_cap_->uv_of(v); });
     target_uv = top.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return target_cap_->uv_of(v); });
-    side.bottom = bottom.template parameters<Point_2>(in_face);
-    side.top = top.template parameters<Point_2>(in_face);
-    side.left = discretize(solid_, c.left, m_).template parameters<Point_2>(in_face);
-    side.right = discretize(solid_, c.right, m_).template parameters<Point_2>(in_face);
+    side.bottom = bottom.template parameters<Point_2>(in_face(Seam_copy::AT_S_1, Seam_copy::AT_S_0));
+    side.top = top.template parameters<Point_2>(in_face(Seam_copy::AT_S_1, Seam_copy::AT_S_0));
+    side.left = discretize(solid_, c.left, m_).template parameters<Point_2>(in_face(Seam_copy::AT_S_1, Seam_copy::AT_S_1));
+    side.right = discretize(solid_, c.right, m_).template parameters<Point_2>(in_face(Seam_copy::AT_S_0, Seam_copy::AT_S_0));
     return side;
   }
 

@@ -4,8 +4,9 @@
 #define CGAL_SWEEP_MESHER_3_INTERNAL_SOLID_TRIANGLE_PATCH_BUILDER_H
 
 // How each kind of Triangle_patch_surface_3 is built: a cap (its plane's coordinates, or the
-// unit disc), a linking face (the unit square with its corners), an annular band (cut along its
-// shortest seam), each by the steps of Triangle_patch_steps.h.
+// unit disc), a linking face (the unit square with its corners; cut along its crease when its left
+// and right sides are that crease's two sides), an annular band (cut along its shortest seam),
+// each by the steps of Triangle_patch_steps.h.
 // Included by CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h only, after the class.
 
 #ifndef CGAL_SWEEP_MESHER_3_TRIANGLE_PATCH_PARAMETERIZATION_H
@@ -301,30 +302,13 @@ struct Triangle_patch_builder : Triangle_patch_steps<Point_3>
     return loops;
   }
 
-  Surface make_band(const std::vector<face_descriptor>& faces, vertex_descriptor first_loop_vertex) const
+  // Around every vertex of `seam` (a path of interior edges), the faces left of it (seen going
+  // along it), by vertex: cut there, those take copy 1 of the vertex, the others copy 0.
+  std::unordered_map<std::size_t, std::vector<std::size_t>> faces_left_of(const std::vector<halfedge_descriptor>& seam) const
   {
-    {
-      // topology before the cut: an annulus
-      Data probe;
-      copy_patch(probe, faces, [](face_descriptor, vertex_descriptor) { return 0; });
-      check_disc_topology(probe.mesh, 2, "band");
-    }
-    auto loops = patch_loops(faces);
-    if(loops.size() != 2) fail("is not a band with two border loops");
-    if(first_loop_vertex != vertex_descriptor())
-    {
-      bool in_second = false;
-      for(halfedge_descriptor h : loops[1]) in_second = in_second || source(h, input) == first_loop_vertex;
-      if(in_second) std::swap(loops[0], loops[1]);
-    }
-    const std::vector<halfedge_descriptor> seam = shortest_seam(loops[0], loops[1]);
-
-    // Around every seam vertex the faces left of the seam (seen going from loop 0 to loop 1)
-    // take the s = 1 copy: on the edge s = 1 of the square, going up in t, the domain is on the
-    // left. The rest take the s = 0 copy.
     std::vector<char> is_seam_edge(input.num_edges(), 0);
     for(halfedge_descriptor h : seam) is_seam_edge[std::size_t(edge(h, input))] = 1;
-    std::unordered_map<std::size_t, std::vector<std::size_t>> left_faces; // seam vertex -> faces using s = 1
+    std::unordered_map<std::size_t, std::vector<std::size_t>> left_faces;
     for(std::size_t i = 0; i <= seam.size(); ++i)
     {
       const vertex_descriptor v = i < seam.size() ? source(seam[i], input) : target(seam.back(), input);
@@ -349,14 +333,62 @@ struct Triangle_patch_builder : Triangle_patch_steps<Point_3>
         }
       }
     }
+    return left_faces;
+  }
 
-    auto d = std::make_shared<Data>();
-    d->domain = Patch_domain::SEAMED_BAND;
-    copy_patch(*d, faces, [&left_faces](face_descriptor f, vertex_descriptor v) {
+  // The patch copied with the vertices of `seam` doubled: copy 1 for the faces left of it.
+  void copy_cut_along(Data& d, const std::vector<face_descriptor>& faces, const std::vector<halfedge_descriptor>& seam) const
+  {
+    const auto left_faces = faces_left_of(seam);
+    copy_patch(d, faces, [&left_faces](face_descriptor f, vertex_descriptor v) {
       const auto it = left_faces.find(std::size_t(v));
       if(it == left_faces.end()) return 0;
       return std::find(it->second.begin(), it->second.end(), std::size_t(f)) != it->second.end() ? 1 : 0;
     });
+  }
+
+  // A linking face whose left and right sides are the two sides of one crease `crease` (the
+  // halfedges of its left side, from the source cap to the target cap): the side of a teardrop,
+  // or of an extruded profile whose every vertical edge but one is filleted, a band of one face.
+  // As a patch it is an annulus; cut along the crease it is a disc with the usual four corners.
+  Surface make_linking_cut_along(const std::vector<face_descriptor>& faces, const std::vector<halfedge_descriptor>& crease) const
+  {
+    auto d = std::make_shared<Data>();
+    d->domain = Patch_domain::UNIT_SQUARE;
+    copy_cut_along(*d, faces, crease);
+    check_disc_topology(d->mesh, 1, "linking face cut along its crease");
+    const auto& bottom = d->copies.at(std::size_t(source(crease.front(), input)));
+    const auto& top = d->copies.at(std::size_t(target(crease.back(), input)));
+    // the left side runs up the copy-1 side of the crease, the right side down the copy-0 one
+    const std::array<vertex_descriptor, 4> copy_corners = {{bottom[1], top[1], top[0], bottom[0]}};
+    parameterize_square(*d, copy_corners);
+    d->loops.push_back(make_loop(*d, loop_in_patch_direction(d->mesh, border_halfedge_from(d->mesh, copy_corners[0]))));
+    return finish(std::move(d));
+  }
+
+  Surface make_band(const std::vector<face_descriptor>& faces, vertex_descriptor first_loop_vertex) const
+  {
+    {
+      // topology before the cut: an annulus
+      Data probe;
+      copy_patch(probe, faces, [](face_descriptor, vertex_descriptor) { return 0; });
+      check_disc_topology(probe.mesh, 2, "band");
+    }
+    auto loops = patch_loops(faces);
+    if(loops.size() != 2) fail("is not a band with two border loops");
+    if(first_loop_vertex != vertex_descriptor())
+    {
+      bool in_second = false;
+      for(halfedge_descriptor h : loops[1]) in_second = in_second || source(h, input) == first_loop_vertex;
+      if(in_second) std::swap(loops[0], loops[1]);
+    }
+    const std::vector<halfedge_descriptor> seam = shortest_seam(loops[0], loops[1]);
+
+    // On the edge s = 1 of the square, going up in t, the domain is on the left: the faces left
+    // of the seam take the s = 1 copy of its vertices.
+    auto d = std::make_shared<Data>();
+    d->domain = Patch_domain::SEAMED_BAND;
+    copy_cut_along(*d, faces, seam);
     check_disc_topology(d->mesh, 1, "band cut along its seam");
     const auto& ends0 = d->copies.at(std::size_t(source(seam.front(), input)));
     const auto& ends1 = d->copies.at(std::size_t(target(seam.back(), input)));

@@ -1,0 +1,15 @@
+# cad_family: cases of the randomized family of CAD parts (cad_family.py, made with Gmsh's OCC
+# kernel: filleted and chamfered blocks, extruded profiles, holed plates, rings, grooved shafts,
+# nuts, and parts that are not one-to-one sweepable) through sweep_mesh at its defaults, read back
+# by VTK: each sweepable part exits 0 with no inverted hexahedron, a minimum scaled Jacobian of at
+# least 0.2 and its volume within 3 %; each part that is not sweepable exits 1 and writes nothing
+# (run_nonaffine_family.py --family cad --check). Cases 36 and 57 are extruded profiles with one
+# sharp vertical edge among filleted ones (their side is one face round a crease, cut along it for
+# its parameterization; refused before session 15), 6 and 13 a shaft with a cross hole and a plate
+# with a boss.
+if(TARGET sweep_mesh)
+  add_test(NAME cad_family
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
+            --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 2,3,4,5,6,13,36,57 --jobs 1 --check)
+  set_tests_properties(cad_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()
