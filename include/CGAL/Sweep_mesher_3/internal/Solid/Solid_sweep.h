@@ -1492,6 +1492,52 @@ struct Quiet_visitor
   bool stop_requested() const { return visitor.stop_requested(); }
 };
 
+// Hexahedra that fill much less (or more) than the solid are no mesh of it, whatever their
+// quality: the caps found bound no one-to-one sweep of the solid, though its faces joined them
+// (a box with filleted top edges swept from one wall to its top: 186 good hexahedra, 44 % of its
+// volume), or a size given by hand is too coarse for its curved faces (a circle as a square
+// keeps 64 %). The default size keeps the volume within a few per cent (RESULTS.md).
+constexpr double max_mesh_volume_mismatch = 0.25;
+
+// Six times the signed volume of the tetrahedron (origin, a, b, c).
+template <class Point_3>
+double six_signed_volume(const Point_3& origin, const Point_3& a, const Point_3& b, const Point_3& c)
+{
+  return CGAL::to_double(CGAL::scalar_product(a - origin, CGAL::cross_product(b - origin, c - origin)));
+}
+
+// Throws NOT_SWEEPABLE when the volume enclosed by the mesh's boundary quadrilaterals (each as
+// four triangles about its centroid) is off the solid's by more than max_mesh_volume_mismatch.
+template <class Point_3>
+void check_mesh_fills_solid(const Surface_mesh<Point_3>& solid, const Hexahedral_mesh_3<Point_3>& mesh,
+                            const Solid_sweep_report& report)
+{
+  Bbox_3 box;
+  for(auto v : solid.vertices()) box += solid.point(v).bbox();
+  const Point_3 origin((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2, (box.zmin() + box.zmax()) / 2);
+  double solid_six = 0, mesh_six = 0;
+  for(auto f : solid.faces())
+  {
+    const auto h = solid.halfedge(f);
+    solid_six += six_signed_volume(origin, solid.point(solid.source(h)), solid.point(solid.target(h)),
+                                   solid.point(solid.target(solid.next(h))));
+  }
+  const auto& p = mesh.points();
+  for(const auto& q : mesh.boundary_quads())
+  {
+    const Point_3 centre = CGAL::centroid(p[q.vertices[0]], p[q.vertices[1]], p[q.vertices[2]], p[q.vertices[3]]);
+    for(int k = 0; k < 4; ++k) mesh_six += six_signed_volume(origin, centre, p[q.vertices[k]], p[q.vertices[(k + 1) % 4]]);
+  }
+  const double ratio = mesh_six / solid_six;
+  if(std::abs(ratio - 1) <= max_mesh_volume_mismatch) return;
+  std::ostringstream why;
+  why << "the hexahedra fill " << std::lround(100 * ratio) << " % of the solid's volume (" << mesh_six / 6 << " of "
+      << solid_six / 6 << "): the sweep found from face " << report.source_face << " to face " << report.target_face
+      << " does not fill the solid, so these faces are no caps of a one-to-one sweep of it (name the caps if it has "
+         "another), or the element size is too coarse for its curved faces";
+  throw Sweep_error(Error_code::NOT_SWEEPABLE, why.str());
+}
+
 // Sweeps the solid; when the mesh is poor (an inverted hexahedron, or a minimum scaled Jacobian
 // below 0.5 after the optimization) or a stage after the recognition fails, and the user named
 // neither cap and no neighbour gave one, sweeps it again with the caps swapped and keeps the
@@ -1527,7 +1573,11 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
       return a.optimization.inverted_after < b.optimization.inverted_after;
     return a.optimization.min_after > b.optimization.min_after;
   };
-  if(!may_swap || (first && !poor(report))) return std::move(*first);
+  if(!may_swap || (first && !poor(report)))
+  {
+    check_mesh_fills_solid(solid, *first, report);
+    return std::move(*first);
+  }
 
   Solid_sweep_settings<Point_3> swapped_settings = settings;
   swapped_settings.swap_caps = true;
@@ -1559,10 +1609,12 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
   if(!keep_second)
   {
     if(!first) throw *first_error;
+    check_mesh_fills_solid(solid, *first, report);
     return std::move(*first);
   }
   report = swapped;
   report.caps_swapped = true;
+  check_mesh_fills_solid(solid, *second, report);
   return std::move(*second);
 }
 
