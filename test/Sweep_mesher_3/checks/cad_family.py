@@ -6,8 +6,8 @@ are not one-to-one sweepable and must be refused.
     /usr/bin/python3 test/Sweep_mesher_3/checks/cad_family.py --out DIR [--first I] [--count N]
 
 writes DIR/cad_IIII_<kind>.off for the cases I .. I+N-1 and DIR/family.json with their metadata
-(the same interface as nonaffine_family.py, so that benchmark/Sweep_mesher_3/run_nonaffine_family.py
---family cad runs them). Case `index` has the kind KINDS[index % 7] and draws every parameter
+(the interface of nonaffine_family.py, whose command line and make_cases() it uses, so that
+benchmark/Sweep_mesher_3/run_nonaffine_family.py --family cad runs them). Case `index` has the kind KINDS[index % 7] and draws every parameter
 from random.Random(index). Each part is built with Gmsh's OpenCASCADE kernel as a designer draws
 it (boxes, cylinders, extruded polygons, booleans, then fillets and chamfers on chosen edges):
 
@@ -33,8 +33,6 @@ OCC fillet that does not close, a triangulation off in volume) is drawn again fr
 random stream. The triangulation is then scaled, turned and moved as the non-affine family's.
 """
 
-import argparse
-import json
 import math
 import os
 import random
@@ -47,7 +45,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.normpath(os.path.join(HERE, "..", "data", "solids")))
 sys.path.insert(0, HERE)
 import make_solids as ms  # noqa: E402
-from nonaffine_family import draw_placement, place_points  # noqa: E402
+import nonaffine_family  # noqa: E402
+from nonaffine_family import draw_placement, ensure_gmsh, is_gmsh_error, place_points  # noqa: E402
 
 KINDS = ("filleted_block", "rounded_profile", "holed_plate", "ring", "grooved_shaft", "nut", "not_sweepable")
 PER_2PI = 16
@@ -331,20 +330,6 @@ BUILDERS = dict(filleted_block=filleted_block, rounded_profile=rounded_profile, 
 # cases
 # --------------------------------------------------------------------------
 
-_gmsh_ready = False
-
-
-def ensure_gmsh():
-    """Initializes Gmsh once (quiet, one thread, no configuration files: deterministic)."""
-    global _gmsh_ready
-    if not _gmsh_ready:
-        gmsh.initialize(["cad_family"], readConfigFiles=False)
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.option.setNumber("General.NumThreads", 1)
-        gmsh.option.setNumber("Mesh.MaxRetries", 1)
-        _gmsh_ready = True
-
-
 def kind_of(index):
     return KINDS[index % len(KINDS)]
 
@@ -371,8 +356,8 @@ def draw_valid_part(index, rng):
             if abs(triangulated / occ_volume - 1) > VOLUME_TOLERANCE:
                 raise Rejected("triangulated volume %+.2f %% off" % (100 * (triangulated / occ_volume - 1)))
         except (Rejected, Exception) as error:
-            if not isinstance(error, Rejected) and type(error) is not Exception:
-                raise  # a bug here, not an OCC failure (Gmsh's API raises plain Exception)
+            if not isinstance(error, Rejected) and not is_gmsh_error(error):
+                raise
             retries.append(str(error)[:120])
             continue
         cad_faces = len(gmsh.model.getBoundary([(3, volume)], oriented=False))
@@ -401,32 +386,11 @@ def make_case(index, out_path):
     return record
 
 
-def make_cases(out_dir, indices, extension=".off", log=None):
-    os.makedirs(out_dir, exist_ok=True)
-    records = []
-    for index in indices:
-        records.append(make_case(index, os.path.join(out_dir, case_name(index) + extension)))
-        if log:
-            r = records[-1]
-            log("%s: %s, %d triangles, %d CAD faces, %d retr%s, %.2f s" % (
-                r["file"], "sweepable" if r["sweepable"] else "not sweepable", r["triangles"], r["cad_faces"],
-                r["retries"], "y" if r["retries"] == 1 else "ies", r["seconds"]))
-    with open(os.path.join(out_dir, "family.json"), "w") as f:
-        json.dump(records, f, indent=1)
-    return records
-
-
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--out", required=True, help="output directory")
-    parser.add_argument("--first", type=int, default=0, help="first case index")
-    parser.add_argument("--count", type=int, default=len(KINDS), help="number of cases")
-    parser.add_argument("--stl", action="store_true", help="write binary STL instead of OFF")
-    args = parser.parse_args()
-    make_cases(args.out, range(args.first, args.first + args.count), ".stl" if args.stl else ".off",
-               log=lambda line: print(line, flush=True))
-    return 0
-
+def describe_case(r):
+    """One line on a written case, for nonaffine_family.make_cases()' log."""
+    return "%s: %s, %d triangles, %d CAD faces, %d retr%s, %.2f s" % (
+        r["file"], "sweepable" if r["sweepable"] else "not sweepable", r["triangles"], r["cad_faces"],
+        r["retries"], "y" if r["retries"] == 1 else "ies", r["seconds"])
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(nonaffine_family.main(sys.modules[__name__]))

@@ -663,7 +663,7 @@ def ensure_gmsh():
     """Initializes Gmsh once (quiet, one thread, no configuration files: deterministic)."""
     global _gmsh_ready
     if not _gmsh_ready:
-        gmsh.initialize(["nonaffine_family"], readConfigFiles=False)
+        gmsh.initialize(["sweep_mesher_3_family"], readConfigFiles=False)
         gmsh.option.setNumber("General.Terminal", 0)
         gmsh.option.setNumber("General.NumThreads", 1)
         # a face Gmsh 4.8 meshes with invalid elements is otherwise remeshed 10 times, each time
@@ -742,33 +742,39 @@ def make_case(index, out_path):
     return record
 
 
-def make_cases(out_dir, indices, extension=".off", log=None):
-    """Writes the cases into out_dir and family.json there; returns the records."""
+def describe_case(r):
+    """One line on a written case, for make_cases()' log."""
+    return "%s: %d triangles, volume %.6g (OCC getMass %+.1f %%), %d retr%s, %.2f s" % (
+        r["file"], r["triangles"], r["cad_volume"], 100 * (r["occ_getmass_volume"] / r["cad_volume"] - 1),
+        r["retries"], "y" if r["retries"] == 1 else "ies", r["seconds"])
+
+
+def make_cases(out_dir, indices, extension=".off", log=None, family=None):
+    """Writes the cases of `family` (a module with make_case, case_name and describe_case; this
+    one by default) into out_dir and family.json there; returns the records."""
+    family = family or sys.modules[__name__]
     os.makedirs(out_dir, exist_ok=True)
     records = []
     for index in indices:
-        records.append(make_case(index, os.path.join(out_dir, case_name(index) + extension)))
+        records.append(family.make_case(index, os.path.join(out_dir, family.case_name(index) + extension)))
         if log:
-            r = records[-1]
-            log("%s: %d triangles, volume %.6g (OCC getMass %+.1f %%), %d retr%s, %.2f s" % (
-                r["file"], r["triangles"], r["cad_volume"], 100 * (r["occ_getmass_volume"] / r["cad_volume"] - 1),
-                r["retries"], "y" if r["retries"] == 1 else "ies", r["seconds"]))
+            log(family.describe_case(records[-1]))
     with open(os.path.join(out_dir, "family.json"), "w") as f:
         json.dump(records, f, indent=1)
     return records
 
-
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def main(family=None):
+    """The command line of a family module (this one by default)."""
+    family = family or sys.modules[__name__]
+    parser = argparse.ArgumentParser(description=family.__doc__.split("\n")[0])
     parser.add_argument("--out", required=True, help="output directory")
     parser.add_argument("--first", type=int, default=0, help="first case index")
-    parser.add_argument("--count", type=int, default=len(KINDS), help="number of cases")
+    parser.add_argument("--count", type=int, default=len(family.KINDS), help="number of cases")
     parser.add_argument("--stl", action="store_true", help="write binary STL instead of OFF")
     args = parser.parse_args()
     make_cases(args.out, range(args.first, args.first + args.count), ".stl" if args.stl else ".off",
-               log=lambda line: print(line, flush=True))
+               log=lambda line: print(line, flush=True), family=family)
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())
