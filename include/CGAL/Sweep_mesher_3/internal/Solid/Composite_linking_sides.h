@@ -25,6 +25,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -41,6 +42,11 @@ namespace internal {
 // faces' borders of the bundled CAD parts measure below 0.1, the edges between linking sides,
 // miters of corner fillets included, above 0.7 (test_sweep_topology, composite sides).
 constexpr double stacked_chain_max_alignment = 0.5;
+// Chains are measured between junctions and between the vertices where they turn by more than
+// this (degrees): the corners of a planar wall whose every edge is filleted. A triangulated
+// circle turns by 360 / n at each vertex (22.5 degrees at 16 per turn); cut into more pieces, its
+// pieces still run across the sweep.
+constexpr double stacked_chain_max_turn = 40.;
 // A face is planar when every triangle normal is within 2 degrees of its mean normal; two planes
 // are parallel within 10 degrees.
 constexpr double planar_face_max_angle = 2.;
@@ -97,13 +103,27 @@ public:
              is_side(face(opposite(g, mesh_), mesh_));
     };
     std::vector<int> degree(point_.size(), 0);
+    std::vector<std::array<std::size_t, 2>> chain_neighbours(point_.size());
     for(edge_descriptor e : edges(mesh_))
       if(is_side_chain_edge(e))
       {
-        ++degree[index(source(halfedge(e, mesh_), mesh_))];
-        ++degree[index(target(halfedge(e, mesh_), mesh_))];
+        const std::size_t a = index(source(halfedge(e, mesh_), mesh_)), b = index(target(halfedge(e, mesh_), mesh_));
+        if(degree[a] < 2) chain_neighbours[a][std::size_t(degree[a])] = b;
+        if(degree[b] < 2) chain_neighbours[b][std::size_t(degree[b])] = a;
+        ++degree[a];
+        ++degree[b];
       }
-    const auto is_junction = [&](vertex_descriptor v) { return degree[index(v)] != 2 || on_cap_[index(v)]; };
+    // A chain also ends where it turns sharply: a planar wall's border with the fillets round it
+    // is one closed chain, across the sweep at top and bottom and along it at the sides.
+    const double cos_turn = std::cos(stacked_chain_max_turn * CGAL_PI / 180.);
+    const auto turns_sharply = [&](std::size_t v) {
+      const Eigen::Vector3d in = point_[v] - point_[chain_neighbours[v][0]], out = point_[chain_neighbours[v][1]] - point_[v];
+      return in.norm() > 0 && out.norm() > 0 && in.dot(out) < cos_turn * in.norm() * out.norm();
+    };
+    const auto is_junction = [&](vertex_descriptor v) {
+      const std::size_t i = index(v);
+      return degree[i] != 2 || on_cap_[i] || turns_sharply(i);
+    };
 
     std::vector<bool> visited(result.edge_is_sharp.size(), false);
     result.vertex_on_merged_chain.assign(point_.size(), false);
