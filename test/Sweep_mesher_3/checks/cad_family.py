@@ -27,10 +27,11 @@ it (boxes, cylinders, extruded polygons, booleans, then fillets and chamfers on 
 
 Each draw is checked as the bundled parts are (make_cad_parts.py): one OCC volume, its Gmsh
 triangulation (Frontal-Delaunay, size the bounding-box diagonal / 40, 16 elements per 2 pi of
-curvature) merged into one closed, oriented, vertex-manifold surface of one component, the
-triangulated volume within 1 % of OCC's (exact on these analytic faces). A draw that fails (an
-OCC fillet that does not close, a triangulation off in volume) is drawn again from the same
-random stream. The triangulation is then scaled, turned and moved as the non-affine family's.
+curvature, but not below the diagonal / 300) merged into one closed, oriented, vertex-manifold
+surface of one component, the triangulated volume within 1 % of OCC's (exact on these analytic
+faces). A draw that fails (an OCC fillet that does not close, a triangulation off in volume) is
+drawn again from the same random stream. The triangulation is then scaled, turned and moved as
+the non-affine family's.
 """
 
 import math
@@ -51,6 +52,9 @@ from nonaffine_family import draw_placement, ensure_gmsh, is_gmsh_error, place_p
 KINDS = ("filleted_block", "rounded_profile", "holed_plate", "ring", "grooved_shaft", "nut", "not_sweepable")
 PER_2PI = 16
 SIZE_OVER_DIAGONAL = 40.0
+# Curvature sizing stops at diagonal / 300: a fillet of 0.5 % of the part (the family draws them)
+# got 400,000 triangles without it, and one draw took Gmsh past 12 GB.
+MIN_SIZE_OVER_DIAGONAL = 300.0
 VOLUME_TOLERANCE = 0.01            # triangulated volume vs OCC's
 CHECK_MIN_SCALED_JACOBIAN = 0.2    # run_nonaffine_family.py --family cad --check: issue 10's bounds
 CHECK_VOLUME_TOLERANCE = 0.03
@@ -349,7 +353,8 @@ def draw_valid_part(index, rng):
             params, sweepable = BUILDERS[kind](rng)
             volume = the_volume()
             box = gmsh.model.getBoundingBox(3, volume)
-            V, F, occ_volume = ms.mesh_current_volume(math.dist(box[:3], box[3:]) / SIZE_OVER_DIAGONAL, PER_2PI)
+            diagonal = math.dist(box[:3], box[3:])
+            V, F, occ_volume = ms.mesh_current_volume(diagonal / SIZE_OVER_DIAGONAL, PER_2PI, diagonal / MIN_SIZE_OVER_DIAGONAL)
             if not (ms.is_closed_oriented(F) and ms.is_vertex_manifold(F, len(V)) and ms.components(F, len(V)) == 1):
                 raise Rejected("the triangulation is not one closed manifold surface")
             triangulated = ms.signed_volume(V, F)

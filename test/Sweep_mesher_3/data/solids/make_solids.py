@@ -346,14 +346,15 @@ def merged_outward_surface(coords, T):
     return V, F
 
 
-def mesh_current_volume(h, per_2pi):
-    """Mesh the single OCC volume of the current model, return (V, F, occ_volume)."""
+def mesh_current_volume(h, per_2pi, min_size=0.0):
+    """Mesh the single OCC volume of the current model at size h (at least min_size where the
+    curvature asks for less), return (V, F, occ_volume)."""
     gmsh.model.occ.synchronize()
     vols = gmsh.model.getEntities(3)
     assert len(vols) == 1, "expected exactly one OCC solid, got %s" % (vols,)
     occ_volume = gmsh.model.occ.getMass(3, vols[0][1])
     gmsh.option.setNumber("Mesh.MeshSizeMax", h)
-    gmsh.option.setNumber("Mesh.MeshSizeMin", 0.0)
+    gmsh.option.setNumber("Mesh.MeshSizeMin", min_size)
     gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", per_2pi)
     gmsh.option.setNumber("Mesh.MeshSizeFromPoints", 0)
     gmsh.option.setNumber("Mesh.MeshSizeExtendFromBoundary", 1)
