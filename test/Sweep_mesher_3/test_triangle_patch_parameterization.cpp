@@ -14,6 +14,7 @@
 
 #include "sweep_test_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -591,6 +592,57 @@ void test_cylinder_band()
   std::cout << "band as a cap: " << S3::to_string(band_as_cap.parameterizer_used()) << std::endl;
 }
 
+
+// A linking face round one crease (a teardrop's side): the cylinder band of the test above cut
+// along its vertical line at theta = 0, its left side (v = 0) running up the copy on the left of
+// the crease, its right side (v = 1) the other copy.
+void test_band_cut_along_a_crease()
+{
+  Mesh mesh;
+  const std::size_t n = 16;
+  const int levels = 4;
+  const double height = 1.2;
+  std::vector<std::vector<Vertex>> rings(levels + 1);
+  for(int j = 0; j <= levels; ++j)
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const double t = 2 * pi * double(k) / double(n);
+      rings[j].push_back(mesh.add_vertex(Point_3(std::cos(t), std::sin(t), height * j / levels)));
+    }
+  Faces band;
+  for(int j = 0; j < levels; ++j) add_strip(mesh, band, rings[j], rings[j + 1], true, false);
+  std::vector<Mesh::Halfedge_index> crease;
+  for(int j = 0; j < levels; ++j) crease.push_back(mesh.halfedge(rings[j][0], rings[j + 1][0]));
+  SWEEP_CHECK(std::find(crease.begin(), crease.end(), Mesh::null_halfedge()) == crease.end());
+
+  S3::Triangle_patch_parameterization_options options = disc_options();
+  options.patch_name = "face 0";
+  SWEEP_CHECK_THROWS_WITH(S3::parameterize_linking_patch(mesh, band, {rings[0][0], rings[levels][0], rings[levels][0], rings[0][0]}, options),
+                          "boundary loops");
+  const Surface s = S3::parameterize_linking_patch_cut_along(mesh, band, crease, options);
+  SWEEP_CHECK(s.domain() == S3::Patch_domain::UNIT_SQUARE);
+  check_common("band cut along a crease", s, mesh, band, 1e-12);
+  const std::array<Vertex, 4> ends = {rings[0][0], rings[levels][0], rings[levels][0], rings[0][0]};
+  for(int k = 0; k < 4; ++k) SWEEP_CHECK(s.corners()[k] == ends[k]);
+  // the crease's copies: u = z / height on both, v = 0 on the left copy, 1 on the other
+  for(int j = 0; j <= levels; ++j)
+  {
+    const Vertex v = rings[j][0];
+    SWEEP_CHECK(s.is_seam_vertex(v));
+    const Point_2 left = s.uv_of(v, S3::Seam_copy::AT_S_1), right = s.uv_of(v, S3::Seam_copy::AT_S_0);
+    SWEEP_CHECK_NEAR(left.x(), double(j) / levels, 1e-12);
+    SWEEP_CHECK_NEAR(right.x(), double(j) / levels, 1e-12);
+    SWEEP_CHECK(left.y() == 0 && right.y() == 1);
+  }
+  // the crease's halfedges going up have the k = n - 1 side on their left (the strip is
+  // counterclockwise seen from outside with k to the right): that side is at v near 0
+  SWEEP_CHECK(s.uv_of(rings[2][n - 1]).y() < 0.2 && s.uv_of(rings[2][1]).y() > 0.8);
+  SWEEP_CHECK(distance(s.point(Point_2(0.37, 0)), s.point(Point_2(0.37, 1))) <= 1e-12);
+  // one border loop from corner 0: up the left copy, round the top, down, round the bottom
+  SWEEP_CHECK(s.border_loops().size() == 1 && s.border_loops()[0].vertices.front() == rings[0][0]);
+  SWEEP_CHECK(s.border_loops()[0].vertices.size() == 2 * std::size_t(levels) + 2 * n);
+}
+
 } // namespace
 
 int main()
@@ -603,5 +655,6 @@ int main()
   test_box_face();
   test_curved_quad();
   test_cylinder_band();
+  test_band_cut_along_a_crease();
   return sweep_test::finish("test_triangle_patch_parameterization");
 }
