@@ -36,6 +36,10 @@ struct Solid_sweep_report
   /// `true` when the solid was swept the other way round (the smaller cap as the source) because
   /// that gave the better mesh (see `make_sweep_mesh_3()`)
   bool caps_swapped = false;
+  /// the pass of the recognition that gave the sweep: 0 at sharp edges, 1 with planar regions
+  /// separated, 2 with stacked side faces merged (`find_sweep_topology()`); a later pass is
+  /// tried when the hexahedra of an earlier one do not fill the solid
+  int recognition_pass = 0;
   Target_smoothing_report target_smoothing;   ///< whether the target cap was smoothed, and why
   Hexahedral_optimization_report optimization; ///< whether the hexahedra were optimized, quality before and after
   /// the face (patch) of each triangle of the solid, by its index, in the segmentation that gave

@@ -5,11 +5,15 @@
 # least 0.2 and its volume within 3 %; each part that is not sweepable exits 1 and writes nothing
 # (run_nonaffine_family.py --family cad --check). Cases 36 and 57 are extruded profiles with one
 # sharp vertical edge among filleted ones (their side is one face round a crease, cut along it for
-# its parameterization; refused before session 15), 6 and 13 a shaft with a cross hole and a plate
-# with a boss.
+# its parameterization; refused before session 15), 28 a box with filleted top edges (swept from a
+# wall to its top with 44 % of its volume before; now bottom to top, its walls' borders cut at
+# their corners), 150 a ring whose top fillet makes its top and outer wall one face at sharp edges
+# (swept from its bottom to its bore there: 84 % of its volume, minimum 0.40; the pass with planar
+# regions, tried again since, finds its caps: 98 %, 0.66), 6
+# and 13 a shaft with a cross hole and a plate with a boss.
 if(TARGET sweep_mesh)
   add_test(NAME cad_family
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
-            --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 2,3,4,5,6,13,36,57 --jobs 1 --check)
+            --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 2,3,4,5,6,13,28,36,57,150 --jobs 1 --check)
   set_tests_properties(cad_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

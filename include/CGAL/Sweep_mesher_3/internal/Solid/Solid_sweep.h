@@ -69,6 +69,7 @@ struct Solid_sweep_settings
   double default_size_diagonal = 0; // the default size's diagonal (an assembly's); 0: the solid's
   Feature_edges<Point_3> feature_edges; // faces split here too (an assembly's shared surfaces)
   bool swap_caps = false; // the recognized caps swapped: the target as the source
+  int first_recognition_pass = 0; // Sweep_topology_options::first_pass
 };
 
 // A linking face's surface as the sides of a sweep query it: for a band cut along a seam,
@@ -303,9 +304,11 @@ private:
     options.source_near = settings_.source_near;
     options.target_near = settings_.target_near;
     options.feature_edges = settings_.feature_edges;
+    options.first_pass = settings_.first_recognition_pass;
     try
     {
       topology_.emplace(find_sweep_topology(solid_, options));
+      report_.recognition_pass = topology_->pass;
       if(settings_.swap_caps) topology_.emplace(reversed_sweep_topology(solid_, *topology_, options));
     }
     catch(const Sweep_error& e)
@@ -1495,8 +1498,12 @@ struct Quiet_visitor
 // Hexahedra that fill much less (or more) than the solid are no mesh of it, whatever their
 // quality: the caps found bound no one-to-one sweep of the solid, though its faces joined them
 // (a box with filleted top edges swept from one wall to its top: 186 good hexahedra, 44 % of its
-// volume), or a size given by hand is too coarse for its curved faces (a circle as a square
-// keeps 64 %). The default size keeps the volume within a few per cent (RESULTS.md).
+// volume; a ring whose top fillet joins its top to its outer wall swept from its bottom to its
+// bore: 84 %), or a size given by hand is too coarse for its curved faces (a circle as a square
+// keeps 64 %). Off by more than the first, a later pass of the recognition is tried; off by more
+// than the second, the solid is refused. The default size keeps the volume within a few per
+// cent (RESULTS.md).
+constexpr double mesh_volume_retry_mismatch = 0.05;
 constexpr double max_mesh_volume_mismatch = 0.25;
 
 // Six times the signed volume of the tetrahedron (origin, a, b, c).
@@ -1506,11 +1513,10 @@ double six_signed_volume(const Point_3& origin, const Point_3& a, const Point_3&
   return CGAL::to_double(CGAL::scalar_product(a - origin, CGAL::cross_product(b - origin, c - origin)));
 }
 
-// Throws NOT_SWEEPABLE when the volume enclosed by the mesh's boundary quadrilaterals (each as
-// four triangles about its centroid) is off the solid's by more than max_mesh_volume_mismatch.
+// The volume enclosed by the mesh's boundary quadrilaterals (each as four triangles about its
+// centroid) over the solid's, both about the centre of the solid's box.
 template <class Point_3>
-void check_mesh_fills_solid(const Surface_mesh<Point_3>& solid, const Hexahedral_mesh_3<Point_3>& mesh,
-                            const Solid_sweep_report& report)
+double mesh_volume_ratio(const Surface_mesh<Point_3>& solid, const Hexahedral_mesh_3<Point_3>& mesh)
 {
   Bbox_3 box;
   for(auto v : solid.vertices()) box += solid.point(v).bbox();
@@ -1528,11 +1534,16 @@ void check_mesh_fills_solid(const Surface_mesh<Point_3>& solid, const Hexahedral
     const Point_3 centre = CGAL::centroid(p[q.vertices[0]], p[q.vertices[1]], p[q.vertices[2]], p[q.vertices[3]]);
     for(int k = 0; k < 4; ++k) mesh_six += six_signed_volume(origin, centre, p[q.vertices[k]], p[q.vertices[(k + 1) % 4]]);
   }
-  const double ratio = mesh_six / solid_six;
+  return mesh_six / solid_six;
+}
+
+// NOT_SWEEPABLE, naming the caps found, when the volume ratio is off by more than max_mesh_volume_mismatch.
+inline void check_mesh_fills_solid(double ratio, const Solid_sweep_report& report)
+{
   if(std::abs(ratio - 1) <= max_mesh_volume_mismatch) return;
   std::ostringstream why;
-  why << "the hexahedra fill " << std::lround(100 * ratio) << " % of the solid's volume (" << mesh_six / 6 << " of "
-      << solid_six / 6 << "): the sweep found from face " << report.source_face << " to face " << report.target_face
+  why << "the hexahedra fill " << std::lround(100 * ratio) << " % of the solid's volume: the sweep found from face "
+      << report.source_face << " to face " << report.target_face
       << " does not fill the solid, so these faces are no caps of a one-to-one sweep of it (name the caps if it has "
          "another), or the element size is too coarse for its curved faces";
   throw Sweep_error(Error_code::NOT_SWEEPABLE, why.str());
@@ -1547,8 +1558,8 @@ void check_mesh_fills_solid(const Surface_mesh<Point_3>& solid, const Hexahedral
 // straight there (measured on a six-lobed star lofted to an ellipse, case 14 of the non-affine
 // family: minimum 0.28 from the star, 0.51 from the ellipse).
 template <class Point_3, class Visitor>
-Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
-                                       Solid_sweep_report& report, Visitor& visitor)
+Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
+                                                  Solid_sweep_report& report, Visitor& visitor)
 {
   const bool may_swap = !settings.source_near && !settings.target_near && settings.given_source_meshes.empty() &&
                         settings.given_target_meshes.empty() && !settings.swap_caps;
@@ -1573,11 +1584,7 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
       return a.optimization.inverted_after < b.optimization.inverted_after;
     return a.optimization.min_after > b.optimization.min_after;
   };
-  if(!may_swap || (first && !poor(report)))
-  {
-    check_mesh_fills_solid(solid, *first, report);
-    return std::move(*first);
-  }
+  if(!may_swap || (first && !poor(report))) return std::move(*first);
 
   Solid_sweep_settings<Point_3> swapped_settings = settings;
   swapped_settings.swap_caps = true;
@@ -1609,13 +1616,78 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
   if(!keep_second)
   {
     if(!first) throw *first_error;
-    check_mesh_fills_solid(solid, *first, report);
     return std::move(*first);
   }
   report = swapped;
   report.caps_swapped = true;
-  check_mesh_fills_solid(solid, *second, report);
   return std::move(*second);
+}
+
+// sweep_solid_either_way(); when the hexahedra do not fill the solid (mesh_volume_ratio() off by
+// more than mesh_volume_retry_mismatch) or a stage after the recognition fails, and no neighbour
+// gave meshes, again from the next pass of
+// the recognition (planar regions, then composite sides: a ring whose top fillet made its top
+// and outer wall one face at sharp edges, swept from its bottom to its bore there, has its top
+// found with the planar regions), keeping the mesh that fills it best; refused when even that
+// one is off by more than max_mesh_volume_mismatch.
+template <class Point_3, class Visitor>
+Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
+                                       Solid_sweep_report& report, Visitor& visitor)
+{
+  const Solid_sweep_report before = report;
+  const bool may_retry = settings.given_source_meshes.empty() && settings.given_target_meshes.empty();
+  std::optional<Hexahedral_mesh_3<Point_3>> mesh;
+  std::optional<Sweep_error> first_error;
+  double ratio = 1;
+  try
+  {
+    mesh = sweep_solid_either_way(solid, settings, report, visitor);
+    ratio = mesh_volume_ratio(solid, *mesh);
+  }
+  catch(const Sweep_error& e)
+  {
+    // NOT_SWEEPABLE from the recognition: every pass was tried already
+    if(!may_retry || e.code() == Error_code::CANCELLED || e.code() == Error_code::NOT_SWEEPABLE) throw;
+    first_error = e;
+  }
+  const auto fills = [](double r) { return std::abs(r - 1) <= mesh_volume_retry_mismatch; };
+  for(int pass = report.recognition_pass + 1; may_retry && pass <= 2 && !(mesh && fills(ratio));)
+  {
+    Solid_sweep_settings<Point_3> later = settings;
+    later.first_recognition_pass = pass;
+    Solid_sweep_report retry = before;
+    Quiet_visitor<Visitor> quiet{visitor};
+    std::ostringstream line;
+    if(mesh) line << "the hexahedra fill " << std::lround(100 * ratio) << " % of the solid's volume";
+    else line << "the sweep failed (" << first_error->what() << ")";
+    line << "; recognition from pass " << pass << " (" << (pass == 1 ? "planar regions" : "composite sides") << "): ";
+    try
+    {
+      Hexahedral_mesh_3<Point_3> other = sweep_solid_either_way(solid, later, retry, quiet);
+      const double other_ratio = mesh_volume_ratio(solid, other);
+      const bool keep = !mesh || std::abs(other_ratio - 1) < std::abs(ratio - 1);
+      line << "faces " << retry.source_face << "-" << retry.target_face << ", " << std::lround(100 * other_ratio) << " %"
+           << (keep ? "; kept" : "; not kept");
+      pass = retry.recognition_pass + 1;
+      if(keep)
+      {
+        mesh = std::move(other);
+        report = retry;
+        ratio = other_ratio;
+      }
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() == Error_code::CANCELLED) throw;
+      line << "failed (" << e.what() << ")";
+      ++pass;
+    }
+    visitor.after_stage("retry", line.str());
+    if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");
+  }
+  if(!mesh) throw *first_error;
+  check_mesh_fills_solid(ratio, report);
+  return std::move(*mesh);
 }
 
 } // namespace internal

@@ -41,6 +41,10 @@ struct Sweep_topology_options
   std::optional<Point_3> target_near;
   /// edges that split faces whatever their angle (an assembly's shared surfaces' borders)
   Feature_edges<Point_3> feature_edges;
+  /// the first pass of `find_sweep_topology()` to try: 0 at sharp edges, 1 with planar regions
+  /// separated, 2 with stacked side faces merged (a retry when an earlier pass's sweep gave
+  /// hexahedra that do not fill the solid)
+  int first_pass = 0;
 };
 
 /// \ingroup PkgSweepMesher3Solid
@@ -129,6 +133,8 @@ struct Sweep_topology
     double score;       ///< distance between the cap centroids / sqrt(mean cap area)
   };
 
+  /// the pass of `find_sweep_topology()` that found it (see `Sweep_topology_options::first_pass`)
+  int pass = 0;
   /// the patches, with the face-to-patch map
   Patches patches;
   /// the source cap patch id

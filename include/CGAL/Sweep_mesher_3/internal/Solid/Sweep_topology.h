@@ -412,26 +412,41 @@ find_sweep_topology(const TriangleMesh& mesh,
     return make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, separate_planar_regions,
                                 options.feature_edges);
   };
-  try { return internal::find_sweep_topology_of_patches(mesh, options, patches(false)); }
-  catch(const Sweep_error& at_sharp_edges)
+  std::optional<Sweep_error> at_sharp_edges;
+  if(options.first_pass <= 0)
   {
-    if(at_sharp_edges.code() != Error_code::NOT_SWEEPABLE) throw;
+    try { return internal::find_sweep_topology_of_patches(mesh, options, patches(false)); }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() != Error_code::NOT_SWEEPABLE) throw;
+      at_sharp_edges = e;
+    }
+  }
+  if(options.first_pass <= 1)
+  {
     try
     {
       Sweep_topology<TriangleMesh> topology = internal::find_sweep_topology_of_patches(mesh, options, patches(true));
       topology.description += "; planar faces separated where no sharp edge bounds them";
+      topology.pass = 1;
       return topology;
     }
     catch(const Sweep_error& e)
     {
       if(e.code() != Error_code::NOT_SWEEPABLE) throw;
+      if(!at_sharp_edges) at_sharp_edges = e;
     }
-    std::string not_one_to_one;
-    if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, not_one_to_one))
-      return *topology;
-    if(!not_one_to_one.empty()) throw Sweep_error(Error_code::NOT_SWEEPABLE, not_one_to_one);
-    throw at_sharp_edges; // the first reason is the one the user can act on
   }
+  std::string not_one_to_one;
+  if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, not_one_to_one))
+  {
+    topology->pass = 2;
+    return *topology;
+  }
+  if(!not_one_to_one.empty()) throw Sweep_error(Error_code::NOT_SWEEPABLE, not_one_to_one);
+  if(at_sharp_edges) throw *at_sharp_edges; // the first reason is the one the user can act on
+  throw Sweep_error(Error_code::NOT_SWEEPABLE, "no pair of opposite faces is joined by mappable linking sides once "
+                                               "stacked side faces are merged");
 }
 
 } // namespace Sweep_3
