@@ -503,12 +503,10 @@ void test_curved_quad()
 
 // --- a closed cylinder: two caps and a smooth band ------------------------------------------
 
-void test_cylinder_band()
+// The vertices of a unit cylinder of the given height: levels + 1 rings of n, and the band of
+// triangles between them (counterclockwise seen from outside) added to `band`.
+std::vector<std::vector<Vertex>> add_cylinder_band(Mesh& mesh, Faces& band, std::size_t n, int levels, double height)
 {
-  Mesh mesh;
-  const std::size_t n = 24;
-  const int levels = 5;
-  const double height = 1.5;
   std::vector<std::vector<Vertex>> rings(levels + 1);
   for(int j = 0; j <= levels; ++j)
     for(std::size_t k = 0; k < n; ++k)
@@ -516,8 +514,18 @@ void test_cylinder_band()
       const double t = 2 * pi * double(k) / double(n);
       rings[j].push_back(mesh.add_vertex(Point_3(std::cos(t), std::sin(t), height * j / levels)));
     }
-  Faces band, bottom, top;
   for(int j = 0; j < levels; ++j) add_strip(mesh, band, rings[j], rings[j + 1], true, false);
+  return rings;
+}
+
+void test_cylinder_band()
+{
+  Mesh mesh;
+  const std::size_t n = 24;
+  const int levels = 5;
+  const double height = 1.5;
+  Faces band, bottom, top;
+  const std::vector<std::vector<Vertex>> rings = add_cylinder_band(mesh, band, n, levels, height);
   // caps: one inner ring and a center; the top seen from +z, the bottom from -z
   for(int side = 0; side < 2; ++side)
   {
@@ -601,16 +609,8 @@ void test_band_cut_along_a_crease()
   Mesh mesh;
   const std::size_t n = 16;
   const int levels = 4;
-  const double height = 1.2;
-  std::vector<std::vector<Vertex>> rings(levels + 1);
-  for(int j = 0; j <= levels; ++j)
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      const double t = 2 * pi * double(k) / double(n);
-      rings[j].push_back(mesh.add_vertex(Point_3(std::cos(t), std::sin(t), height * j / levels)));
-    }
   Faces band;
-  for(int j = 0; j < levels; ++j) add_strip(mesh, band, rings[j], rings[j + 1], true, false);
+  const std::vector<std::vector<Vertex>> rings = add_cylinder_band(mesh, band, n, levels, 1.2);
   std::vector<Mesh::Halfedge_index> crease;
   for(int j = 0; j < levels; ++j) crease.push_back(mesh.halfedge(rings[j][0], rings[j + 1][0]));
   SWEEP_CHECK(std::find(crease.begin(), crease.end(), Mesh::null_halfedge()) == crease.end());
