@@ -42,9 +42,6 @@ namespace internal {
 
 // The curves are resampled at this fraction of the size before their turns are summed.
 constexpr double turn_sampling = 0.125;
-// The default size is lowered by at most this factor (at most 64 times the hexahedra): a part
-// whose boundary turns more than that would need sizes of its own, `--size` or `--size-at`.
-constexpr double max_refinement = 4.;
 
 // The curve resampled at equal arc-length steps of about `step`: the triangulation's zigzags
 // finer than that (a spline edge's facets, rounding) would otherwise add turns of their own.
@@ -80,6 +77,25 @@ inline double total_turn(const Cap_curve& curve)
 } // namespace internal
 
 /// \ingroup PkgSweepMesher3CapMeshing
+/// The factor by which the default size may always be lowered (64 times the hexahedra).
+constexpr double max_default_refinement = 4.;
+/// \ingroup PkgSweepMesher3CapMeshing
+/// Beyond `max_default_refinement`, the default size is lowered only while the solid's volume
+/// over h^3 (about its number of hexahedra) stays within this: a thin tube (a helical pipe whose
+/// diameter is 1/14 of its box diagonal needs a size 6 times finer than the diagonal / 30) gets
+/// the size its curvature needs, while a massive part whose caps turn a lot (many holes, fine
+/// teeth) would need sizes of its own, `--size` or `--size-at`.
+constexpr double max_default_hexahedra = 2e5;
+
+/// \ingroup PkgSweepMesher3CapMeshing
+/// The smallest size the default may fall to, for the uniform size H and the solid's volume V:
+/// min(H / `max_default_refinement`, (V / `max_default_hexahedra`)^(1/3)).
+inline double smallest_default_size(double uniform_size, double solid_volume)
+{
+  return (std::min)(uniform_size / max_default_refinement, std::cbrt((std::max)(solid_volume, 0.) / max_default_hexahedra));
+}
+
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The largest uniform element size at most `uniform_size` whose chords along the caps'
 /// boundary curves cut off at most `volume_budget` (a fraction) of each cap's area, predicted as
 /// h^2 / 12 times the curves' total turn (the integral of kappa ds) over the cap's area. One size
@@ -91,8 +107,9 @@ inline double total_turn(const Cap_curve& curve)
 /// \param caps for each cap, its boundary curves and its area
 /// \param uniform_size the size wanted otherwise, H
 /// \param volume_budget the largest predicted relative loss, e.g. 0.004
+/// \param smallest_size the size is never lowered below this (`smallest_default_size()`)
 inline double curvature_element_size(const std::vector<std::pair<std::vector<Cap_curve>, double>>& caps,
-                                     double uniform_size, double volume_budget)
+                                     double uniform_size, double volume_budget, double smallest_size)
 {
   double size = uniform_size;
   for(const auto& cap : caps)
@@ -102,7 +119,7 @@ inline double curvature_element_size(const std::vector<std::pair<std::vector<Cap
       total_turn += internal::total_turn(internal::resampled(curve, internal::turn_sampling * uniform_size));
     if(cap.second > 0 && total_turn > 0) size = (std::min)(size, std::sqrt(12 * volume_budget * cap.second / total_turn));
   }
-  return (std::max)(size, uniform_size / internal::max_refinement);
+  return (std::max)(size, (std::min)(smallest_size, uniform_size));
 }
 
 } // namespace Sweep_3

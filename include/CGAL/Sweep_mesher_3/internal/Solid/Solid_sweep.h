@@ -45,6 +45,37 @@ namespace Sweep_3 {
 namespace internal {
 
 // What `make_sweep_mesh_3()` reads from its named parameters.
+// Six times the signed volume of the tetrahedron (origin, a, b, c).
+template <class Point_3>
+double six_signed_volume(const Point_3& origin, const Point_3& a, const Point_3& b, const Point_3& c)
+{
+  return CGAL::to_double(CGAL::scalar_product(a - origin, CGAL::cross_product(b - origin, c - origin)));
+}
+
+template <class Point_3>
+Point_3 box_centre(const Surface_mesh<Point_3>& solid)
+{
+  Bbox_3 box;
+  for(auto v : solid.vertices()) box += solid.point(v).bbox();
+  return Point_3((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2, (box.zmin() + box.zmax()) / 2);
+}
+
+// The volume a closed, outward triangulated solid encloses (about the centre of its box, so
+// that a part far from the origin keeps its digits).
+template <class Point_3>
+double enclosed_volume(const Surface_mesh<Point_3>& solid)
+{
+  const Point_3 origin = box_centre(solid);
+  double six = 0;
+  for(auto f : solid.faces())
+  {
+    const auto h = solid.halfedge(f);
+    six += six_signed_volume(origin, solid.point(solid.source(h)), solid.point(solid.target(h)),
+                             solid.point(solid.target(solid.next(h))));
+  }
+  return six / 6;
+}
+
 template <class Point_3>
 struct Solid_sweep_settings
 {
@@ -547,7 +578,8 @@ private:
   }
 
   // The size given, or the bounding-box diagonal / 30 lowered so that the chords of the caps'
-  // curved boundaries lose at most `default_volume_budget` of the volume.
+  // curved boundaries lose at most `default_volume_budget` of the volume (not below
+  // `smallest_default_size()`).
   void choose_element_size()
   {
     const double diagonal = settings_.default_size_diagonal > 0 ? settings_.default_size_diagonal : solid_diagonal();
@@ -563,7 +595,8 @@ private:
         }
       caps[0].second = topology_->patches.patches[topology_->source_patch].area;
       caps[1].second = topology_->patches.patches[topology_->target_patch].area;
-      h_ = curvature_element_size(caps, h_, default_volume_budget);
+      h_ = curvature_element_size(caps, h_, default_volume_budget,
+                                  smallest_default_size(h_, enclosed_volume(solid_)));
       report_.size_from_curvature = h_ < diagonal / 30;
     }
     report_.element_size = h_ * settings_.length_unit;
@@ -1506,28 +1539,14 @@ struct Quiet_visitor
 constexpr double mesh_volume_retry_mismatch = 0.05;
 constexpr double max_mesh_volume_mismatch = 0.25;
 
-// Six times the signed volume of the tetrahedron (origin, a, b, c).
-template <class Point_3>
-double six_signed_volume(const Point_3& origin, const Point_3& a, const Point_3& b, const Point_3& c)
-{
-  return CGAL::to_double(CGAL::scalar_product(a - origin, CGAL::cross_product(b - origin, c - origin)));
-}
-
 // The volume enclosed by the mesh's boundary quadrilaterals (each as four triangles about its
 // centroid) over the solid's, both about the centre of the solid's box.
 template <class Point_3>
 double mesh_volume_ratio(const Surface_mesh<Point_3>& solid, const Hexahedral_mesh_3<Point_3>& mesh)
 {
-  Bbox_3 box;
-  for(auto v : solid.vertices()) box += solid.point(v).bbox();
-  const Point_3 origin((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2, (box.zmin() + box.zmax()) / 2);
-  double solid_six = 0, mesh_six = 0;
-  for(auto f : solid.faces())
-  {
-    const auto h = solid.halfedge(f);
-    solid_six += six_signed_volume(origin, solid.point(solid.source(h)), solid.point(solid.target(h)),
-                                   solid.point(solid.target(solid.next(h))));
-  }
+  const Point_3 origin = box_centre(solid);
+  const double solid_six = 6 * enclosed_volume(solid);
+  double mesh_six = 0;
   const auto& p = mesh.points();
   for(const auto& q : mesh.boundary_quads())
   {
