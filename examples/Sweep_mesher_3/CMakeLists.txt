@@ -13,6 +13,7 @@ set(sweep_examples
   sweep_holed_cap
   sweep_write_formats
   sweep_assembly
+  smooth_target_cap
   sweep_mesh)
 foreach(e ${sweep_examples})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${e}.cpp)
@@ -41,7 +42,7 @@ if(BUILD_TESTING AND TEST execution___of__sweep_write_formats)
     set_property(TEST execution___of__${e} APPEND PROPERTY FIXTURES_SETUP sweep_example_files)
   endforeach()
   set_tests_properties(example_outputs_readback PROPERTIES
-    DEPENDS "execution___of__sweep_solid;execution___of__sweep_elliptic_loft;execution___of__sweep_holed_cap;execution___of__sweep_write_formats;execution___of__sweep_assembly;execution___of__sweep_mesh"
+    DEPENDS "execution___of__sweep_solid;execution___of__sweep_elliptic_loft;execution___of__sweep_holed_cap;execution___of__sweep_write_formats;execution___of__sweep_assembly;execution___of__smooth_target_cap;execution___of__sweep_mesh"
     FIXTURES_REQUIRED "sweep_example_files;${PROJECT_NAME}"
     LABELS "${PROJECT_NAME}")
 endif()

@@ -10,6 +10,9 @@
   quality of the whole;
 - bent_rod.vtu / .msh / .mesh (meshio): the same points and hexahedra in all three files,
   and the counts the example reports (768 hexahedra, 949 vertices, 320 boundary quads).
+- target_cap_*.svg from smooth_target_cap (Python's XML parser): the same quadrilaterals in all
+  three pictures, the folded ones (found here from the corners' turns) exactly the red ones,
+  some after the projection, none on the source cap or after the smoothing.
 Exit status 1 on any mismatch.
 """
 import sys
@@ -80,6 +83,29 @@ blocks = np.concatenate(assembly.cell_data["BlockId"])
 check(sorted(set(blocks.tolist())) == [1, 2, 3], f"assembly_hexahedra.vtu: BlockId values {sorted(set(blocks.tolist()))}")
 check_quality("assembly_hexahedra.vtu", len(blocks), 0.7)  # measured 0.749
 print(f"assembly_hexahedra.vtu: hexahedra per BlockId {[int((blocks == b).sum()) for b in (1, 2, 3)]}")
+
+# smooth_target_cap: the folded quadrilaterals of each picture, counted here.
+import xml.etree.ElementTree as ElementTree
+
+
+def svg_quads(path):
+    quads = []
+    for polygon in ElementTree.parse(path).getroot().iter("{http://www.w3.org/2000/svg}polygon"):
+        corners = np.array([[float(x) for x in pair.split(",")] for pair in polygon.get("points").split()])
+        edges = np.roll(corners, -1, axis=0) - corners
+        turns = edges[:, 0] * np.roll(edges, -1, axis=0)[:, 1] - edges[:, 1] * np.roll(edges, -1, axis=0)[:, 0]
+        quads.append((len(corners), bool((turns <= 0).any()), polygon.get("fill") == "#e04030"))
+    return quads
+
+
+pictures = {stage: svg_quads(f"target_cap_{stage}.svg") for stage in ("source", "projected", "smoothed")}
+for stage, quads in pictures.items():
+    folded = sum(q[1] for q in quads)
+    check(all(q[0] == 4 for q in quads), f"target_cap_{stage}.svg: a polygon without 4 corners")
+    check(len(quads) == len(pictures["source"]), f"target_cap_{stage}.svg: {len(quads)} quadrilaterals")
+    check(all(q[1] == q[2] for q in quads), f"target_cap_{stage}.svg: the red quadrilaterals are not the folded ones")
+    check((folded > 0) == (stage == "projected"), f"target_cap_{stage}.svg: {folded} folded quadrilaterals")
+    print(f"target_cap_{stage}.svg: {len(quads)} quadrilaterals, {folded} folded")
 
 # sweep_mesh on the bundled toothed prism: its mesh and its JSON report agree.
 import json
