@@ -73,7 +73,7 @@ std::vector<Point_2> circle(double cu, double cv, double r, int n, bool counterc
 struct Case_result
 {
   double min_quality = 0, mean_quality = 0;
-  std::size_t quads = 0;
+  std::size_t quads = 0, narrow_gap_quads = 0;
 };
 
 // Runs the mesher and checks every property the header promises.
@@ -113,6 +113,7 @@ Case_result check_case(const std::string& name, const Loops& loops, const Sizing
   SWEEP_CHECK(non_quads == 0);
   SWEEP_CHECK(mesh.number_of_faces() > 0);
   result.quads = mesh.number_of_faces();
+  result.narrow_gap_quads = report.number_of_narrow_gap_quads;
   result.min_quality = worst;
   result.mean_quality = sum / double((std::max)(std::size_t(1), std::size_t(mesh.number_of_faces())));
   SWEEP_CHECK(worst > 0);
@@ -183,9 +184,105 @@ Case_result check_case(const std::string& name, const Loops& loops, const Sizing
 
   std::cout << std::left << std::setw(34) << name << " nodes " << std::setw(5) << total << " quads "
             << std::setw(6) << result.quads << " interior " << std::setw(6) << report.number_of_interior_vertices
-            << " parity paths " << report.number_of_parity_paths << std::fixed << std::setprecision(3)
+            << " parity paths " << report.number_of_parity_paths << " narrow-gap quads " << report.number_of_narrow_gap_quads << std::fixed << std::setprecision(3)
             << "  min SJ " << worst << "  mean SJ " << result.mean_quality << std::endl;
   return result;
+}
+
+
+// Narrow gaps (Narrow_gaps.h). The section of the revolved block of
+// compare_sweep_with_gmsh_extrusion.py (a 1.5 x 1.2 rectangle, two holes of radius 0.25 and 18
+// nodes whose bridge is `gap` wide, size 0.091), and a hole of radius 0.3 `gap` from the wall of
+// a 1.2 square; `phase` turns the second hole's nodes by that fraction of their spacing.
+Loops two_holes(double gap, int nodes, double phase)
+{
+  Loops loops(1);
+  const double h = 0.091, r = 0.25;
+  const int nx = int(std::round(1.5 / h)), nz = int(std::round(1.2 / h)) + (int(std::round(1.5 / h) + std::round(1.2 / h)) % 2);
+  loops[0] = polygon({Point_2(1, 0), Point_2(2.5, 0), Point_2(2.5, 1.2), Point_2(1, 1.2)}, {nx, nz, nx, nz});
+  for(int k = 0; k < 2; ++k)
+  {
+    const double c = 1.75 + (k == 0 ? -1 : 1) * (r + gap / 2), turn = k == 1 ? phase * 2 * pi / nodes : 0.;
+    loops.emplace_back();
+    for(int i = 0; i < nodes; ++i)
+      loops.back().push_back(Point_2(c + r * std::cos(turn - 2 * pi * i / nodes), 0.6 + r * std::sin(turn - 2 * pi * i / nodes)));
+  }
+  return loops;
+}
+Loops hole_near_wall(double gap, int nodes, double phase)
+{
+  const int n = int(std::round(1.2 / 0.091));
+  Loops loops{polygon({Point_2(0, 0), Point_2(1.2, 0), Point_2(1.2, 1.2), Point_2(0, 1.2)}, {n, n, n, n}), {}};
+  const double c = 1.2 - gap - 0.3, turn = phase * 2 * pi / nodes;
+  for(int i = 0; i < nodes; ++i)
+    loops[1].push_back(Point_2(c + 0.3 * std::cos(turn - 2 * pi * i / nodes), 0.6 + 0.3 * std::sin(turn - 2 * pi * i / nodes)));
+  return loops;
+}
+
+void check_narrow_gaps()
+{
+  namespace UQ = SM::internal::uv_quad;
+  const auto uv_loops = [](const Loops& loops) {
+    std::vector<std::vector<UQ::Uv>> uv;
+    for(const auto& loop : loops)
+    {
+      uv.emplace_back();
+      for(const Point_2& p : loop) uv.back().push_back({p.x(), p.y()});
+    }
+    return uv;
+  };
+  const auto flagged = [&](const Loops& loops, bool& any) {
+    std::vector<std::pair<std::size_t, std::size_t>> nodes;
+    const auto narrowest = UQ::narrowest_gap_nodes(uv_loops(loops), any);
+    for(std::size_t k = 0; k < narrowest.size(); ++k)
+      for(std::size_t j = 0; j < narrowest[k].size(); ++j)
+        if(narrowest[k][j]) nodes.push_back({k, j});
+    return nodes;
+  };
+  // Facing nodes at the narrowest point of the bridge: node 0 of the first hole (angle 0) and
+  // node 9 of the second (angle 180); staggered by half a spacing, none; a disc has no narrow gap.
+  bool any = false;
+  const auto facing = flagged(two_holes(0.1, 18, 0), any);
+  SWEEP_CHECK(any);
+  SWEEP_CHECK(facing.size() == 2);
+  if(facing.size() == 2)
+  {
+    SWEEP_CHECK(facing[0] == std::make_pair(std::size_t(1), std::size_t(0)));
+    SWEEP_CHECK(facing[1] == std::make_pair(std::size_t(2), std::size_t(9)));
+  }
+  SWEEP_CHECK(flagged(two_holes(0.1, 18, 0.5), any).empty() && any);
+  SWEEP_CHECK(flagged(Loops{circle(0, 0, 1, 64, true)}, any).empty() && !any);
+
+  // Coarse edges centred on the facing nodes: a symmetric bridge of two rows. Measured: 0.726
+  // and 0.728 (0.687 and 0.341 with the coarsening alone).
+  for(double gap : {0.1, 0.04})
+  {
+    const Case_result r = check_case("bridge of " + std::to_string(gap).substr(0, 4) + " between two holes", two_holes(gap, 18, 0), 0.091, 0.72);
+    SWEEP_CHECK(r.narrow_gap_quads == 0);
+  }
+  // A gap of 0.22 elements between a hole and the wall: one row of quadrilaterals across it
+  // (quads with nodes on both the hole and the wall), min 0.558 (0.153 in two rows).
+  {
+    Mesh mesh;
+    const Loops loops = hole_near_wall(0.02, 22, 0.75);
+    const Case_result r = check_case("hole 0.02 from a wall", loops, 0.091, 0.55);
+    SWEEP_CHECK(r.narrow_gap_quads >= 1);
+    SM::make_quad_mesh_of_uv_domain(mesh, loops, 0.091, Bumpy_cap());
+    auto uv = mesh.property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
+    std::size_t across = 0;
+    for(Mesh::Face_index f : mesh.faces())
+    {
+      bool on_wall = false, on_hole = false;
+      for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      {
+        on_wall = on_wall || uv[v].x() == 1.2;
+        on_hole = on_hole || std::abs(std::hypot(uv[v].x() - 0.88, uv[v].y() - 0.6) - 0.3) < 1e-12;
+      }
+      across += on_wall && on_hole;
+    }
+    std::cout << "hole 0.02 from a wall: " << across << " quadrilaterals span the gap" << std::endl;
+    SWEEP_CHECK(across >= 2);
+  }
 }
 
 // The number of quads at each vertex of `mesh`, by vertex index.
@@ -314,6 +411,7 @@ int main()
 {
   check_smoother();
   check_quads_per_boundary_node();
+  check_narrow_gaps();
   // L-shaped domain with a re-entrant corner, nodes every 0.1.
   const std::vector<Point_2> l_corners = {Point_2(0, 0), Point_2(2, 0), Point_2(2, 1),
                                           Point_2(1, 1), Point_2(1, 2), Point_2(0, 2)};

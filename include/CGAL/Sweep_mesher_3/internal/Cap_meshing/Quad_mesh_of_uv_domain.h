@@ -28,6 +28,7 @@
 #include <limits>
 #include <list>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -47,6 +48,7 @@ struct Quad_mesh_of_uv_domain_report
   std::size_t number_of_quads = 0;             ///< faces of the mesh, all quadrilaterals
   std::size_t number_of_interior_vertices = 0; ///< vertices not on the boundary loops
   std::size_t number_of_parity_paths = 0;      ///< dual paths that join the odd-parity coarse boundary edges
+  std::size_t number_of_narrow_gap_quads = 0;  ///< coarse quads split into two across a narrow gap (one row of quads)
   double min_scaled_jacobian = 0;              ///< min over quads of `quad_scaled_jacobian_in_uv()`
   double mean_scaled_jacobian = 0;             ///< mean over quads of `quad_scaled_jacobian_in_uv()`
   std::vector<std::size_t> loop_first_vertex;  ///< index of the vertex of node 0 of each loop
@@ -260,6 +262,50 @@ inline void check_loops_do_not_cross(const Oriented_domain& d)
       }
 }
 
+// One coarsening attempt: where the domain has narrow gaps (Narrow_gaps.h), the best of the
+// mesh with one row of quads across them (then again with spans of 3 where their chains end),
+// the mesh with coarse edges centred where the gaps are narrowest, and the plain mesh, by the
+// worst quad (one row preferred on a tie); throws if none is valid.
+template <class Point_2, class SizeAt>
+Quad_builder quad_builder_for(const Oriented_domain& d, bool any_narrow_gap, const std::vector<std::vector<bool>>& narrowest,
+                              const SizeAt& size_at, const Coarsening_costs& costs, std::size_t smoothing_iterations,
+                              std::size_t& parity_paths)
+{
+  typedef internal::uv_quad::Uv_quad_mesher<Point_2, SizeAt> Mesher;
+  if(!any_narrow_gap) return Mesher(d.oriented, d.positions, d.two_quads_wanted, size_at, costs, smoothing_iterations).run(parity_paths);
+  std::optional<Quad_builder> best;
+  std::string first_error;
+  std::map<std::size_t, bool> span3_requests;
+  const auto consider = [&](const Narrow_gap_choice& choice) {
+    try
+    {
+      Mesher mesher(d.oriented, d.positions, d.two_quads_wanted, size_at, costs, smoothing_iterations, choice);
+      std::size_t paths = 0;
+      Quad_builder mesh = mesher.run(paths);
+      if(choice.split_across && choice.span3_at.empty() && mesh.narrow_gap_quads > 0)
+        span3_requests = mesher.narrow_gap_span3_requests();
+      if(!best || mesh.quality_min > best->quality_min)
+      {
+        best = std::move(mesh);
+        parity_paths = paths;
+      }
+    }
+    catch(const Sweep_error& e)
+    {
+      if(first_error.empty()) first_error = e.what();
+    }
+  };
+  consider({&narrowest, true, {}});
+  if(!span3_requests.empty()) consider({&narrowest, true, span3_requests});
+  if(std::find_if(narrowest.begin(), narrowest.end(), [](const std::vector<bool>& loop) {
+       return std::find(loop.begin(), loop.end(), true) != loop.end();
+     }) != narrowest.end())
+    consider({&narrowest, false, {}});
+  consider({});
+  if(!best) throw Sweep_error(Error_code::INVALID_SOURCE_MESH, first_error);
+  return std::move(*best);
+}
+
 // The best of the coarsening attempts; `parity_paths` receives its number of parity paths.
 template <class Point_2, class SizeAt>
 Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, std::size_t smoothing_iterations,
@@ -271,6 +317,14 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
   // skipping them freely, rescue domains where it inverts a quad; the last keeps every node
   // coarse (spans of 1), for loops so coarse that their chords would cross other loops.
   const std::array<Coarsening_costs, 4> attempts = {{{2., 1.5, 4.}, {10., 1.5, 4.}, {1., 1.5, 4.}, {10., 1.5, 0.}}};
+  std::vector<std::vector<Uv>> loops;
+  for(const auto& loop : d.oriented)
+  {
+    loops.emplace_back();
+    for(std::size_t id : loop) loops.back().push_back(d.positions[id]);
+  }
+  bool any_narrow_gap = false;
+  const std::vector<std::vector<bool>> narrowest = narrowest_gap_nodes(loops, any_narrow_gap);
   Quad_builder best;
   bool found = false;
   std::string first_error;
@@ -279,9 +333,7 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
     try
     {
       std::size_t paths = 0;
-      Quad_builder attempt =
-        internal::uv_quad::Uv_quad_mesher<Point_2, std::decay_t<decltype(size_at)>>(d.oriented, d.positions, d.two_quads_wanted,
-                                                                                  size_at, costs, smoothing_iterations).run(paths);
+      Quad_builder attempt = quad_builder_for<Point_2>(d, any_narrow_gap, narrowest, size_at, costs, smoothing_iterations, paths);
       if(!found || attempt.quality_min > best.quality_min)
       {
         best = std::move(attempt);
@@ -333,7 +385,12 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
 /// worse), and the result is checked: every quad must have four positive corners. When a
 /// coarsening gives an inverted quad, crossing coarse loops or a worst quad below 0.2, other
 /// coarsening costs are tried (keeping re-entrant nodes, then every node) and the best valid
-/// mesh is returned. A single loop of 4 nodes gives a single quad.
+/// mesh is returned. Where two parts of the boundary are closer than 1.5 target lengths, each
+/// coarsening is also tried with coarse edges centred on the nodes that face each other where
+/// the gap is narrowest, and with one row of quads across the gap (coarse quads spanning it split
+/// into two, their ends joined by parity paths, then again with spans of 3 next to those ends);
+/// the variant with the best worst quad is kept (`number_of_narrow_gap_quads` counts the coarse
+/// quads split across). A single loop of 4 nodes gives a single quad.
 ///
 /// \tparam Point_3 the point type of the mesh
 /// \tparam Point_2 a point type of a CGAL kernel (its kernel triangulates the coarse domain)
@@ -389,6 +446,7 @@ make_quad_mesh_of_uv_domain(Surface_mesh<Point_3>& mesh, const std::vector<std::
   Quad_mesh_of_uv_domain_report report;
   report.loop_first_vertex = d.loop_first_vertex;
   const Quad_builder best = best_quad_builder<Point_2>(d, size_at, smoothing_iterations, report.number_of_parity_paths);
+  report.number_of_narrow_gap_quads = best.narrow_gap_quads;
   const std::size_t loop_count = boundary_loops.size(), total = d.total;
 
   // ---- The output mesh.

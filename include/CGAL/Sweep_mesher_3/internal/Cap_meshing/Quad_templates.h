@@ -26,6 +26,7 @@ struct Quad_builder
   std::vector<Uv> nodes;
   std::vector<std::array<std::size_t, 4>> quads;
   double quality_min = -1, quality_sum = 0;
+  std::size_t narrow_gap_quads = 0; // coarse quads split across a narrow gap (split_2121())
   std::size_t add(const Uv& p)
   {
     nodes.push_back(p);
@@ -58,6 +59,15 @@ struct Quad_builder
     quad(B, mBC, G, mAB);
     quad(C, mCD, G, mBC);
     quad(D, mDA, G, mCD);
+  }
+  // A coarse quad across a narrow gap (Narrow_gaps.h): sides AB and CD with 2 segments on the
+  // boundary, BC and DA with 1 across the gap; two quads side by side, one row across.
+  void split_2121(const std::vector<std::size_t>& ab, const std::vector<std::size_t>& bc,
+                  const std::vector<std::size_t>& cd, const std::vector<std::size_t>& da)
+  {
+    const std::size_t A = ab[0], mAB = ab[1], B = bc[0], C = cd[0], mCD = cd[1], D = da[0];
+    quad(A, mAB, mCD, D);
+    quad(mAB, B, C, mCD);
   }
   // Sides with 3, 3, 2 segments (AB, BC, CA): three structured blocks meeting at G, near B.
   void split_332(const std::array<std::vector<std::size_t>, 3>& s)

@@ -86,6 +86,14 @@ struct Coarsening_costs
   double reflex_factor, span3_penalty, span1_penalty;
 };
 
+// Where one loop should be coarsened otherwise (by node of the loop; empty: nowhere): skipping
+// node j costs `midpoint_bonus[j]` less, and a span of 3 fine edges costs `span3_bonus[j]` less
+// when it starts at node j and `span3_bonus_ending[j]` less when it ends there.
+struct Coarsening_preferences
+{
+  std::vector<double> midpoint_bonus, span3_bonus, span3_bonus_ending;
+};
+
 // One coarse boundary loop: positions (in the oriented fine loop) of its coarse nodes; the
 // span from coarse node i to i+1 covers span[i] fine edges (1, 2 or 3).
 struct Coarse_loop
@@ -99,8 +107,10 @@ struct Coarse_loop
 // number of spans of 1 or 3 edges ("flipped" spans); spans of 3 are preferred because their
 // triangles get better templates. Skipping a node costs more the sharper it turns, most for
 // re-entrant corners, so that corners stay coarse nodes. At least 3 coarse nodes are kept.
-inline Coarse_loop coarsen_loop(const std::vector<Uv>& loop, const Coarsening_costs& costs)
+inline Coarse_loop coarsen_loop(const std::vector<Uv>& loop, const Coarsening_costs& costs,
+                                const Coarsening_preferences& preferences = {})
 {
+  const auto bonus = [](const std::vector<double>& b, std::size_t j) { return j < b.size() ? b[j] : 0.; };
   const std::size_t n = loop.size();
   const double pi = std::acos(-1.);
   std::vector<double> skip_cost(n);
@@ -109,10 +119,12 @@ inline Coarse_loop coarsen_loop(const std::vector<Uv>& loop, const Coarsening_co
     const Uv in = loop[j] - loop[(j + n - 1) % n], out = loop[(j + 1) % n] - loop[j];
     const double turn = std::atan2(cross(in, out), dot(in, out));
     const double r = turn / (pi / 6);
-    skip_cost[j] = r * r * (turn < 0 ? costs.reflex_factor : 1.);
+    skip_cost[j] = r * r * (turn < 0 ? costs.reflex_factor : 1.) - bonus(preferences.midpoint_bonus, j);
   }
   auto span_cost = [&](std::size_t start, std::size_t span) {
     double c = span == 1 ? costs.span1_penalty : (span == 3 ? costs.span3_penalty : 0.);
+    if(span == 3)
+      c -= bonus(preferences.span3_bonus, start % n) + bonus(preferences.span3_bonus_ending, (start + 3) % n);
     for(std::size_t k = 1; k < span; ++k) c += skip_cost[(start + k) % n];
     return c;
   };

@@ -5,11 +5,13 @@
 
 // The phases of the cap mesher (Quad_mesh_of_uv_domain.h) for one choice of the coarsening
 // costs, one member function each: coarse loops, interior points, coarse constrained Delaunay
-// triangulation, parity paths, pairing of triangles, fine nodes, templates, smoothing, validity.
+// triangulation, quads across narrow gaps, parity paths, pairing of triangles, fine nodes,
+// templates, smoothing, validity.
 
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_smoothing.h>
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Coarse_triangulation.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Narrow_gaps.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_templates.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Triangle_pairing.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Uv_loop_coarsening.h>
@@ -25,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <list>
 #include <map>
@@ -83,13 +86,13 @@ class Uv_quad_mesher
 
 public:
   // `two_quads_wanted` (by node id, may be empty) marks the boundary nodes that must not be the
-  // corner of a single quad.
+  // corner of a single quad; `narrow` says what to do at narrow gaps (Narrow_gaps.h).
   Uv_quad_mesher(const std::vector<std::vector<std::size_t>>& oriented, std::vector<Uv> positions,
                  const std::vector<bool>& two_quads_wanted, const SizeAt& size_at, const Coarsening_costs& costs,
-                 std::size_t smoothing_iterations)
+                 std::size_t smoothing_iterations, Narrow_gap_choice narrow = {})
     : oriented(oriented), positions(std::move(positions)), two_quads_wanted(two_quads_wanted), size_at(size_at), costs(costs),
       smoothing_iterations(smoothing_iterations), loop_count(oriented.size()), total(this->positions.size()),
-      single_quad(loop_count == 1 && total == 4), first_interior(total)
+      single_quad(loop_count == 1 && total == 4), narrow(std::move(narrow)), first_interior(total)
   {}
 
   // The quads, their nodes and their quality; `parity_paths` receives the number of paths.
@@ -101,7 +104,8 @@ public:
     if(!single_quad && add_points_at_flat_ears()) triangulate();
     positions.insert(positions.end(), lattice.begin(), lattice.end());
     collect_inside_faces();
-    parity_paths = join_flipped_edges();
+    if(narrow.split_across && !single_quad) find_narrow_gap_quads();
+    parity_paths = join_odd_edges();
     pair_triangles();
     add_fine_nodes();
     apply_templates();
@@ -109,19 +113,76 @@ public:
     return builder;
   }
 
+  // After run(): at each end of a chain of quads across a narrow gap, a boundary node of its
+  // cross edge (on the loop of lower index) and whether the span of 3 fine edges should start
+  // there (true) or end there (false), leaving the chain: meshed again with these spans, the
+  // loop's odd coarse edge is next to the odd cross edge, and the parity path between them
+  // stays in one face instead of going round a hole.
+  std::map<std::size_t, bool> narrow_gap_span3_requests() const
+  {
+    std::map<std::size_t, std::pair<std::size_t, std::size_t>> at; // boundary node -> (loop, position)
+    for(std::size_t k = 0; k < loop_count; ++k)
+      for(std::size_t j = 0; j < oriented[k].size(); ++j) at[oriented[k][j]] = {k, j};
+    std::map<std::size_t, bool> requests;
+    for(const auto& end : narrow_gap_end_bridge)
+    {
+      const Edge_key rung = end.first;
+      const auto first = at.find(rung.first), second = at.find(rung.second);
+      if(first == at.end() || second == at.end()) continue;
+      const std::size_t x = first->second <= second->second ? rung.first : rung.second;
+      const std::size_t k = at[x].first, n = oriented[k].size();
+      // The bridge's boundary edge at x: from x to y or from y to x along the loop.
+      const Face_handle f = inside[std::size_t(end.second)], g = inside[narrow_gap_mate[std::size_t(end.second)]];
+      for(Face_handle h : {f, g})
+        for(int i = 0; i < 3; ++i)
+        {
+          const Edge_key e = face_edge_key(h, i);
+          if(!cdt.is_constrained(typename CDT::Edge(h, i)) || (e.first != x && e.second != x)) continue;
+          const std::size_t y = e.first == x ? e.second : e.first;
+          requests[x] = !(at[y].first == k && (at[x].second + 2) % n == at[y].second);
+        }
+    }
+    return requests;
+  }
+
 private:
   static void fail(const std::string& what) { throw Sweep_error(Error_code::INVALID_SOURCE_MESH, what); }
+
+  // Narrow gaps: the nodes where one is narrowest as coarse edges' midpoints, so that the coarse
+  // quad across is centred there; spans of 3 where `narrow.span3_at` asks for them.
+  std::vector<Coarsening_preferences> coarsening_preferences() const
+  {
+    std::vector<Coarsening_preferences> preferences(loop_count);
+    for(std::size_t k = 0; k < loop_count && !single_quad; ++k)
+    {
+      const std::size_t n = oriented[k].size();
+      Coarsening_preferences& p = preferences[k];
+      if(narrow.centred)
+        for(bool b : (*narrow.centred)[k]) p.midpoint_bonus.push_back(b ? narrow_gap_midpoint_bonus_cost : 0.);
+      if(narrow.span3_at.empty()) continue;
+      p.span3_bonus.assign(n, 0.);
+      p.span3_bonus_ending.assign(n, 0.);
+      for(std::size_t j = 0; j < n; ++j)
+      {
+        const auto it = narrow.span3_at.find(oriented[k][j]);
+        if(it != narrow.span3_at.end())
+          (it->second ? p.span3_bonus : p.span3_bonus_ending)[j] = costs.span3_penalty + narrow_gap_span3_bonus_cost;
+      }
+    }
+    return preferences;
+  }
 
   // Every loop coarsened; each coarse boundary edge keeps its fine nodes.
   void coarsen_loops()
   {
+    const std::vector<Coarsening_preferences> preferences = coarsening_preferences();
     coarse_loops.assign(loop_count, {});
     for(std::size_t k = 0; k < loop_count; ++k)
     {
       const std::size_t n = oriented[k].size();
       std::vector<Uv> loop;
       for(std::size_t id : oriented[k]) loop.push_back(positions[id]);
-      const Coarse_loop coarse = coarsen_loop(loop, costs);
+      const Coarse_loop coarse = coarsen_loop(loop, costs, preferences[k]);
       for(std::size_t i = 0; i < coarse.positions.size(); ++i)
       {
         const std::size_t a = oriented[k][coarse.positions[i]];
@@ -357,12 +418,77 @@ private:
     return edge_key(f->vertex((i + 1) % 3)->info(), f->vertex((i + 2) % 3)->info());
   }
 
-  // Parity paths: the flipped boundary edges joined in pairs through the dual graph; each
-  // crossed interior edge toggles between 1 and 2 inner nodes. Returns the number of paths.
-  std::size_t join_flipped_edges()
+  // The worse of the two quads of the coarse quad p (counterclockwise) split across a narrow
+  // gap, its sides p0 p1 and p2 p3 on the boundary (2 fine segments each), p1 p2 and p3 p0
+  // across; -1 if it is no such quad.
+  double narrow_gap_quality(const std::array<std::size_t, 4>& p) const
+  {
+    const auto boundary_midpoint = [&](std::size_t a, std::size_t b) -> const Coarse_edge* {
+      const auto it = edges.find(edge_key(a, b));
+      return it != edges.end() && it->second.on_boundary && it->second.inner_nodes.size() == 1 ? &it->second : nullptr;
+    };
+    const auto across = [&](std::size_t a, std::size_t b) {
+      const auto it = edges.find(edge_key(a, b));
+      return it == edges.end() || !it->second.on_boundary;
+    };
+    const Coarse_edge *first = boundary_midpoint(p[0], p[1]), *second = boundary_midpoint(p[2], p[3]);
+    if(!first || !second || !across(p[1], p[2]) || !across(p[3], p[0])) return -1;
+    return narrow_gap_split_quality(positions[p[0]], positions[first->inner_nodes[0]], positions[p[1]], positions[p[2]],
+                                    positions[second->inner_nodes[0]], positions[p[3]]);
+  }
+
+  // Narrow gaps (Narrow_gaps.h): the best set of disjoint pairs of triangles that span a gap
+  // narrower than `narrow_gap_width` fine edges become coarse quads split in two across it.
+  // Their cross edges keep one fine segment; one to a face outside them is an odd edge that a
+  // parity path joins to another (join_odd_edges()).
+  void find_narrow_gap_quads()
+  {
+    const auto only_two_at = nodes_with_only_two_triangles();
+    std::vector<Triangle_pair> candidates;
+    for(Face_handle f : inside)
+      for(int i = 0; i < 3; ++i)
+      {
+        Face_handle g = f->neighbor(i);
+        const int fi = f->info().index, gi = g->info().index;
+        if(cdt.is_constrained(typename CDT::Edge(f, i)) || gi <= fi) continue;
+        const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
+        const std::size_t c = g->vertex(g->index(f))->info();
+        if(only_two_at(b) || only_two_at(d)) continue;
+        // The quad a b c d (diagonal b d): its boundary sides are a b and c d, or b c and d a.
+        const double q = (std::max)(narrow_gap_quality({a, b, c, d}), narrow_gap_quality({b, c, d, a}));
+        if(q >= minimum_narrow_gap_quality) candidates.push_back({std::size_t(fi), std::size_t(gi), q});
+      }
+    if(candidates.empty()) return;
+    narrow_gap_mate = Triangle_pairing::match(inside.size(), candidates);
+    for(Face_handle f : inside)
+      for(int i = 0; i < 3; ++i)
+      {
+        const int gi = f->neighbor(i)->info().index;
+        if(narrow_gap_mate[f->info().index] == Triangle_pairing::unpaired || gi == int(narrow_gap_mate[f->info().index]) ||
+           cdt.is_constrained(typename CDT::Edge(f, i)))
+          continue;
+        const Edge_key key = face_edge_key(f, i);
+        single_segment.insert(key);
+        if(narrow_gap_mate[gi] == Triangle_pairing::unpaired)
+        {
+          narrow_gap_ends[key] = gi;
+          narrow_gap_end_bridge[key] = f->info().index;
+        }
+      }
+  }
+
+  bool in_narrow_gap_quad(int face) const
+  {
+    return !narrow_gap_mate.empty() && narrow_gap_mate[face] != Triangle_pairing::unpaired;
+  }
+
+  // Parity paths: the flipped boundary edges and the ends of the narrow-gap quads joined in pairs
+  // through the dual graph (outside the narrow-gap quads); each crossed interior edge toggles
+  // between 1 and 2 inner nodes. Returns the number of paths.
+  std::size_t join_odd_edges()
   {
     std::size_t paths = 0;
-    std::map<Edge_key, int> unpaired; // flipped boundary edge -> its inside face
+    std::map<Edge_key, int> unpaired(narrow_gap_ends); // odd edge -> the face a path starts from
     for(Face_handle f : inside)
       for(int i = 0; i < 3; ++i)
         if(cdt.is_constrained(typename CDT::Edge(f, i)))
@@ -389,19 +515,22 @@ private:
         for(int i = 0; i < 3 && reached < 0; ++i)
         {
           const Edge_key key = face_edge_key(f, i);
-          if(cdt.is_constrained(typename CDT::Edge(f, i)))
+          if(cdt.is_constrained(typename CDT::Edge(f, i)) || single_segment.count(key))
           {
             if(unpaired.count(key)) { reached = fi; end_edge = key; }
             continue;
           }
           const int gi = f->neighbor(i)->info().index;
-          if(gi < 0 || parent[gi] != -2) continue;
+          if(gi < 0 || parent[gi] != -2 || in_narrow_gap_quad(gi)) continue;
           parent[gi] = fi;
           crossed[gi] = key;
           queue.push_back(gi);
         }
       }
-      if(reached < 0) fail("quad mesh of a uv domain: an odd loop cannot be paired (the domain is not connected)");
+      if(reached < 0)
+        fail(single_segment.empty() ? "quad mesh of a uv domain: an odd loop cannot be paired (the domain is not connected)"
+                                    : "quad mesh of a uv domain: the quads across narrow gaps leave an end that no parity "
+                                      "path reaches");
       unpaired.erase(end_edge);
       ++paths;
       for(int fi = reached; parent[fi] >= 0; fi = parent[fi])
@@ -416,7 +545,7 @@ private:
     {
       const Edge_key key = face_edge_key(f, i);
       const auto it = edges.find(key);
-      if((it != edges.end() && it->second.flipped) || toggled.count(key)) return true;
+      if((it != edges.end() && it->second.flipped) || toggled.count(key) || single_segment.count(key)) return true;
     }
     return false;
   }
@@ -447,17 +576,26 @@ private:
 
   bool wants_two_quads(std::size_t id) const { return id < two_quads_wanted.size() && two_quads_wanted[id]; }
 
+  // Whether a node wants two quads and has only two triangles (merged, they would be its single quad).
+  std::function<bool(std::size_t)> nodes_with_only_two_triangles() const
+  {
+    std::map<std::size_t, int> triangles_at_node;
+    for(Face_handle f : inside)
+      for(int i = 0; i < 3; ++i)
+        if(wants_two_quads(f->vertex(i)->info())) ++triangles_at_node[f->vertex(i)->info()];
+    return [this, triangles_at_node](std::size_t id) {
+      const auto it = triangles_at_node.find(id);
+      return wants_two_quads(id) && it != triangles_at_node.end() && it->second == 2;
+    };
+  }
+
   // Pairing of triangles into coarse quads (Blossom-quad idea): acceptable pairs share an
   // interior edge, have no flipped side and merge into a convex quad of quality at least
   // `minimum_pair_quality`; the only two triangles at a node that wants two quads are not paired
   // (their quad would be its single one).
   void pair_triangles()
   {
-    std::map<std::size_t, int> triangles_at_node;
-    for(Face_handle f : inside)
-      for(int i = 0; i < 3; ++i)
-        if(wants_two_quads(f->vertex(i)->info())) ++triangles_at_node[f->vertex(i)->info()];
-    const auto only_two_at = [&](std::size_t id) { return wants_two_quads(id) && triangles_at_node[id] == 2; };
+    const auto only_two_at = nodes_with_only_two_triangles();
     std::vector<Triangle_pair> candidate_pairs;
     for(Face_handle f : inside)
     {
@@ -475,6 +613,8 @@ private:
       }
     }
     mate = Triangle_pairing::match(inside.size(), candidate_pairs);
+    for(std::size_t fi = 0; fi < narrow_gap_mate.size(); ++fi)
+      if(narrow_gap_mate[fi] != Triangle_pairing::unpaired) mate[fi] = narrow_gap_mate[fi];
     for(Face_handle f : inside)
       for(int i = 0; i < 3; ++i)
       {
@@ -483,7 +623,7 @@ private:
       }
   }
 
-  // Fine nodes on interior coarse edges: one, or two on a parity path.
+  // Fine nodes on interior coarse edges: one, two on a parity path, none across a narrow gap.
   void add_fine_nodes()
   {
     builder.nodes = positions;
@@ -493,8 +633,8 @@ private:
         const Edge_key key = face_edge_key(f, i);
         if(edges.count(key) || merged_diagonals.count(key)) continue;
         Coarse_edge e;
-        e.flipped = toggled.count(key) > 0;
-        const std::size_t segments = e.flipped ? 3 : 2;
+        const std::size_t segments = single_segment.count(key) ? 1 : toggled.count(key) ? 3 : 2;
+        e.flipped = segments != 2;
         for(std::size_t m = 1; m < segments; ++m)
         {
           const double t = double(m) / double(segments);
@@ -530,7 +670,11 @@ private:
         Face_handle g = f->neighbor(i);
         const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
         const std::size_t c = g->vertex(g->index(f))->info();
-        builder.split_2222(side(a, b), side(b, c), side(c, d), side(d, a));
+        const std::vector<std::size_t> ab = side(a, b), bc = side(b, c), cd = side(c, d), da = side(d, a);
+        if(bc.size() == 1 && da.size() == 1) builder.split_2121(ab, bc, cd, da);
+        else if(ab.size() == 1 && cd.size() == 1) builder.split_2121(bc, cd, da, ab);
+        else builder.split_2222(ab, bc, cd, da);
+        builder.narrow_gap_quads += bc.size() == 1 || ab.size() == 1;
         continue;
       }
       std::array<std::size_t, 3> corner = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
@@ -598,6 +742,7 @@ private:
   const Coarsening_costs costs;
   const std::size_t smoothing_iterations, loop_count, total;
   const bool single_quad;
+  const Narrow_gap_choice narrow;
   const std::size_t first_interior;
   // Coarse loops and edges.
   std::map<Edge_key, Coarse_edge> edges;
@@ -612,6 +757,11 @@ private:
   std::map<std::size_t, Vertex_handle> coarse_vertex;
   std::vector<Face_handle> inside;
   std::set<Edge_key> toggled;
+  // The quads across narrow gaps: each triangle's mate, their cross edges, and those of them
+  // that end a chain (-> the face outside).
+  std::vector<std::size_t> narrow_gap_mate;
+  std::set<Edge_key> single_segment;
+  std::map<Edge_key, int> narrow_gap_ends, narrow_gap_end_bridge; // -> the face outside, inside
   std::vector<std::size_t> mate;
   std::set<Edge_key> merged_diagonals;
   Quad_builder builder;

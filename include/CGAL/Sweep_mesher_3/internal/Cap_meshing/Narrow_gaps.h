@@ -1,0 +1,150 @@
+// Copyright (c) 2026 Sweep_mesher_3 contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_NARROW_GAPS_H
+#define CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_NARROW_GAPS_H
+
+// Narrow gaps in the cap mesher: a coarse quad that spans a gap between two boundary edges (two
+// coarse triangles, each on one side of the gap) is split into four like any other, so a gap
+// gets two rows of quadrilaterals however narrow it is, sheared where the coarse nodes of the two
+// sides do not face each other (the 0.1 wide bridge between the holes of a revolved block at size
+// 0.091: 0.56). Two remedies, each a variant that the cap mesher tries and keeps if its worst
+// quad is better: coarse edges centred where the gap is narrowest (narrowest_gap_nodes(), the
+// bridge: 0.73), and one row across: coarse quads split into two across the gap, their cross
+// edges left with one fine segment, which makes each end of a chain of them odd; the cap
+// mesher's parity paths join the ends like the odd loops (Uv_quad_mesher::join_odd_edges()).
+
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Uv_loop_coarsening.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Sweep_3 {
+namespace internal {
+namespace uv_quad {
+
+// What the cap mesher does at narrow gaps, one of the variants that Quad_mesh_of_uv_domain.h
+// tries: coarse edges centred where a gap is narrowest (`centred`: narrowest_gap_nodes() by loop
+// and position), coarse quads split across gaps (one row), spans of 3 fine edges at boundary
+// nodes (true: starting there along the loop, false: ending there).
+struct Narrow_gap_choice
+{
+  const std::vector<std::vector<bool>>* centred = nullptr;
+  bool split_across = false;
+  std::map<std::size_t, bool> span3_at;
+};
+
+// The node at the narrowest point of a narrow gap should be the midpoint of a coarse edge (its
+// cost of being skipped in coarsen_loop() is lowered by this, about the cost of skipping a
+// node where the boundary turns by 30 degrees).
+constexpr double narrow_gap_midpoint_bonus_cost = 1.;
+
+// A span of 3 fine edges where a chain of quads across a narrow gap ends costs its penalty and
+// this much less (Uv_quad_mesher::narrow_gap_span3_requests()).
+constexpr double narrow_gap_span3_bonus_cost = 1.;
+
+// A coarse quad spans a narrow gap when its narrowest rung across (its two cross edges and the
+// segment between the midpoints of its boundary edges) is shorter than this many fine edge
+// lengths along the gap (one row of quads of aspect up to 1.5, rather than two of 0.75 and
+// less) ...
+constexpr double narrow_gap_width = 1.5;
+// ... and its widest rung shorter than this many: a gap between two holes is narrow over a short
+// length only, and a coarse quad whose narrowest rung is at its middle has its cross edges
+// where the gap widens.
+constexpr double widest_narrow_gap_rung = 2.75;
+// The two quadrilaterals of a split across a gap must reach this scaled Jacobian (as a pair of
+// triangles must in Uv_quad_mesher::pair_triangles()).
+constexpr double minimum_narrow_gap_quality = 0.4;
+// The coarse quad p0 p1 p2 p3 (counterclockwise) whose sides p0 p1 and p2 p3 are boundary edges
+// with the fine midpoints m01 and m23: the worse of its two quads (p0, m01, m23, p3) and
+// (m01, p1, p2, m23) when it spans a narrow gap, else -1.
+inline double narrow_gap_split_quality(const Uv& p0, const Uv& m01, const Uv& p1, const Uv& p2, const Uv& m23, const Uv& p3)
+{
+  const double along = 0.25 * (length(p1 - p0) + length(p3 - p2));
+  const double rungs[3] = {length(p3 - p0), length(m23 - m01), length(p2 - p1)};
+  const double narrowest = (std::min)({rungs[0], rungs[1], rungs[2]}), widest = (std::max)({rungs[0], rungs[1], rungs[2]});
+  if(!(narrowest < narrow_gap_width * along) || !(widest < widest_narrow_gap_rung * along)) return -1;
+  return (std::min)(scaled_jacobian(p0, m01, m23, p3), scaled_jacobian(m01, p1, p2, m23));
+}
+
+// For each node of each loop, whether it is where a narrow gap is narrowest and faces a node of
+// the other side that is so too: its distance to the boundary beyond its own neighbourhood
+// (other loops, or its own loop more than 3 nodes away) is below `narrow_gap_width` times its
+// mean edge length and not above that of its two neighbours, and the nearest node across is
+// such a node whose nearest node across is this one, at most `facing_offset` of an edge length
+// off the line across. Coarse edges centred on both then make a symmetric coarse quad; where
+// the nodes of the two sides are staggered, centring them does not help (measured).
+// `any_narrow_gap` receives whether some node is closer than `narrow_gap_width` edges to the
+// boundary beyond its neighbourhood.
+inline std::vector<std::vector<bool>> narrowest_gap_nodes(const std::vector<std::vector<Uv>>& loops, bool& any_narrow_gap)
+{
+  const double facing_offset = 0.25;
+  typedef std::pair<std::size_t, std::size_t> Node; // loop, position
+  std::vector<std::vector<double>> gap(loops.size());
+  std::vector<std::vector<Node>> across(loops.size());
+  const auto far_apart = [&](std::size_t k, std::size_t j, std::size_t l, std::size_t i) {
+    const std::size_t n = loops[k].size();
+    return l != k || (std::min)((i + n - j) % n, (j + n - i) % n) > 3;
+  };
+  for(std::size_t k = 0; k < loops.size(); ++k)
+  {
+    const std::size_t n = loops[k].size();
+    gap[k].assign(n, HUGE_VAL);
+    across[k].assign(n, Node(k, 0));
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      double nearest = HUGE_VAL;
+      for(std::size_t l = 0; l < loops.size(); ++l)
+      {
+        const std::size_t m = loops[l].size();
+        for(std::size_t i = 0; i < m; ++i)
+        {
+          if(far_apart(k, j, l, i) && far_apart(k, j, l, (i + 1) % m))
+            gap[k][j] = (std::min)(gap[k][j], distance_to_segment(loops[k][j], loops[l][i], loops[l][(i + 1) % m]));
+          if(far_apart(k, j, l, i) && length(loops[l][i] - loops[k][j]) < nearest)
+          {
+            nearest = length(loops[l][i] - loops[k][j]);
+            across[k][j] = Node(l, i);
+          }
+        }
+      }
+    }
+  }
+  const auto edge_at = [&](const Node& v) {
+    const std::vector<Uv>& loop = loops[v.first];
+    const std::size_t n = loop.size(), j = v.second;
+    return 0.5 * (length(loop[j] - loop[(j + n - 1) % n]) + length(loop[(j + 1) % n] - loop[j]));
+  };
+  const auto narrowest_here = [&](const Node& v) {
+    const std::size_t n = loops[v.first].size(), j = v.second;
+    const std::vector<double>& g = gap[v.first];
+    return g[j] < narrow_gap_width * edge_at(v) && g[j] <= g[(j + n - 1) % n] && g[j] <= g[(j + 1) % n];
+  };
+  std::vector<std::vector<bool>> narrowest(loops.size());
+  any_narrow_gap = false;
+  for(std::size_t k = 0; k < loops.size(); ++k)
+  {
+    narrowest[k].assign(loops[k].size(), false);
+    for(std::size_t j = 0; j < loops[k].size(); ++j)
+    {
+      const Node here(k, j), there = across[k][j];
+      any_narrow_gap = any_narrow_gap || gap[k][j] < narrow_gap_width * edge_at(here);
+      if(!narrowest_here(here) || !narrowest_here(there) || across[there.first][there.second] != here) continue;
+      const double distance = length(loops[there.first][there.second] - loops[k][j]);
+      const double offset = std::sqrt((std::max)(0., distance * distance - gap[k][j] * gap[k][j]));
+      narrowest[k][j] = offset <= facing_offset * edge_at(here);
+    }
+  }
+  return narrowest;
+}
+
+} // namespace uv_quad
+} // namespace internal
+} // namespace Sweep_3
+} // namespace CGAL
+
+#endif // CGAL_SWEEP_MESHER_3_INTERNAL_CAP_MESHING_NARROW_GAPS_H
