@@ -94,6 +94,7 @@ def main():
     parser.add_argument("--before", required=True)
     parser.add_argument("--after", required=True)
     parser.add_argument("--write-results", action="store_true")
+    parser.add_argument("--note", default="", help="a sentence for the section (what the two builds are)")
     args = parser.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as work:
@@ -105,9 +106,9 @@ def main():
     table = [MARKER, "", "## The cap mesher at narrow gaps (a family of 336 caps)", "",
              "`/usr/bin/python3 benchmark/Sweep_mesher_3/narrow_gap_family.py --before B --after A` (its docstring "
              "gives the family). Min / mean: the worst quad scaled Jacobian (VTK's Verdict) per cap, over the caps; "
-             "one row: caps with a quadrilateral whose nodes touch both sides of the gap. " + machine_line(), "",
+             "one row: caps with a quadrilateral whose nodes touch both sides of the gap. " + args.note + " " + machine_line(), "",
              "| shape | gap (elements) | caps | before: min | mean of min | below 0.5 | one row | after: min | mean of min "
-             "| below 0.5 | one row | after better / worse |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+             "| below 0.5 | one row | after better / worse | largest drop |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|"]
     for shape in ("holes", "wall", "annulus"):
         for gaps, label in (([g for g in GAPS], "all"),) + tuple(([g], "%.2f" % (g / SIZE)) for g in GAPS):
             group = [r for r in rows if r[0] == shape and r[1] in gaps and r[2] and r[3]]
@@ -119,6 +120,7 @@ def main():
                 cells += ["%.3f" % min(values), "%.3f" % statistics.mean(values), str(sum(v < 0.5 for v in values)),
                           str(sum(r[k][3] > 0 for r in group))]
             cells.append("%d / %d" % (sum(r[3][0] > r[2][0] + 1e-9 for r in group), sum(r[3][0] < r[2][0] - 1e-9 for r in group)))
+            cells.append("%.3f" % max(0.0, max(r[2][0] - r[3][0] for r in group)))
             table.append("| " + " | ".join(cells) + " |")
     failed = [(r[0], r[1]) for r in rows if not r[2] or not r[3]]
     table += ["", "Caps that a build failed to mesh: %d." % len(failed), ""]

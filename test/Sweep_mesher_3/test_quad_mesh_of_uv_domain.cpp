@@ -233,10 +233,14 @@ void check_narrow_gaps()
   };
   const auto flagged = [&](const Loops& loops, bool& any) {
     std::vector<std::pair<std::size_t, std::size_t>> nodes;
-    const auto narrowest = UQ::narrowest_gap_nodes(uv_loops(loops), any);
-    for(std::size_t k = 0; k < narrowest.size(); ++k)
-      for(std::size_t j = 0; j < narrowest[k].size(); ++j)
-        if(narrowest[k][j]) nodes.push_back({k, j});
+    const auto gap_nodes = UQ::narrow_gap_nodes(uv_loops(loops));
+    any = false;
+    for(std::size_t k = 0; k < gap_nodes.size(); ++k)
+      for(std::size_t j = 0; j < gap_nodes[k].size(); ++j)
+      {
+        any = any || gap_nodes[k][j].narrow;
+        if(gap_nodes[k][j].narrowest) nodes.push_back({k, j});
+      }
     return nodes;
   };
   // Facing nodes at the narrowest point of the bridge: node 0 of the first hole (angle 0) and
@@ -253,8 +257,9 @@ void check_narrow_gaps()
   SWEEP_CHECK(flagged(two_holes(0.1, 18, 0.5), any).empty() && any);
   SWEEP_CHECK(flagged(Loops{circle(0, 0, 1, 64, true)}, any).empty() && !any);
 
-  // Coarse edges centred on the facing nodes: a symmetric bridge of two rows. Measured: 0.726
-  // and 0.728 (0.687 and 0.341 with the coarsening alone).
+  // Coarse nodes aligned across the bridge (the first hole's coarse edge centred on its node at
+  // the narrowest point, the second hole's coarse nodes facing the first's): a symmetric bridge
+  // of two rows. Measured: 0.726 and 0.728 (0.687 and 0.341 with the coarsening alone).
   for(double gap : {0.1, 0.04})
   {
     const Case_result r = check_case("bridge of " + std::to_string(gap).substr(0, 4) + " between two holes", two_holes(gap, 18, 0), 0.091, 0.72);

@@ -8,7 +8,7 @@
 // gets two rows of quadrilaterals however narrow it is, sheared where the coarse nodes of the two
 // sides do not face each other (the 0.1 wide bridge between the holes of a revolved block at size
 // 0.091: 0.56). Two remedies, each a variant that the cap mesher tries and keeps if its worst
-// quad is better: coarse edges centred where the gap is narrowest (narrowest_gap_nodes(), the
+// quad is better: coarse nodes aligned across the gap (narrow_gap_nodes(), the
 // bridge: 0.73), and one row across: coarse quads split into two across the gap, their cross
 // edges left with one fine segment, which makes each end of a chain of them odd; the cap
 // mesher's parity paths join the ends like the odd loops (Uv_quad_mesher::join_odd_edges()).
@@ -27,21 +27,40 @@ namespace Sweep_3 {
 namespace internal {
 namespace uv_quad {
 
+// A boundary node across a narrow gap from a node that faces it: each is the other's nearest
+// node beyond its own neighbourhood (other loops, or its own loop more than 3 nodes away), at
+// most `facing_offset` of an edge length off the line across, and closer than
+// `narrow_gap_width` edges; `narrowest` where the gap is no wider than at its two neighbours.
+struct Gap_node
+{
+  bool narrow = false;    // closer than `narrow_gap_width` edges to the boundary beyond its neighbourhood
+  bool facing = false;    // faces node `facing_position` of loop `facing_loop` across a narrow gap
+  bool narrowest = false; // facing, where the gap is narrowest
+  std::size_t facing_loop = 0, facing_position = 0;
+};
+
 // What the cap mesher does at narrow gaps, one of the variants that Quad_mesh_of_uv_domain.h
-// tries: coarse edges centred where a gap is narrowest (`centred`: narrowest_gap_nodes() by loop
+// tries: coarse nodes that face each other across gaps (`aligned`: narrow_gap_nodes() by loop
 // and position), coarse quads split across gaps (one row), spans of 3 fine edges at boundary
 // nodes (true: starting there along the loop, false: ending there).
 struct Narrow_gap_choice
 {
-  const std::vector<std::vector<bool>>* centred = nullptr;
+  const std::vector<std::vector<Gap_node>>* aligned = nullptr;
   bool split_across = false;
   std::map<std::size_t, bool> span3_at;
 };
 
-// The node at the narrowest point of a narrow gap should be the midpoint of a coarse edge (its
-// cost of being skipped in coarsen_loop() is lowered by this, about the cost of skipping a
-// node where the boundary turns by 30 degrees).
-constexpr double narrow_gap_midpoint_bonus_cost = 1.;
+// Aligning the coarse nodes across a gap: a loop coarsened before its neighbour across has its
+// node where the gap is narrowest made a coarse edge's midpoint (centring the coarse quad across
+// there); a loop coarsened after it keeps as coarse nodes those that face coarse nodes and skips
+// those that face midpoints. Skipping costs this much less or more, about the cost of skipping
+// a node where the boundary turns by 30 degrees.
+constexpr double narrow_gap_alignment_cost = 1.;
+
+// A variant of the cap mesh at narrow gaps replaces an earlier one (one row before aligned rows
+// before the plain mesh) only when its worst quad is better by this: scaled Jacobians do not see
+// the aspect ratio of two squeezed rows.
+constexpr double narrow_gap_quality_margin = 0.01;
 
 // A span of 3 fine edges where a chain of quads across a narrow gap ends costs its penalty and
 // this much less (Uv_quad_mesher::narrow_gap_span3_requests()).
@@ -71,16 +90,10 @@ inline double narrow_gap_split_quality(const Uv& p0, const Uv& m01, const Uv& p1
   return (std::min)(scaled_jacobian(p0, m01, m23, p3), scaled_jacobian(m01, p1, p2, m23));
 }
 
-// For each node of each loop, whether it is where a narrow gap is narrowest and faces a node of
-// the other side that is so too: its distance to the boundary beyond its own neighbourhood
-// (other loops, or its own loop more than 3 nodes away) is below `narrow_gap_width` times its
-// mean edge length and not above that of its two neighbours, and the nearest node across is
-// such a node whose nearest node across is this one, at most `facing_offset` of an edge length
-// off the line across. Coarse edges centred on both then make a symmetric coarse quad; where
-// the nodes of the two sides are staggered, centring them does not help (measured).
-// `any_narrow_gap` receives whether some node is closer than `narrow_gap_width` edges to the
-// boundary beyond its neighbourhood.
-inline std::vector<std::vector<bool>> narrowest_gap_nodes(const std::vector<std::vector<Uv>>& loops, bool& any_narrow_gap)
+// The Gap_node of every node of every loop (by loop and position). Coarse nodes that face each
+// other make a symmetric coarse quad across the gap; where the nodes of the two sides are
+// staggered, no coarsening helps (measured).
+inline std::vector<std::vector<Gap_node>> narrow_gap_nodes(const std::vector<std::vector<Uv>>& loops)
 {
   const double facing_offset = 0.25;
   typedef std::pair<std::size_t, std::size_t> Node; // loop, position
@@ -119,27 +132,31 @@ inline std::vector<std::vector<bool>> narrowest_gap_nodes(const std::vector<std:
     const std::size_t n = loop.size(), j = v.second;
     return 0.5 * (length(loop[j] - loop[(j + n - 1) % n]) + length(loop[(j + 1) % n] - loop[j]));
   };
-  const auto narrowest_here = [&](const Node& v) {
+  const auto narrow = [&](const Node& v) { return gap[v.first][v.second] < narrow_gap_width * edge_at(v); };
+  const auto local_minimum = [&](const Node& v) {
     const std::size_t n = loops[v.first].size(), j = v.second;
     const std::vector<double>& g = gap[v.first];
-    return g[j] < narrow_gap_width * edge_at(v) && g[j] <= g[(j + n - 1) % n] && g[j] <= g[(j + 1) % n];
+    return g[j] <= g[(j + n - 1) % n] && g[j] <= g[(j + 1) % n];
   };
-  std::vector<std::vector<bool>> narrowest(loops.size());
-  any_narrow_gap = false;
+  std::vector<std::vector<Gap_node>> nodes(loops.size());
   for(std::size_t k = 0; k < loops.size(); ++k)
   {
-    narrowest[k].assign(loops[k].size(), false);
+    nodes[k].resize(loops[k].size());
     for(std::size_t j = 0; j < loops[k].size(); ++j)
     {
       const Node here(k, j), there = across[k][j];
-      any_narrow_gap = any_narrow_gap || gap[k][j] < narrow_gap_width * edge_at(here);
-      if(!narrowest_here(here) || !narrowest_here(there) || across[there.first][there.second] != here) continue;
+      Gap_node& g = nodes[k][j];
+      g.narrow = narrow(here);
+      if(!g.narrow || !narrow(there) || across[there.first][there.second] != here) continue;
       const double distance = length(loops[there.first][there.second] - loops[k][j]);
       const double offset = std::sqrt((std::max)(0., distance * distance - gap[k][j] * gap[k][j]));
-      narrowest[k][j] = offset <= facing_offset * edge_at(here);
+      g.facing = offset <= facing_offset * edge_at(here);
+      g.narrowest = g.facing && local_minimum(here) && local_minimum(there);
+      g.facing_loop = there.first;
+      g.facing_position = there.second;
     }
   }
-  return narrowest;
+  return nodes;
 }
 
 } // namespace uv_quad

@@ -264,15 +264,23 @@ inline void check_loops_do_not_cross(const Oriented_domain& d)
 
 // One coarsening attempt: where the domain has narrow gaps (Narrow_gaps.h), the best of the
 // mesh with one row of quads across them (then again with spans of 3 where their chains end),
-// the mesh with coarse edges centred where the gaps are narrowest, and the plain mesh, by the
-// worst quad (one row preferred on a tie); throws if none is valid.
+// the mesh with coarse nodes aligned across the gaps, and the plain mesh, by the worst quad
+// (the earlier one unless a later one is better by `narrow_gap_quality_margin`); throws if none
+// is valid.
 template <class Point_2, class SizeAt>
-Quad_builder quad_builder_for(const Oriented_domain& d, bool any_narrow_gap, const std::vector<std::vector<bool>>& narrowest,
+Quad_builder quad_builder_for(const Oriented_domain& d, const std::vector<std::vector<Gap_node>>& gap_nodes,
                               const SizeAt& size_at, const Coarsening_costs& costs, std::size_t smoothing_iterations,
                               std::size_t& parity_paths)
 {
   typedef internal::uv_quad::Uv_quad_mesher<Point_2, SizeAt> Mesher;
-  if(!any_narrow_gap) return Mesher(d.oriented, d.positions, d.two_quads_wanted, size_at, costs, smoothing_iterations).run(parity_paths);
+  bool narrow = false, facing = false;
+  for(const auto& loop : gap_nodes)
+    for(const Gap_node& g : loop)
+    {
+      narrow = narrow || g.narrow;
+      facing = facing || g.facing;
+    }
+  if(!narrow) return Mesher(d.oriented, d.positions, d.two_quads_wanted, size_at, costs, smoothing_iterations).run(parity_paths);
   std::optional<Quad_builder> best;
   std::string first_error;
   std::map<std::size_t, bool> span3_requests;
@@ -284,7 +292,7 @@ Quad_builder quad_builder_for(const Oriented_domain& d, bool any_narrow_gap, con
       Quad_builder mesh = mesher.run(paths);
       if(choice.split_across && choice.span3_at.empty() && mesh.narrow_gap_quads > 0)
         span3_requests = mesher.narrow_gap_span3_requests();
-      if(!best || mesh.quality_min > best->quality_min)
+      if(!best || mesh.quality_min > best->quality_min + narrow_gap_quality_margin)
       {
         best = std::move(mesh);
         parity_paths = paths;
@@ -295,12 +303,9 @@ Quad_builder quad_builder_for(const Oriented_domain& d, bool any_narrow_gap, con
       if(first_error.empty()) first_error = e.what();
     }
   };
-  consider({&narrowest, true, {}});
-  if(!span3_requests.empty()) consider({&narrowest, true, span3_requests});
-  if(std::find_if(narrowest.begin(), narrowest.end(), [](const std::vector<bool>& loop) {
-       return std::find(loop.begin(), loop.end(), true) != loop.end();
-     }) != narrowest.end())
-    consider({&narrowest, false, {}});
+  consider({&gap_nodes, true, {}});
+  if(!span3_requests.empty()) consider({&gap_nodes, true, span3_requests});
+  if(facing) consider({&gap_nodes, false, {}});
   consider({});
   if(!best) throw Sweep_error(Error_code::INVALID_SOURCE_MESH, first_error);
   return std::move(*best);
@@ -323,8 +328,7 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
     loops.emplace_back();
     for(std::size_t id : loop) loops.back().push_back(d.positions[id]);
   }
-  bool any_narrow_gap = false;
-  const std::vector<std::vector<bool>> narrowest = narrowest_gap_nodes(loops, any_narrow_gap);
+  const std::vector<std::vector<Gap_node>> gap_nodes = narrow_gap_nodes(loops);
   Quad_builder best;
   bool found = false;
   std::string first_error;
@@ -333,7 +337,7 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
     try
     {
       std::size_t paths = 0;
-      Quad_builder attempt = quad_builder_for<Point_2>(d, any_narrow_gap, narrowest, size_at, costs, smoothing_iterations, paths);
+      Quad_builder attempt = quad_builder_for<Point_2>(d, gap_nodes, size_at, costs, smoothing_iterations, paths);
       if(!found || attempt.quality_min > best.quality_min)
       {
         best = std::move(attempt);
@@ -386,8 +390,9 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
 /// coarsening gives an inverted quad, crossing coarse loops or a worst quad below 0.2, other
 /// coarsening costs are tried (keeping re-entrant nodes, then every node) and the best valid
 /// mesh is returned. Where two parts of the boundary are closer than 1.5 target lengths, each
-/// coarsening is also tried with coarse edges centred on the nodes that face each other where
-/// the gap is narrowest, and with one row of quads across the gap (coarse quads spanning it split
+/// coarsening is also tried with coarse nodes aligned across the gap (loops coarsened after their
+/// neighbour keep the nodes that face its coarse nodes; the first centres a coarse edge where the
+/// gap is narrowest), and with one row of quads across the gap (coarse quads spanning it split
 /// into two, their ends joined by parity paths, then again with spans of 3 next to those ends);
 /// the variant with the best worst quad is kept (`number_of_narrow_gap_quads` counts the coarse
 /// quads split across). A single loop of 4 nodes gives a single quad.

@@ -148,45 +148,61 @@ public:
 private:
   static void fail(const std::string& what) { throw Sweep_error(Error_code::INVALID_SOURCE_MESH, what); }
 
-  // Narrow gaps: the nodes where one is narrowest as coarse edges' midpoints, so that the coarse
-  // quad across is centred there; spans of 3 where `narrow.span3_at` asks for them.
-  std::vector<Coarsening_preferences> coarsening_preferences() const
+  // Narrow gaps (narrow_gap_alignment_cost): loop k's coarsening aligned to the loops coarsened
+  // before it, its own narrowest nodes centred where the loop across comes later; spans of 3
+  // where `narrow.span3_at` asks for them. `coarse` and `midpoints` are the boundary nodes that
+  // the loops coarsened so far kept and skipped (the middle of a span of 2).
+  Coarsening_preferences coarsening_preferences(std::size_t k, const std::set<std::size_t>& coarse,
+                                                const std::set<std::size_t>& midpoints) const
   {
-    std::vector<Coarsening_preferences> preferences(loop_count);
-    for(std::size_t k = 0; k < loop_count && !single_quad; ++k)
+    Coarsening_preferences p;
+    if(single_quad) return p;
+    const std::size_t n = oriented[k].size();
+    if(narrow.aligned)
     {
-      const std::size_t n = oriented[k].size();
-      Coarsening_preferences& p = preferences[k];
-      if(narrow.centred)
-        for(bool b : (*narrow.centred)[k]) p.midpoint_bonus.push_back(b ? narrow_gap_midpoint_bonus_cost : 0.);
-      if(narrow.span3_at.empty()) continue;
-      p.span3_bonus.assign(n, 0.);
-      p.span3_bonus_ending.assign(n, 0.);
+      p.midpoint_bonus.assign(n, 0.);
       for(std::size_t j = 0; j < n; ++j)
       {
-        const auto it = narrow.span3_at.find(oriented[k][j]);
-        if(it != narrow.span3_at.end())
-          (it->second ? p.span3_bonus : p.span3_bonus_ending)[j] = costs.span3_penalty + narrow_gap_span3_bonus_cost;
+        const Gap_node& g = (*narrow.aligned)[k][j];
+        if(!g.facing) continue;
+        if(g.facing_loop >= k) p.midpoint_bonus[j] = g.narrowest ? narrow_gap_alignment_cost : 0.;
+        else
+        {
+          const std::size_t across = oriented[g.facing_loop][g.facing_position];
+          p.midpoint_bonus[j] = coarse.count(across) ? -narrow_gap_alignment_cost
+                                : midpoints.count(across) ? narrow_gap_alignment_cost : 0.;
+        }
       }
     }
-    return preferences;
+    if(narrow.span3_at.empty()) return p;
+    p.span3_bonus.assign(n, 0.);
+    p.span3_bonus_ending.assign(n, 0.);
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      const auto it = narrow.span3_at.find(oriented[k][j]);
+      if(it != narrow.span3_at.end())
+        (it->second ? p.span3_bonus : p.span3_bonus_ending)[j] = costs.span3_penalty + narrow_gap_span3_bonus_cost;
+    }
+    return p;
   }
 
   // Every loop coarsened; each coarse boundary edge keeps its fine nodes.
   void coarsen_loops()
   {
-    const std::vector<Coarsening_preferences> preferences = coarsening_preferences();
     coarse_loops.assign(loop_count, {});
+    std::set<std::size_t> kept, midpoints;
     for(std::size_t k = 0; k < loop_count; ++k)
     {
       const std::size_t n = oriented[k].size();
       std::vector<Uv> loop;
       for(std::size_t id : oriented[k]) loop.push_back(positions[id]);
-      const Coarse_loop coarse = coarsen_loop(loop, costs, preferences[k]);
+      const Coarse_loop coarse = coarsen_loop(loop, costs, coarsening_preferences(k, kept, midpoints));
       for(std::size_t i = 0; i < coarse.positions.size(); ++i)
       {
         const std::size_t a = oriented[k][coarse.positions[i]];
         const std::size_t b = oriented[k][(coarse.positions[i] + coarse.spans[i]) % n];
+        kept.insert(a);
+        if(coarse.spans[i] == 2) midpoints.insert(oriented[k][(coarse.positions[i] + 1) % n]);
         Coarse_edge e;
         e.on_boundary = true;
         for(std::size_t m = 1; m < coarse.spans[i]; ++m) e.inner_nodes.push_back(oriented[k][(coarse.positions[i] + m) % n]);
