@@ -55,6 +55,8 @@ def main():
     for size, hexahedra, opt, total, before, after, inv_before, inv_after in rows:
         lines.append("| %s | %d | %.3f | %.3f | %.0f %% | %.3f | %.3f | %d | %d |" % (
             size, hexahedra, opt, total, 100 * opt / total if total > 0 else 0, before, after, inv_before, inv_after))
+    lines += ["", "Share: the optimization's time over the whole run (the report's stage times), both sweeps' "
+              "optimizations included when the band pairing retry runs.", ""]
     print("\n".join(lines))
     if args.write_results:
         replace_results_section(os.path.join(HERE, "RESULTS.md"), MARKER, lines)
