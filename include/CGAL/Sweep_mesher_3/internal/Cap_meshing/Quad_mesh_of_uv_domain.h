@@ -265,8 +265,8 @@ inline void check_loops_do_not_cross(const Oriented_domain& d)
 // One coarsening attempt: where the domain has narrow gaps (Narrow_gaps.h), the best of the
 // mesh with one row of quads across them (then again with spans of 3 where their chains end),
 // the mesh with coarse nodes aligned across the gaps, and the plain mesh, by the worst quad
-// (the earlier one unless a later one is better by `narrow_gap_quality_margin`); throws if none
-// is valid.
+// (the earlier one unless a later one is better by `narrow_gap_quality_margin`); throws the
+// plain mesh's error if none is valid.
 template <class Point_2, class SizeAt>
 Quad_builder quad_builder_for(const Oriented_domain& d, const std::vector<std::vector<Gap_node>>& gap_nodes,
                               const SizeAt& size_at, const Coarsening_costs& costs, std::size_t smoothing_iterations,
@@ -282,7 +282,7 @@ Quad_builder quad_builder_for(const Oriented_domain& d, const std::vector<std::v
     }
   if(!narrow) return Mesher(d.oriented, d.positions, d.two_quads_wanted, size_at, costs, smoothing_iterations).run(parity_paths);
   std::optional<Quad_builder> best;
-  std::string first_error;
+  std::string plain_error;
   std::map<std::size_t, bool> span3_requests;
   const auto consider = [&](const Narrow_gap_choice& choice) {
     try
@@ -300,14 +300,14 @@ Quad_builder quad_builder_for(const Oriented_domain& d, const std::vector<std::v
     }
     catch(const Sweep_error& e)
     {
-      if(first_error.empty()) first_error = e.what();
+      if(!choice.aligned) plain_error = e.what();
     }
   };
   consider({&gap_nodes, true, {}});
   if(!span3_requests.empty()) consider({&gap_nodes, true, span3_requests});
   if(facing) consider({&gap_nodes, false, {}});
   consider({});
-  if(!best) throw Sweep_error(Error_code::INVALID_SOURCE_MESH, first_error);
+  if(!best) throw Sweep_error(Error_code::INVALID_SOURCE_MESH, plain_error);
   return std::move(*best);
 }
 
