@@ -434,6 +434,14 @@ private:
     return edge_key(f->vertex((i + 1) % 3)->info(), f->vertex((i + 2) % 3)->info());
   }
 
+  // The coarse quad a b c d (counterclockwise) of face f and its neighbour across edge i, whose
+  // diagonal b d is that edge.
+  static std::array<std::size_t, 4> quad_across(Face_handle f, int i)
+  {
+    const Face_handle g = f->neighbor(i);
+    return {f->vertex(i)->info(), f->vertex((i + 1) % 3)->info(), g->vertex(g->index(f))->info(), f->vertex((i + 2) % 3)->info()};
+  }
+
   // The worse of the two quads of the coarse quad p (counterclockwise) split across a narrow
   // gap, its sides p0 p1 and p2 p3 on the boundary (2 fine segments each), p1 p2 and p3 p0
   // across; -1 if it is no such quad.
@@ -467,8 +475,7 @@ private:
         Face_handle g = f->neighbor(i);
         const int fi = f->info().index, gi = g->info().index;
         if(cdt.is_constrained(typename CDT::Edge(f, i)) || gi <= fi) continue;
-        const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
-        const std::size_t c = g->vertex(g->index(f))->info();
+        const auto [a, b, c, d] = quad_across(f, i);
         if(only_two_at(b) || only_two_at(d)) continue;
         // The quad a b c d (diagonal b d): its boundary sides are a b and c d, or b c and d a.
         const double q = (std::max)(narrow_gap_quality({a, b, c, d}), narrow_gap_quality({b, c, d, a}));
@@ -621,8 +628,7 @@ private:
         Face_handle g = f->neighbor(i);
         if(cdt.is_constrained(typename CDT::Edge(f, i)) || g->info().index <= f->info().index || has_flipped_side(g))
           continue;
-        const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
-        const std::size_t c = g->vertex(g->index(f))->info();
+        const auto [a, b, c, d] = quad_across(f, i);
         if(only_two_at(b) || only_two_at(d)) continue;
         const double q = merged_quad_quality(a, b, c, d);
         if(q >= minimum_pair_quality) candidate_pairs.push_back({std::size_t(f->info().index), std::size_t(g->info().index), q});
@@ -683,9 +689,7 @@ private:
         if(mate[fi] < fi) continue; // the pair was split from its other triangle
         int i = 0;
         while(f->neighbor(i)->info().index != int(mate[fi])) ++i;
-        Face_handle g = f->neighbor(i);
-        const std::size_t a = f->vertex(i)->info(), b = f->vertex((i + 1) % 3)->info(), d = f->vertex((i + 2) % 3)->info();
-        const std::size_t c = g->vertex(g->index(f))->info();
+        const auto [a, b, c, d] = quad_across(f, i);
         const std::vector<std::size_t> ab = side(a, b), bc = side(b, c), cd = side(c, d), da = side(d, a);
         if(bc.size() == 1 && da.size() == 1) builder.split_2121(ab, bc, cd, da);
         else if(ab.size() == 1 && cd.size() == 1) builder.split_2121(bc, cd, da, ab);
