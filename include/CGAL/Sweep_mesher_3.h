@@ -149,9 +149,88 @@ public:
     fixed_target_nodes_.push_back({i, Sweep_3::internal::to_eigen(uv, traits_), Sweep_3::internal::to_eigen(point, traits_)});
   }
 
-  /// Runs the stages and returns the hexahedral mesh.
+  /// Runs the stages and returns the hexahedral mesh: `mesh_layers()`, then `optimize_mesh()`.
   /// \throws Sweep_3::Sweep_error with a message naming the problem when the input is invalid.
   Hexahedral_mesh mesh()
+  {
+    Hexahedral_mesh hexahedra = sweep_layers();
+    optimize_mesh(hexahedra);
+    return hexahedra;
+  }
+
+  /// Runs the stages up to the layers' hexahedra, without the optimization, and measures them:
+  /// `optimization_report()` has their figures, not optimized. A caller that compares several
+  /// sweeps of a solid (band pairings, directions) ranks them so and optimizes only the one it
+  /// keeps, with `optimize_mesh()`.
+  /// \throws Sweep_3::Sweep_error as `mesh()`.
+  Hexahedral_mesh mesh_layers()
+  {
+    Hexahedral_mesh hexahedra = sweep_layers();
+    Sweep_3::Hexahedral_optimization_options measure_only = optimization_;
+    measure_only.policy = Sweep_3::Mesh_optimization::NEVER;
+    optimization_report_ = Sweep_3::internal::hex_optimization::optimize(
+      hexahedra, measure_only, []() { return std::vector<Sweep_3::Surface_sliding_node>(); }, traits_);
+    return hexahedra;
+  }
+
+  /// Optimizes `hexahedra`, the mesh that this mesher's last `mesh_layers()` returned, as
+  /// `set_mesh_optimization()` says; `optimization_report()` then has its figures before and after.
+  void optimize_mesh(Hexahedral_mesh& hexahedra)
+  {
+    optimization_report_ = Sweep_3::internal::hex_optimization::optimize(
+      hexahedra, optimization_,
+      [&]() {
+        std::vector<Sweep_3::Surface_sliding_node> sliding = sliding_side_nodes(grids_, hexahedra);
+        add_sliding_cap_nodes(sliding);
+        return sliding;
+      },
+      traits_);
+  }
+
+  /// \name The caps
+  /// The source cap's nodes as the stages number them (valid once the source cap is set), and the
+  /// target cap's nodes in the same order (valid after `mesh()`).
+  /// @{
+  /// The number of nodes of each cap.
+  std::size_t number_of_cap_nodes() const { return source_ ? source_->points.size() : 0; }
+  /// The source nodes of each boundary loop (the outer loop, then the holes), in loop order.
+  const std::vector<std::vector<std::size_t>>& source_boundary_loops() const { return source_->boundary_loops; }
+  /// The parameter \f$ u_S \f$ of source node `i`.
+  Point_2 source_parameter(std::size_t i) const { return Sweep_3::internal::to_point_2(source_->uv[i], traits_); }
+  /// The point of source node `i`.
+  Point_3 source_point(std::size_t i) const { return Sweep_3::internal::to_point_3(source_->points[i], traits_); }
+  /// The parameter of target node `i` (eq.\ 14, then the target smoothing when it ran; before
+  /// the optimization, which may move the inner nodes of both caps on their surfaces: the mesh
+  /// has the final points).
+  Point_2 target_parameter(std::size_t i) const { return Sweep_3::internal::to_point_2(target_.uv[i], traits_); }
+  /// The point of target node `i` (eq.\ 15, before the optimization as `target_parameter()`).
+  Point_3 target_point(std::size_t i) const { return Sweep_3::internal::to_point_3(target_.points[i], traits_); }
+  /// @}
+
+  /// \name Results of the stages, valid after `mesh()`
+  /// @{
+  /// \f$ \psi_0(u_S) \f$: the fitted map between the caps' parameter spaces (eq.\ 14) at `source_uv`.
+  Point_2 parametric_map(const Point_2& source_uv) const
+  {
+    return Sweep_3::internal::to_point_2(psi_(Sweep_3::internal::to_eigen(source_uv, traits_)), traits_);
+  }
+  /// How the fit of \f$ \psi_0 \f$ went: its conditioning and residual.
+  Sweep_3::Parametric_map_fit parametric_map_fit() const { return {psi_.reciprocal_condition, psi_.rms_residual}; }
+  /// Whether the target cap mesh was smoothed, and why (folds, nodes outside).
+  const Sweep_3::Target_smoothing_report& target_smoothing_report() const { return target_smoothing_report_; }
+  /// Whether the hexahedral mesh was optimized, and its quality before and after.
+  const Sweep_3::Hexahedral_optimization_report& optimization_report() const { return optimization_report_; }
+  /// How each level was computed (conditioning, residuals, blend weight).
+  const std::vector<Sweep_3::Level_fit_report>& level_reports() const { return level_reports_; }
+  /// m, the number of layers of hexahedra.
+  std::size_t number_of_intervals() const { return boundary_.levels.intervals; }
+  /// `true` when the source quads were reversed to give positive Jacobians.
+  bool source_orientation_reversed() const { return source_reversed_; }
+  /// @}
+
+private:
+  // Steps 1 to 4: the hexahedra of the layers, not optimized.
+  Hexahedral_mesh sweep_layers()
   {
     if(!source_)
       throw Sweep_3::Sweep_error(Sweep_3::Error_code::INVALID_SOURCE_MESH, "no source cap mesh was set");
@@ -159,11 +238,11 @@ public:
       throw Sweep_3::Sweep_error(Sweep_3::Error_code::LOOP_MISMATCH, "no target cap was set: call set_target_cap() before mesh()");
 
     // Step 3: structured meshes of the linking sides (section 2.3).
-    std::vector<std::vector<Sweep_3::Structured_side_grid>> grids(bands_.size());
+    grids_.assign(bands_.size(), {});
     for(std::size_t b = 0; b < bands_.size(); ++b)
       for(std::size_t s = 0; s < bands_[b].size(); ++s)
       {
-        try { grids[b].push_back(Sweep_3::mesh_linking_side(bands_[b][s], traits_)); }
+        try { grids_[b].push_back(Sweep_3::mesh_linking_side(bands_[b][s], traits_)); }
         catch(const Sweep_3::Sweep_error& e)
         {
           std::ostringstream msg;
@@ -188,7 +267,7 @@ public:
         }
       }
     }
-    boundary_ = Sweep_3::assemble_sweep_boundary(*source_, grids, target_loops_uv_, target_loops_points,
+    boundary_ = Sweep_3::assemble_sweep_boundary(*source_, grids_, target_loops_uv_, target_loops_points,
                                                  relative_tolerance_ * source_diagonal());
 
     // Step 2: the target cap mesh (section 2.2).
@@ -251,59 +330,9 @@ public:
                                              correction ? &*correction : nullptr, layers_progress_); // eq. (27)-(28)
     source_reversed_ = Sweep_3::assemble_hexahedra(*source_, boundary_.levels.intervals,
                                                    boundary_.side_patch_of_edge, hexahedra, traits_);
-    optimization_report_ = Sweep_3::internal::hex_optimization::optimize(
-      hexahedra, optimization_,
-      [&]() {
-        std::vector<Sweep_3::Surface_sliding_node> sliding = sliding_side_nodes(grids, hexahedra);
-        add_sliding_cap_nodes(sliding);
-        return sliding;
-      },
-      traits_);
     return hexahedra;
   }
 
-  /// \name The caps
-  /// The source cap's nodes as the stages number them (valid once the source cap is set), and the
-  /// target cap's nodes in the same order (valid after `mesh()`).
-  /// @{
-  /// The number of nodes of each cap.
-  std::size_t number_of_cap_nodes() const { return source_ ? source_->points.size() : 0; }
-  /// The source nodes of each boundary loop (the outer loop, then the holes), in loop order.
-  const std::vector<std::vector<std::size_t>>& source_boundary_loops() const { return source_->boundary_loops; }
-  /// The parameter \f$ u_S \f$ of source node `i`.
-  Point_2 source_parameter(std::size_t i) const { return Sweep_3::internal::to_point_2(source_->uv[i], traits_); }
-  /// The point of source node `i`.
-  Point_3 source_point(std::size_t i) const { return Sweep_3::internal::to_point_3(source_->points[i], traits_); }
-  /// The parameter of target node `i` (eq.\ 14, then the target smoothing when it ran; before
-  /// the optimization, which may move the inner nodes of both caps on their surfaces: the mesh
-  /// has the final points).
-  Point_2 target_parameter(std::size_t i) const { return Sweep_3::internal::to_point_2(target_.uv[i], traits_); }
-  /// The point of target node `i` (eq.\ 15, before the optimization as `target_parameter()`).
-  Point_3 target_point(std::size_t i) const { return Sweep_3::internal::to_point_3(target_.points[i], traits_); }
-  /// @}
-
-  /// \name Results of the stages, valid after `mesh()`
-  /// @{
-  /// \f$ \psi_0(u_S) \f$: the fitted map between the caps' parameter spaces (eq.\ 14) at `source_uv`.
-  Point_2 parametric_map(const Point_2& source_uv) const
-  {
-    return Sweep_3::internal::to_point_2(psi_(Sweep_3::internal::to_eigen(source_uv, traits_)), traits_);
-  }
-  /// How the fit of \f$ \psi_0 \f$ went: its conditioning and residual.
-  Sweep_3::Parametric_map_fit parametric_map_fit() const { return {psi_.reciprocal_condition, psi_.rms_residual}; }
-  /// Whether the target cap mesh was smoothed, and why (folds, nodes outside).
-  const Sweep_3::Target_smoothing_report& target_smoothing_report() const { return target_smoothing_report_; }
-  /// Whether the hexahedral mesh was optimized, and its quality before and after.
-  const Sweep_3::Hexahedral_optimization_report& optimization_report() const { return optimization_report_; }
-  /// How each level was computed (conditioning, residuals, blend weight).
-  const std::vector<Sweep_3::Level_fit_report>& level_reports() const { return level_reports_; }
-  /// m, the number of layers of hexahedra.
-  std::size_t number_of_intervals() const { return boundary_.levels.intervals; }
-  /// `true` when the source quads were reversed to give positive Jacobians.
-  bool source_orientation_reversed() const { return source_reversed_; }
-  /// @}
-
-private:
   // The nodes strictly inside each linking side's structured grid, which the optimization may
   // move in the side's parameter space: the mesh's node is found by its point, which the layers
   // copy exactly from the side grids.
@@ -438,6 +467,7 @@ private:
   Sweep_3::Hexahedral_optimization_options optimization_;
   std::function<void(double)> layers_progress_;
 
+  std::vector<std::vector<Sweep_3::Structured_side_grid>> grids_; // step 3's, kept for the optimization's sliding nodes
   Sweep_3::Sweep_boundary boundary_;
   Sweep_3::Parametric_affine_map_2 psi_;
   Sweep_3::Target_cap_nodes target_;

@@ -138,10 +138,46 @@ void check_random_tangles()
   SWEEP_CHECK(after[after.size() / 2] >= 0.6);
 }
 
+// The smooth minimum's gradient (the optimizer's search direction) agrees with central
+// differences of its value, at every inner node of randomly perturbed blocks (fixed seeds),
+// inverted cells included.
+void check_soft_minimum_gradient()
+{
+  namespace HO = SM::internal::hex_optimization;
+  double worst_error = 0;
+  for(int seed = 0; seed < 5; ++seed)
+  {
+    std::mt19937 random(100 + seed);
+    std::uniform_real_distribution<double> unit(-0.45, 0.45);
+    Mesh mesh = make_block(3, [&](int i, int j, int k) { return Point_3(i + unit(random), j + unit(random), k + unit(random)); });
+    const HO::Optimized_mesh work(mesh, K());
+    for(std::size_t v = 0; v < work.number_of_nodes(); ++v)
+    {
+      const HO::Vec p = work.position(v);
+      HO::Vec gradient;
+      const double value = work.soft_worst_around(v, p, HO::soft_min_sharpness, &gradient);
+      SWEEP_CHECK_NEAR(value, work.soft_worst_around(v, p, HO::soft_min_sharpness), 0.);
+      const double h = 1e-6;
+      for(int d = 0; d < 3; ++d)
+      {
+        HO::Vec plus = p, minus = p;
+        plus[d] += h;
+        minus[d] -= h;
+        const double difference = (work.soft_worst_around(v, plus, HO::soft_min_sharpness) -
+                                   work.soft_worst_around(v, minus, HO::soft_min_sharpness)) / (2 * h);
+        worst_error = (std::max)(worst_error, std::abs(difference - gradient[d]) / (1 + std::abs(difference)));
+      }
+    }
+  }
+  std::cout << "soft minimum gradient: largest relative difference to central differences " << worst_error << std::endl;
+  SWEEP_CHECK(worst_error < 1e-5);
+}
+
 } // namespace
 
 int main()
 {
+  check_soft_minimum_gradient();
   check_policies();
   check_random_tangles();
   return sweep_test::finish("test_hexahedral_mesh_optimization");

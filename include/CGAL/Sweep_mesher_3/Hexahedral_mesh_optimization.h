@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <vector>
 
@@ -196,13 +197,17 @@ public:
 
   // The worst cell around node v placed at p, and the cells' shortfall below `goal`
   // (sum of (goal - q)^2 over those below it): what a guarded move compares.
-  Node_measure measure_around(std::size_t v, const Vec& p, double goal) const
+  // With `give_up_below`, it stops at the first cell below that (a trial that cannot be better
+  // than a measure whose worst cell is that).
+  Node_measure measure_around(std::size_t v, const Vec& p, double goal,
+                              double give_up_below = -std::numeric_limits<double>::infinity()) const
   {
     Node_measure m;
     for(const std::size_t* c = cells_begin(v); c != cells_end(v); ++c)
     {
       const double q = quality(*c, v, &p);
       m.worst = (std::min)(m.worst, q);
+      if(q < give_up_below) return m;
       if(q < goal) m.shortfall += (goal - q) * (goal - q);
     }
     return m;
@@ -211,31 +216,58 @@ public:
   // A smooth minimum of the nine frames' scaled Jacobians of all v's cells, with v at p:
   // -log(sum exp(-s q)) / s. Its gradient weighs every frame near the minimum, so that where two
   // cells' worst corners pull against each other (a kink of the true minimum) it points where
-  // both improve.
-  double soft_worst_around(std::size_t v, const Vec& p, double sharpness) const
+  // both improve. With `gradient`, also its gradient in p, exactly: each frame's columns are
+  // affine in v's position (+-1 times it, or free of it).
+  double soft_worst_around(std::size_t v, const Vec& p, double sharpness, Vec* gradient = nullptr) const
   {
     std::vector<double>& values = frame_values_;
+    std::vector<Vec>& gradients = frame_gradients_;
     values.clear();
+    gradients.clear();
     for(const std::size_t* c = cells_begin(v); c != cells_end(v); ++c)
     {
       double corners[8][3], frames[9][3][3];
+      int corner_of_v = 0;
       for(int i = 0; i < 8; ++i)
       {
         const std::size_t w = hexahedra_[*c][i];
+        if(w == v) corner_of_v = i;
         const Vec& at = w == v ? p : x_[w];
         for(int d = 0; d < 3; ++d) corners[i][d] = at[d];
       }
       hex_jacobian_frames(corners, frames);
-      for(const auto& f : frames)
+      for(int k = 0; k < 9; ++k)
       {
+        const auto& f = frames[k];
         const Vec u = {f[0][0], f[0][1], f[0][2]}, s = {f[1][0], f[1][1], f[1][2]}, w = {f[2][0], f[2][1], f[2][2]};
         const double lengths = norm(u) * norm(s) * norm(w);
-        values.push_back(lengths > 0 ? dot(u, cross(s, w)) / lengths : degenerate_quality);
+        const double q = lengths > 0 ? dot(u, cross(s, w)) / lengths : degenerate_quality;
+        values.push_back(q);
+        if(gradient == nullptr) continue;
+        if(!(lengths > 0))
+        {
+          gradients.push_back({0, 0, 0});
+          continue;
+        }
+        // d q / d u = (s x w) / lengths - q u / |u|^2, and so on for s and w; each column moves
+        // with v by a coefficient of -1, 0 or +1 (hex_jacobian_frames).
+        const std::array<double, 3> a = frame_coefficients(k, corner_of_v);
+        const Vec du = (1. / lengths) * cross(s, w) - (q / dot(u, u)) * u;
+        const Vec ds = (1. / lengths) * cross(w, u) - (q / dot(s, s)) * s;
+        const Vec dw = (1. / lengths) * cross(u, s) - (q / dot(w, w)) * w;
+        gradients.push_back(a[0] * du + a[1] * ds + a[2] * dw);
       }
     }
     const double lowest = *std::min_element(values.begin(), values.end());
     double sum = 0;
-    for(double q : values) sum += std::exp(-sharpness * (q - lowest));
+    Vec weighted = {0, 0, 0};
+    for(std::size_t i = 0; i < values.size(); ++i)
+    {
+      const double weight = std::exp(-sharpness * (values[i] - lowest));
+      sum += weight;
+      if(gradient != nullptr) weighted = weighted + weight * gradients[i];
+    }
+    if(gradient != nullptr) *gradient = (1. / sum) * weighted;
     return lowest - std::log(sum) / sharpness;
   }
 
@@ -283,7 +315,24 @@ private:
   const std::vector<std::array<Hexahedral_mesh_index, 8>>& hexahedra_;
   std::vector<Vec> x_;
   std::vector<std::size_t> first_, cells_;
-  mutable std::vector<double> frame_values_; // soft_worst_around's buffer
+  // How the columns of frame k (hex_jacobian_frames) move with corner i: -1, 0 or +1 times it.
+  static std::array<double, 3> frame_coefficients(int k, int i)
+  {
+    if(k == 0)
+    {
+      const auto sign = [i](std::initializer_list<int> plus) {
+        return std::find(plus.begin(), plus.end(), i) != plus.end() ? 1. : -1.;
+      };
+      return {sign({1, 2, 5, 6}), sign({2, 3, 6, 7}), sign({4, 5, 6, 7})};
+    }
+    const int* f = hex_corner_frames[k - 1];
+    std::array<double, 3> a;
+    for(int j = 0; j < 3; ++j) a[j] = (f[j + 1] == i ? 1. : 0.) - (f[0] == i ? 1. : 0.);
+    return a;
+  }
+
+  mutable std::vector<double> frame_values_; // soft_worst_around's buffers
+  mutable std::vector<Vec> frame_gradients_;
 };
 
 // A corner Jacobian of a cell around a moving node v: its determinant at v's current place and
@@ -401,7 +450,7 @@ inline bool optimize_node(Optimized_mesh& mesh, std::size_t v, double goal)
   const double scale = mesh.edge_scale(v);
   if(!(scale > 0)) return false;
   const auto try_position = [&](const Vec& p) {
-    const Node_measure measure = mesh.measure_around(v, p, goal);
+    const Node_measure measure = mesh.measure_around(v, p, goal, best_measure.worst);
     if(!measure.better_than(best_measure)) return false;
     best = p;
     best_measure = measure;
@@ -415,18 +464,10 @@ inline bool optimize_node(Optimized_mesh& mesh, std::size_t v, double goal)
   double step = initial_step * scale;
   for(int iteration = 0; iteration < max_search_iterations && step > smallest_step * scale; ++iteration)
   {
-    // The gradient of the smooth minimum by central differences, then a short halving line
-    // search along it, judged by the true minimum.
-    const double h = 1e-3 * step;
+    // The gradient of the smooth minimum, then a short halving line search along it, judged
+    // by the true minimum.
     Vec gradient;
-    for(int d = 0; d < 3; ++d)
-    {
-      Vec plus = best, minus = best;
-      plus[d] += h;
-      minus[d] -= h;
-      gradient[d] = (mesh.soft_worst_around(v, plus, soft_min_sharpness) -
-                     mesh.soft_worst_around(v, minus, soft_min_sharpness)) / (2 * h);
-    }
+    mesh.soft_worst_around(v, best, soft_min_sharpness, &gradient);
     bool improved = false;
     const double length = norm(gradient);
     if(length > 0)
@@ -458,7 +499,7 @@ inline bool optimize_sliding_node(Optimized_mesh& mesh, Surface_sliding_node& no
   const auto try_uv = [&](const Uv& uv) {
     Vec p;
     if(!lift(uv, p)) return false;
-    const Node_measure measure = mesh.measure_around(v, p, goal);
+    const Node_measure measure = mesh.measure_around(v, p, goal, best_measure.worst);
     if(!measure.better_than(best_measure)) return false;
     best_uv = uv;
     best = p;

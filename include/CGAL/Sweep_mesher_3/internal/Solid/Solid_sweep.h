@@ -127,6 +127,57 @@ private:
   bool periodic_u_;
 };
 
+// Layers whose minimum scaled Jacobian reaches this, with none inverted, need no other sweep
+// tried (the optimization's default threshold).
+constexpr double good_layers_min_scaled_jacobian = 0.5;
+
+// The figures of a sweep's layers, before the optimization, that rank two sweeps of a solid
+// (band pairings, directions): fewer inverted or degenerate hexahedra, then the higher minimum.
+struct Layer_figures
+{
+  double min_scaled_jacobian = -1;
+  std::size_t inverted = 0;
+
+  Layer_figures() = default;
+  explicit Layer_figures(const Hexahedral_optimization_report& layers)
+    : min_scaled_jacobian(layers.min_before), inverted(layers.inverted_before)
+  {}
+  bool good_enough() const { return inverted == 0 && min_scaled_jacobian >= good_layers_min_scaled_jacobian; }
+  bool better_than(const Layer_figures& other) const
+  {
+    if(inverted != other.inverted) return inverted < other.inverted;
+    return min_scaled_jacobian > other.min_scaled_jacobian;
+  }
+};
+
+// An optimized sweep better than another: fewer inverted hexahedra, then the higher minimum.
+inline bool optimized_better(const Hexahedral_optimization_report& a, const Hexahedral_optimization_report& b)
+{
+  if(a.inverted_after != b.inverted_after) return a.inverted_after < b.inverted_after;
+  return a.min_after > b.min_after;
+}
+
+// Whether an optimization fell short of its goal (every cell `polish_margin` above the
+// threshold) by more than half the margin, boxed in by its layers: another sweep of the solid
+// that was ranked lower, optimized too, may then give the better mesh (measured on the
+// non-affine family: 12 of 200 would stay between 0.50 and 0.53 instead of about 0.60).
+inline bool falls_short(const Hexahedral_optimization_report& o, const Hexahedral_optimization_options& options)
+{
+  return options.policy != Mesh_optimization::NEVER &&
+         (o.inverted_after > 0 || o.min_after < options.optimize_below + 0.5 * hex_optimization::polish_margin);
+}
+
+// The stage line of an optimization.
+inline std::string optimization_summary(const Hexahedral_optimization_report& o)
+{
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(4) << "scaled Jacobian min " << o.min_before << " -> " << o.min_after
+       << ", inverted " << o.inverted_before << " -> " << o.inverted_after << " (" << o.moved_nodes << " node moves, "
+       << o.passes << " passes, " << std::setprecision(3) << o.seconds << " s" << (o.reverted ? "; not kept: worse" : "")
+       << ")";
+  return line.str();
+}
+
 // The sweep of one solid; `run()` calls the stages in order, and the visitor after each.
 template <class Point_3, class Visitor>
 class Solid_sweep
@@ -162,7 +213,17 @@ public:
       size_field_(1., {}, settings.size_grading)
   {}
 
+  // The whole sweep: the layers, then the optimization.
   Hexahedral_mesh_3<Point_3> run()
+  {
+    Hexahedral_mesh_3<Point_3> hexahedra = sweep_layers();
+    optimize(hexahedra);
+    return hexahedra;
+  }
+
+  // Steps 1 to 4 without the optimization; `report().optimization` has the layers' figures, so
+  // that a caller comparing sweeps (the caps swapped) optimizes only the one it keeps.
+  Hexahedral_mesh_3<Point_3> sweep_layers()
   {
     find_sweep();
     stage_done("find sweep", topology_->description);
@@ -176,8 +237,8 @@ public:
     // the caps (annular_correspondence_shift()); where the caps are no affine images of each
     // other (lobes that move round a star loft), that shift can lean the band's columns by
     // tens of degrees, and the pairing closest in space gives the better mesh, or the other way
-    // round (the measure is in RESULTS.md). When the first mesh is poor, the other pairing is
-    // tried and the better mesh kept.
+    // round (the measure is in RESULTS.md). When the first layers are poor, the other pairing is
+    // tried and the better layers kept.
     const Band_correspondence policy = settings_.band_correspondence;
     correspondence_ = policy == Band_correspondence::CLOSEST_IN_SPACE ? policy : Band_correspondence::AFFINE_CAPS;
     if(policy != Band_correspondence::BETTER_OF_BOTH)
@@ -186,6 +247,34 @@ public:
       return sweep_with_bands();
     }
     return sweep_with_better_of_both_pairings();
+  }
+
+  // Optimizes the mesh that `sweep_layers()` returned (as the settings say; by default only when
+  // needed) and reports it; when that falls short and the other band pairing's layers were made,
+  // optimizes those too and keeps the better mesh.
+  void optimize(Hexahedral_mesh_3<Point_3>& hexahedra)
+  {
+    mesher_.optimize_mesh(hexahedra);
+    report_.optimization = mesher_.optimization_report();
+    if(report_.optimization.optimized) stage_done("optimize", optimization_summary(report_.optimization));
+    std::optional<Other_pairing> other = std::move(other_pairing_);
+    other_pairing_.reset();
+    if(!other || !falls_short(report_.optimization, settings_.optimization)) return;
+    other->mesher.optimize_mesh(other->mesh);
+    other->report.optimization = other->mesher.optimization_report();
+    const bool keep = optimized_better(other->report.optimization, report_.optimization);
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(4) << "the mesh falls short of the optimization's goal; the other band pairing ("
+         << other->report.band_correspondence << ") optimized too: scaled Jacobian min " << other->report.optimization.min_after
+         << ", " << other->report.optimization.inverted_after << " inverted, against min " << report_.optimization.min_after
+         << ", " << report_.optimization.inverted_after << " inverted" << (keep ? "; kept" : "; not kept");
+    if(keep)
+    {
+      hexahedra = std::move(other->mesh);
+      mesher_ = std::move(other->mesher);
+      report_ = other->report;
+    }
+    stage_done("retry", line.str());
   }
 
   // For each node of the source cap (level 0 of the mesh `run()` returns), the given mesh and
@@ -197,7 +286,9 @@ public:
 
 private:
   // Band_correspondence::BETTER_OF_BOTH: the affine pairing first, the closest one when the
-  // first mesh is poor (or fails) and the pairings differ; the better mesh is kept.
+  // first layers are poor (or fail) and the pairings differ; the better layers are kept, with
+  // their mesher, for the optimization. They are judged before the optimization, which costs
+  // more than a sweep (10 times on 140k hexahedra of a star loft) and would otherwise run on both.
   Hexahedral_mesh_3<Point_3> sweep_with_better_of_both_pairings()
   {
     std::optional<Sweep_error> first_error;
@@ -212,10 +303,11 @@ private:
       first_error = e;
     }
     report_.band_correspondence = has_annular_band() ? "affine caps" : "";
-    const Mesh_figures first_figures = first ? figures_of_last_mesh() : Mesh_figures();
+    const Layer_figures first_figures = first ? Layer_figures(report_.optimization) : Layer_figures();
     if(!other_correspondence_differs_ || (first && first_figures.good_enough())) return std::move(*first);
 
     const Solid_sweep_report first_report = report_;
+    Mesher first_mesher = std::move(mesher_);
     correspondence_ = Band_correspondence::CLOSEST_IN_SPACE;
     quiet_stages_ = true;
     std::optional<Hexahedral_mesh_3<Point_3>> second;
@@ -230,9 +322,10 @@ private:
       second_failure = e.what();
     }
     quiet_stages_ = false;
-    const Mesh_figures second_figures = second ? figures_of_last_mesh() : Mesh_figures();
+    const Layer_figures second_figures = second ? Layer_figures(report_.optimization) : Layer_figures();
     std::ostringstream line;
-    line << std::fixed << std::setprecision(4) << "annular band nodes paired closest in space instead of by the caps' affine fit: ";
+    line << std::fixed << std::setprecision(4)
+         << "annular band nodes paired closest in space instead of by the caps' affine fit: layers' ";
     if(second) line << "scaled Jacobian min " << second_figures.min_scaled_jacobian << ", " << second_figures.inverted << " inverted";
     else line << "failed (" << second_failure << ")";
     if(first) line << ", against min " << first_figures.min_scaled_jacobian << ", " << first_figures.inverted << " inverted";
@@ -241,40 +334,22 @@ private:
     line << (keep_second ? "; kept" : "; not kept");
     if(!keep_second)
     {
+      if(second)
+      {
+        other_pairing_.emplace(Other_pairing{std::move(mesher_), std::move(*second), report_});
+        other_pairing_->report.band_correspondence = "closest in space";
+      }
       report_ = first_report;
+      mesher_ = std::move(first_mesher);
       if(!first) throw *first_error;
     }
-    else report_.band_correspondence = "closest in space";
+    else
+    {
+      report_.band_correspondence = "closest in space";
+      if(first) other_pairing_.emplace(Other_pairing{std::move(first_mesher), std::move(*first), first_report});
+    }
     stage_done("retry", line.str());
     return keep_second ? std::move(*second) : std::move(*first);
-  }
-
-  // The hexahedra's figures that decide between two sweeps of the solid: the optimized mesh's,
-  // which the user gets, and the layers' own before the optimization, which tell whether the
-  // pairing was good (the optimization can lift a poor pairing's minimum over the bar while a
-  // better pairing gives a better mesh).
-  struct Mesh_figures
-  {
-    double min_scaled_jacobian = -1, sweep_min_scaled_jacobian = -1;
-    std::size_t inverted = 0, sweep_inverted = 0;
-    bool good_enough() const { return sweep_inverted == 0 && sweep_min_scaled_jacobian >= 0.5; }
-    bool better_than(const Mesh_figures& other) const
-    {
-      if(inverted != other.inverted) return inverted < other.inverted;
-      return min_scaled_jacobian > other.min_scaled_jacobian;
-    }
-  };
-
-  // The figures of the mesh just made, from the optimization's last measure of it (degenerate
-  // hexahedra count as inverted), so that choosing costs no quality pass of its own.
-  Mesh_figures figures_of_last_mesh() const
-  {
-    Mesh_figures f;
-    f.min_scaled_jacobian = mesher_.optimization_report().min_after;
-    f.inverted = mesher_.optimization_report().inverted_after;
-    f.sweep_min_scaled_jacobian = mesher_.optimization_report().min_before;
-    f.sweep_inverted = mesher_.optimization_report().inverted_before;
-    return f;
   }
 
   bool has_annular_band() const
@@ -1453,7 +1528,7 @@ private:
     mesher_.set_mesh_optimization(settings_.optimization);
     if(Has_progress<Visitor>::value && !quiet_stages_)
       mesher_.set_layers_progress([this](double done) { report_progress(visitor_, "project and sweep", done); });
-    Hexahedral_mesh_3<Point_3> hexahedra = mesher_.mesh();
+    Hexahedral_mesh_3<Point_3> hexahedra = mesher_.mesh_layers();
     report_.target_smoothing = mesher_.target_smoothing_report();
     report_.optimization = mesher_.optimization_report();
     std::ostringstream sweep_line;
@@ -1463,16 +1538,6 @@ private:
       sweep_line << "; target cap smoothed (" << smoothing.folded_before << " folded quadrilaterals, "
                  << smoothing.outside_before << " nodes outside after the projection)";
     stage_done("project and sweep", sweep_line.str());
-    const Hexahedral_optimization_report& o = report_.optimization;
-    if(o.optimized)
-    {
-      std::ostringstream line;
-      line << std::fixed << std::setprecision(4) << "scaled Jacobian min " << o.min_before << " -> " << o.min_after
-           << ", inverted " << o.inverted_before << " -> " << o.inverted_after << " (" << o.moved_nodes
-           << " node moves, " << o.passes << " passes, " << std::setprecision(3) << o.seconds << " s"
-           << (o.reverted ? "; not kept: worse" : "") << ")";
-      stage_done("optimize", line.str());
-    }
     return hexahedra;
   }
 
@@ -1492,6 +1557,15 @@ private:
   Band_correspondence correspondence_ = Band_correspondence::AFFINE_CAPS;
   bool other_correspondence_differs_ = false; // some annular band pairs its nodes otherwise closest in space
   bool quiet_stages_ = false;                 // the retry's stages are not reported to the visitor
+  // The layers of the band pairing not kept, with their mesher and report: optimized too when the
+  // kept ones' optimization falls short (optimize()).
+  struct Other_pairing
+  {
+    Mesher mesher;
+    Hexahedral_mesh_3<Point_3> mesh;
+    Solid_sweep_report report;
+  };
+  std::optional<Other_pairing> other_pairing_;
   Mesher mesher_;
   std::vector<std::vector<Point_2>> source_loops_uv_, target_loops_uv_;
   Mesh source_mesh_;
@@ -1568,14 +1642,17 @@ inline void check_mesh_fills_solid(double ratio, const Solid_sweep_report& repor
   throw Sweep_error(Error_code::NOT_SWEEPABLE, why.str());
 }
 
-// Sweeps the solid; when the mesh is poor (an inverted hexahedron, or a minimum scaled Jacobian
-// below 0.5 after the optimization) or a stage after the recognition fails, and the user named
-// neither cap and no neighbour gave one, sweeps it again with the caps swapped and keeps the
-// better mesh (fewer inverted hexahedra, then the higher minimum). The direction matters where
-// the caps differ: the target cap is the projection of the source cap's mesh, so a source with
-// reflex corners hands its three or four quadrilaterals per boundary node to a target that is
-// straight there (measured on a six-lobed star lofted to an ellipse, case 14 of the non-affine
-// family: minimum 0.28 from the star, 0.51 from the ellipse).
+// Sweeps the solid; when the layers are poor (an inverted hexahedron, or a minimum scaled
+// Jacobian below good_layers_min_scaled_jacobian before the optimization) or a stage after the
+// recognition fails, and the user named neither cap and no neighbour gave one, sweeps it again
+// with the caps swapped. The better layers are optimized; when that mesh falls short of the
+// optimization's goal (falls_short()), the other layers are optimized too and the better mesh is
+// kept (fewer inverted hexahedra, then the higher minimum). The direction matters where the caps differ: the target cap is the projection of
+// the source cap's mesh, so a source with reflex corners hands its three or four quadrilaterals
+// per boundary node to a target that is straight there (measured on a six-lobed star lofted to
+// an ellipse, case 14 of the non-affine family: minimum 0.28 from the star, 0.51 from the
+// ellipse). Ranking before the optimization keeps its cost to one run in most cases (RESULTS.md,
+// "Cost of the hexahedral mesh optimization").
 template <class Point_3, class Visitor>
 Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
                                                   Solid_sweep_report& report, Visitor& visitor)
@@ -1583,60 +1660,79 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
   const bool may_swap = !settings.source_near && !settings.target_near && settings.given_source_meshes.empty() &&
                         settings.given_target_meshes.empty() && !settings.swap_caps;
   const Solid_sweep_report before = report;
+  Solid_sweep<Point_3, Visitor> first_sweep(solid, settings, report, visitor);
   std::optional<Hexahedral_mesh_3<Point_3>> first;
   std::optional<Sweep_error> first_error;
   try
   {
-    Solid_sweep<Point_3, Visitor> sweep(solid, settings, report, visitor);
-    first = sweep.run();
+    first = first_sweep.sweep_layers();
   }
   catch(const Sweep_error& e)
   {
     if(!may_swap || e.code() == Error_code::CANCELLED || e.code() == Error_code::NOT_SWEEPABLE) throw;
     first_error = e;
   }
-  const auto poor = [](const Solid_sweep_report& r) {
-    return r.optimization.inverted_after > 0 || r.optimization.min_after < 0.5;
-  };
-  const auto better = [](const Solid_sweep_report& a, const Solid_sweep_report& b) {
-    if(a.optimization.inverted_after != b.optimization.inverted_after)
-      return a.optimization.inverted_after < b.optimization.inverted_after;
-    return a.optimization.min_after > b.optimization.min_after;
-  };
-  if(!may_swap || (first && !poor(report))) return std::move(*first);
+  const Layer_figures first_layers = first ? Layer_figures(report.optimization) : Layer_figures();
+  if(!may_swap || (first && first_layers.good_enough()))
+  {
+    first_sweep.optimize(*first);
+    return std::move(*first);
+  }
 
   Solid_sweep_settings<Point_3> swapped_settings = settings;
   swapped_settings.swap_caps = true;
   Solid_sweep_report swapped = before;
   Quiet_visitor<Visitor> quiet{visitor};
+  Solid_sweep<Point_3, Quiet_visitor<Visitor>> second_sweep(solid, swapped_settings, swapped, quiet);
   std::optional<Hexahedral_mesh_3<Point_3>> second;
   std::string second_failure;
   try
   {
-    Solid_sweep<Point_3, Quiet_visitor<Visitor>> sweep(solid, swapped_settings, swapped, quiet);
-    second = sweep.run();
+    second = second_sweep.sweep_layers();
   }
   catch(const Sweep_error& e)
   {
     if(e.code() == Error_code::CANCELLED) throw;
     second_failure = e.what();
   }
-  const bool keep_second = second && (!first || better(swapped, report));
+  if(!first && !second) throw *first_error;
+  const Layer_figures second_layers = second ? Layer_figures(swapped.optimization) : Layer_figures();
+  const bool second_ranks_first = second && (!first || second_layers.better_than(first_layers));
+  const auto announce = [&visitor](const std::string& line) {
+    visitor.after_stage("retry", line);
+    if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");
+  };
   std::ostringstream line;
   line << std::fixed << std::setprecision(4) << "caps swapped (source face " << swapped.source_face << "): ";
-  if(second)
-    line << "scaled Jacobian min " << swapped.optimization.min_after << ", " << swapped.optimization.inverted_after << " inverted";
+  if(second) line << "layers' scaled Jacobian min " << second_layers.min_scaled_jacobian << ", " << second_layers.inverted << " inverted";
   else line << "failed (" << second_failure << ")";
-  if(first) line << ", against min " << report.optimization.min_after << ", " << report.optimization.inverted_after << " inverted";
+  if(first) line << ", against min " << first_layers.min_scaled_jacobian << ", " << first_layers.inverted << " inverted";
   else line << ", against a failure (" << first_error->what() << ")";
-  line << (keep_second ? "; kept" : "; not kept");
-  visitor.after_stage("retry", line.str());
-  if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");
-  if(!keep_second)
+  line << (second_ranks_first ? "; kept for the optimization" : "; not kept");
+  announce(line.str());
+
+  // The swapped sweep's visitor is quiet: its optimization is announced here.
+  const auto optimize_second = [&]() {
+    second_sweep.optimize(*second);
+    if(swapped.optimization.optimized) visitor.after_stage("optimize", optimization_summary(swapped.optimization));
+  };
+  bool keep_second = second_ranks_first;
+  if(second_ranks_first) optimize_second();
+  else first_sweep.optimize(*first);
+  const bool other_exists = second_ranks_first ? bool(first) : bool(second);
+  if(other_exists && falls_short((second_ranks_first ? swapped : report).optimization, settings.optimization))
   {
-    if(!first) throw *first_error;
-    return std::move(*first);
+    if(second_ranks_first) first_sweep.optimize(*first);
+    else optimize_second();
+    keep_second = optimized_better(swapped.optimization, report.optimization);
+    std::ostringstream both;
+    both << std::fixed << std::setprecision(4) << "the mesh falls short of the optimization's goal; the other direction optimized too: caps swapped min "
+         << swapped.optimization.min_after << ", " << swapped.optimization.inverted_after << " inverted, against min "
+         << report.optimization.min_after << ", " << report.optimization.inverted_after << " inverted; "
+         << (keep_second ? "caps swapped kept" : "caps as found kept");
+    announce(both.str());
   }
+  if(!keep_second) return std::move(*first);
   report = swapped;
   report.caps_swapped = true;
   return std::move(*second);
