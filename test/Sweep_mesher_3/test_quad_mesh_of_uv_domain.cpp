@@ -290,6 +290,40 @@ void check_narrow_gaps()
   }
 }
 
+// A thin ring (a thin-walled tube's cap) whose loops have as many nodes each: one row of
+// quadrilaterals, node i of the outer loop joined to the facing node of the hole
+// (thin_ring_quads()). Walls of 0.22 to 1.32 elements at size 0.091, the hole's nodes facing the
+// outer ones or turned by half a spacing; not for loops of different counts, nor for a wide ring.
+void check_thin_rings()
+{
+  const int n = 68;
+  const auto ring = [n](double wall, double turn, int inner_nodes) {
+    Loops loops{circle(0, 0, 1, n, true)};
+    loops.emplace_back();
+    for(int i = 0; i < inner_nodes; ++i)
+    {
+      const double a = -2 * pi * (i + turn) / inner_nodes;
+      loops.back().push_back(Point_2((1 - wall) * std::cos(a), (1 - wall) * std::sin(a)));
+    }
+    return loops;
+  };
+  for(double wall : {0.02, 0.06, 0.12})
+  {
+    const std::string name = "thin ring, wall " + std::to_string(wall).substr(0, 4);
+    const Case_result facing = check_case(name, ring(wall, 0, n), 0.091, 0.99);
+    SWEEP_CHECK(facing.quads == std::size_t(n) && facing.narrow_gap_quads == std::size_t(n));
+    // Turned by half a spacing the row is sheared: measured 0.336, 0.758, 0.914.
+    const Case_result turned = check_case(name + ", turned", ring(wall, 0.5, n), 0.091, wall < 0.05 ? 0.3 : 0.7);
+    SWEEP_CHECK(turned.quads == std::size_t(n) && turned.narrow_gap_quads == std::size_t(n));
+    std::cout << name << ": one row, min " << facing.min_quality << " (turned by half a node: " << turned.min_quality << ")"
+              << std::endl;
+  }
+  const Case_result unequal = check_case("thin ring of 68 and 64 nodes", ring(0.06, 0, 64), 0.091, 0.3);
+  SWEEP_CHECK(unequal.quads > std::size_t(n));
+  const Case_result wide = check_case("wide ring of 68 and 68 nodes", ring(0.5, 0, n), 0.091, 0.3);
+  SWEEP_CHECK(wide.quads > std::size_t(n) && wide.narrow_gap_quads == 0);
+}
+
 // The number of quads at each vertex of `mesh`, by vertex index.
 std::vector<std::size_t> quads_at_vertices(const Mesh& mesh)
 {
@@ -417,6 +451,7 @@ int main()
   check_smoother();
   check_quads_per_boundary_node();
   check_narrow_gaps();
+  check_thin_rings();
   // L-shaped domain with a re-entrant corner, nodes every 0.1.
   const std::vector<Point_2> l_corners = {Point_2(0, 0), Point_2(2, 0), Point_2(2, 1),
                                           Point_2(1, 1), Point_2(1, 2), Point_2(0, 2)};

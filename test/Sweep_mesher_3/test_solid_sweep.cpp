@@ -27,6 +27,7 @@
 #include <optional>
 #include <random>
 #include <set>
+#include <tuple>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -590,6 +591,16 @@ int main()
   // The loft's band is paired by the caps' affine fit, and its mesh is good: no retry.
   SWEEP_CHECK(check_solid("twisted_elliptic_loft.off", 0.71).band_correspondence == "affine caps");
   check_solid("tilted_tube.off", 0.70);
+  // A thin-walled tube (wall 0.05): at sizes of 1 to 4 walls both loops get as many nodes and
+  // the cap one row of quadrilaterals (measured: min 0.996 and 0.993; before, 129 and 248 quads
+  // in squeezed rows, 0.42 and 0.16); at the default size (0.034) two rows, 0.772.
+  check_solid("thin_tube.off", 0.75);
+  for(const auto& [size, quads, floor] : {std::make_tuple(0.1, 62, 0.99), std::make_tuple(0.2, 32, 0.99)})
+  {
+    Choices sized;
+    sized.element_size = size;
+    SWEEP_CHECK(check_solid("thin_tube.off", floor, sized).source_quads == std::size_t(quads));
+  }
   // Since the local frame (issue 15) the block measures 0.631; moved by 1e-12 to 1e-9 of its size
   // its minimum moves by up to 0.031 (benchmark/Sweep_mesher_3/perturbation_sensitivity.py): the
   // cap mesher's discrete choices, not the frame. The floor is the lowest of those less 0.02.

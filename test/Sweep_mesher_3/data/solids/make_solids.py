@@ -434,6 +434,18 @@ def build_tilted_tube():
                             "z = 2.5 + y*tan(20 deg) (target cap tilted 20 deg about x)")
 
 
+def build_thin_tube():
+    occ = gmsh.model.occ
+    outer = occ.addCylinder(0, 0, 0, 0, 0, 2, 1.0)
+    inner = occ.addCylinder(0, 0, -1, 0, 0, 4, 0.95)
+    occ.cut([(3, outer)], [(3, inner)])
+    return dict(h=0.15, per_2pi=24, analytic=math.pi * (1 - 0.95 ** 2) * 2,
+                analytic_text="pi*(1^2-0.95^2)*2",
+                caps=[("z=0 annulus", (0, 0.975, 0)), ("z=2 annulus", (0, 0.975, 2))],
+                expect_patches=4,
+                description="thin-walled tube, outer R 1, coaxial hole r 0.95 (wall 0.05), z from 0 to 2")
+
+
 # curved caps.  Bottom: the solid lies above a horizontal cylinder (axis
 # through (0,0.25,-1.55), direction (cos20,sin20,0), radius 2) that is cut
 # away: a concave trough.  Top: the solid lies inside an ellipsoid (centre
@@ -617,6 +629,7 @@ VALID = [
     ("extruded_disc", build_extruded_disc),
     ("twisted_elliptic_loft", build_twisted_elliptic_loft),
     ("tilted_tube", build_tilted_tube),
+    ("thin_tube", build_thin_tube),
     ("curved_cap_cylinder", build_curved_cap_cylinder),
     ("bent_block_two_holes", build_bent_block_two_holes),
     ("toothed_prism", build_toothed_prism),

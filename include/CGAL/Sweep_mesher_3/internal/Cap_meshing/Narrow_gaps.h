@@ -13,12 +13,14 @@
 // edges left with one fine segment, which makes each end of a chain of them odd; the cap
 // mesher's parity paths join the ends like the odd loops (Uv_quad_mesher::join_odd_edges()).
 
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_templates.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Uv_loop_coarsening.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -157,6 +159,66 @@ inline std::vector<std::vector<Gap_node>> narrow_gap_nodes(const std::vector<std
     }
   }
   return nodes;
+}
+
+// A thin ring, the cap of a thin-walled tube: two loops with as many nodes each, every node of
+// them narrow (narrow_gap_nodes()). It is meshed as one row of quadrilaterals, node i of the
+// outer loop joined to node i + shift of the hole, the shift within 3 of the nearest node that
+// gives the best worst quad; the general mesher gives such a ring two squeezed rows (0.45 at a
+// wall of 0.66 elements, 0.21 at 0.22). Loops of different counts have no such row: the sweep
+// gives a thin ring's loops equal counts (Solid_sweep::equalize_thin_ring_counts()).
+// `oriented`: the outer loop counterclockwise, the hole clockwise, as input ids into `positions`;
+// empty when the domain is no thin ring or the row has an inverted quad.
+inline std::optional<Quad_builder> thin_ring_quads(const std::vector<std::vector<std::size_t>>& oriented, std::size_t outer,
+                                                   const std::vector<Uv>& positions,
+                                                   const std::vector<std::vector<Gap_node>>& gap_nodes)
+{
+  if(oriented.size() != 2 || oriented[0].size() != oriented[1].size() || oriented[0].size() < 3) return std::nullopt;
+  for(const auto& loop : gap_nodes)
+    for(const Gap_node& g : loop)
+      if(!g.narrow) return std::nullopt;
+  const std::vector<std::size_t>& out = oriented[outer];
+  const std::vector<std::size_t> in(oriented[1 - outer].rbegin(), oriented[1 - outer].rend()); // counterclockwise
+  const std::size_t n = out.size();
+  std::size_t nearest = 0;
+  for(std::size_t j = 1; j < n; ++j)
+    if(length(positions[in[j]] - positions[out[0]]) < length(positions[in[nearest]] - positions[out[0]])) nearest = j;
+  const auto quad_at = [&](std::size_t i, std::size_t shift) {
+    return std::array<std::size_t, 4>{out[i], out[(i + 1) % n], in[(i + 1 + shift) % n], in[(i + shift) % n]};
+  };
+  const auto worst_of = [&](std::size_t shift) {
+    double worst = 1;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const std::array<std::size_t, 4> q = quad_at(i, shift);
+      worst = (std::min)(worst, scaled_jacobian(positions[q[0]], positions[q[1]], positions[q[2]], positions[q[3]]));
+    }
+    return worst;
+  };
+  std::size_t best_shift = nearest;
+  double best = worst_of(nearest);
+  for(std::size_t k = 1; k <= 3 && k < n; ++k)
+    for(std::size_t shift : {(nearest + k) % n, (nearest + n - k) % n})
+    {
+      const double worst = worst_of(shift);
+      if(worst > best)
+      {
+        best = worst;
+        best_shift = shift;
+      }
+    }
+  if(!(best > 0)) return std::nullopt;
+  Quad_builder ring;
+  ring.nodes = positions;
+  ring.quality_min = best;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const std::array<std::size_t, 4> q = quad_at(i, best_shift);
+    ring.quads.push_back(q);
+    ring.quality_sum += scaled_jacobian(positions[q[0]], positions[q[1]], positions[q[2]], positions[q[3]]);
+  }
+  ring.narrow_gap_quads = n;
+  return ring;
 }
 
 } // namespace uv_quad

@@ -329,6 +329,9 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
     for(std::size_t id : loop) loops.back().push_back(d.positions[id]);
   }
   const std::vector<std::vector<Gap_node>> gap_nodes = narrow_gap_nodes(loops);
+  // A thin ring's single row comes first; a coarsening replaces it only when better by
+  // `narrow_gap_quality_margin`, as the one-row variants at narrow gaps.
+  std::optional<Quad_builder> ring = thin_ring_quads(d.oriented, d.outer, d.positions, gap_nodes);
   Quad_builder best;
   bool found = false;
   std::string first_error;
@@ -350,6 +353,11 @@ Quad_builder best_quad_builder(const Oriented_domain& d, const SizeAt& size_at, 
     {
       if(first_error.empty()) first_error = e.what();
     }
+  }
+  if(ring && (!found || !(best.quality_min > ring->quality_min + narrow_gap_quality_margin)))
+  {
+    parity_paths = 0;
+    return std::move(*ring);
   }
   if(!found) fail(first_error);
   return best;

@@ -368,7 +368,8 @@ private:
     add_linking_bands();
     stage_done("discretize", "element size " + std::to_string(report_.element_size) +
                                (report_.size_from_curvature ? " (lowered for the caps' curved boundaries)" : "") +
-                               ", " + std::to_string(m_) + " layers");
+                               ", " + std::to_string(m_) + " layers" +
+                               (thin_ring_bottom_ ? "; a thin ring: " + std::to_string(counts_[0][0]) + " nodes on each of its loops" : ""));
     mesh_source_cap();
     std::ostringstream cap_line;
     cap_line << report_.source_quads << " quadrilaterals, scaled Jacobian min " << std::fixed << std::setprecision(4)
@@ -715,6 +716,52 @@ private:
            : std::max<std::size_t>(1, std::size_t(std::llround(linking_length / double(linking_edges) / h_)));
     report_.layers = m_;
     choose_ring_strip();
+    equalize_thin_ring_counts();
+  }
+
+  // A thin-walled tube's cap (two loops, each one annular face, everywhere closer than
+  // narrow_gap_width elements on both caps) gets as many nodes on both loops, those of the loop
+  // that had fewer starting where it faces the other's first node, so that the cap mesher gives
+  // it one row of quadrilaterals (thin_ring_quads()). By their own lengths the loops would get
+  // different counts and the cap two squeezed rows (0.21 at a wall of 0.22 elements).
+  void equalize_thin_ring_counts()
+  {
+    thin_ring_bottom_.reset();
+    if(curves_.size() != 2 || curves_[0].size() != 1 || curves_[1].size() != 1 || !curves_[0][0].annular ||
+       !curves_[1][0].annular || given_bottoms_[0][0] || given_bottoms_[1][0] || !imprint_loops_.empty() ||
+       !settings_.given_source_meshes.empty() || !settings_.given_target_meshes.empty())
+      return;
+    const std::size_t n = std::max(counts_[0][0], counts_[1][0]);
+    // Every one of n evenly spaced points of `a` is nearer to `b` than narrow_gap_width elements.
+    const auto near = [this, n](const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+      const std::vector<double> length = cumulative_arc_lengths(a);
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        const Eigen::Vector3d x = point_on_polyline(a, position_at_arc_length_fraction(length, double(k) / double(n)));
+        if(!(nearest_position_on_polyline(b, x).second < uv_quad::narrow_gap_width * local_size(x))) return false;
+      }
+      return true;
+    };
+    for(const bool top : {false, true})
+    {
+      const auto curve = [&](std::size_t b) { return polyline_of(solid_, top ? curves_[b][0].top : curves_[b][0].bottom); };
+      if(!near(curve(0), curve(1)) || !near(curve(1), curve(0))) return;
+    }
+    const std::size_t raised = counts_[0][0] < counts_[1][0] ? 0 : 1;
+    counts_[0][0] = counts_[1][0] = n;
+    const std::vector<Eigen::Vector3d> other = polyline_of(solid_, curves_[1 - raised][0].bottom);
+    const std::vector<Eigen::Vector3d> own = polyline_of(solid_, curves_[raised][0].bottom);
+    const std::vector<double> length = cumulative_arc_lengths(own);
+    const Polyline_position facing = nearest_position_on_polyline(own, other.front()).first;
+    const double facing_at =
+      (length[facing.segment] + facing.t * (length[facing.segment + 1] - length[facing.segment])) / length.back();
+    // The same nodes from the one nearest the seam on, as annular_side() wants given nodes.
+    const double start = facing_at - std::floor(facing_at * double(n)) / double(n);
+    std::vector<Polyline_position> nodes;
+    for(std::size_t k = 0; k < n; ++k)
+      nodes.push_back(position_at_arc_length_fraction(length, (std::min)(1., start + double(k) / double(n))));
+    nodes.push_back(nodes.front());
+    thin_ring_bottom_ = std::make_pair(raised, std::move(nodes));
   }
 
   // The bottom nodes of the linking faces where given meshes reach part of the cap's border:
@@ -919,7 +966,8 @@ private:
                                               std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv)
   {
     typename Mesher::Linking_side side{Side_surface(face, true), {}, {}, {}, {}, Level_spacing::ARC_LENGTH_CLOSED_BAND};
-    // A neighbour's nodes start anywhere on the loop (at s_0), evenly spaced; ours at the seam.
+    // Given nodes (a neighbour's, or a thin ring's that face the other loop's) start anywhere on
+    // the loop (at s_0), evenly spaced; ours at the seam.
     const auto bottom = given_bottom ? Discretized_curve<Mesh>{c.bottom, *given_bottom} : discretize(solid_, c.bottom, n);
     source_uv = bottom.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return source_cap_->uv_of(v); });
     auto bottom_uv = bottom.template parameters<Point_2>([&](Vertex_index v, std::size_t index) {
@@ -992,7 +1040,10 @@ private:
         const Face_curves& c = curves_[b][q];
         std::vector<Point_2> source_uv, target_uv;
         const auto& given = given_bottoms_[b][q];
-        sides.push_back(c.annular ? annular_side(c, face_surfaces_[b][q], counts_[b][q], given, source_uv, target_uv)
+        const std::optional<std::vector<Polyline_position>> own_start =
+          thin_ring_bottom_ && thin_ring_bottom_->first == b ? std::optional<std::vector<Polyline_position>>(thin_ring_bottom_->second)
+                                                             : std::nullopt;
+        sides.push_back(c.annular ? annular_side(c, face_surfaces_[b][q], counts_[b][q], given ? given : own_start, source_uv, target_uv)
                                   : mappable_side(c, face_surfaces_[b][q], counts_[b][q], given, source_uv, target_uv));
         // Each side's bottom (top) but its last node, which starts the next side.
         source_loops_uv_.back().insert(source_loops_uv_.back().end(), source_uv.begin(), source_uv.end() - 1);
@@ -1586,6 +1637,9 @@ private:
   std::vector<std::vector<std::vector<std::pair<std::size_t, std::size_t>>>> bottom_given_nodes_;
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> source_loop_given_nodes_;
   std::optional<std::size_t> ring_strip_band_; // the band whose ring to the imprint is one row of quads
+  // A thin ring's band whose nodes start facing the other band's first node, and its nodes
+  // (equalize_thin_ring_counts()).
+  std::optional<std::pair<std::size_t, std::vector<Polyline_position>>> thin_ring_bottom_;
   std::vector<std::pair<std::size_t, std::size_t>> given_node_of_source_node_, given_node_of_target_node_;
   // The source cap's given meshes: the neighbours' on it, then the images of those on the target.
   std::vector<Given_cap_mesh<Point_3>> source_given_;
