@@ -55,8 +55,10 @@ def main():
     for size, hexahedra, opt, total, before, after, inv_before, inv_after in rows:
         lines.append("| %s | %d | %.3f | %.3f | %.0f %% | %.3f | %.3f | %d | %d |" % (
             size, hexahedra, opt, total, 100 * opt / total if total > 0 else 0, before, after, inv_before, inv_after))
-    lines += ["", "Share: the optimization's time over the whole run (the report's stage times), both sweeps' "
-              "optimizations included when the band pairing retry runs.", ""]
+    lines += ["", "Share: the optimization's time over the whole run (the report's stage times). The sweeps tried "
+              "(band pairings, caps swapped) are ranked before the optimization, which runs on the best one; when "
+              "its mesh falls short of the goal and another is optimized too, that time is in the stage 'retry' "
+              "(part of the whole run, not of the optimization's column).", ""]
     print("\n".join(lines))
     if args.write_results:
         replace_results_section(os.path.join(HERE, "RESULTS.md"), MARKER, lines)
