@@ -449,6 +449,33 @@ void test_fixed_target_nodes()
   SWEEP_CHECK_THROWS_WITH(sweep(loft, source, m, bad), "which does not exist");
 }
 
+// mesh_layers() then optimize_mesh() (how a caller ranks several sweeps before optimizing one)
+// gives exactly mesh()'s hexahedra and figures; mesh_layers() alone measures but moves nothing.
+void test_layers_then_optimization()
+{
+  Affine_family turning{[](double t) { return Eigen::Matrix3d(Eigen::AngleAxisd(1.2 * t, Eigen::Vector3d::UnitZ())); },
+                        [](double t) { return Eigen::Vector3d(0.2 * t, 0., 2. * t); }};
+  const Loft loft = turning.loft();
+  const Surface_mesh source = disc_mesh(loft.source, 6, 4);
+  SW::Hexahedral_optimization_options always;
+  always.policy = SW::Mesh_optimization::ALWAYS;
+  always.optimize_below = 1.0; // every cell below the bar: nodes move
+  Mesher whole, split;
+  whole.set_mesh_optimization(always);
+  split.set_mesh_optimization(always);
+  const Hex_mesh optimized = sweep(loft, source, 5, whole);
+  Hex_mesh layers = sweep(loft, source, 5, split, 4, true);
+  const SW::Hexahedral_optimization_report measured = split.optimization_report();
+  SWEEP_CHECK(!measured.optimized && measured.min_after == measured.min_before);
+  SWEEP_CHECK(measured.min_before == whole.optimization_report().min_before);
+  SWEEP_CHECK(whole.optimization_report().moved_nodes > 0 && layers.points() != optimized.points());
+  split.optimize_mesh(layers);
+  SWEEP_CHECK(split.optimization_report().optimized && layers.points() == optimized.points());
+  SWEEP_CHECK(split.optimization_report().min_after == whole.optimization_report().min_after);
+  std::cout << "layers then optimization: min " << measured.min_before << " -> " << split.optimization_report().min_after
+            << ", " << split.optimization_report().moved_nodes << " node moves, as mesh()" << std::endl;
+}
+
 // The 32-bit indices number 2^32 - 1 vertices; one more is refused with its code and the way out.
 void test_index_range()
 {
@@ -480,6 +507,7 @@ int main()
   test_holed_cap_and_orientation();
   test_user_supplied_source_mesh();
   test_fixed_target_nodes();
+  test_layers_then_optimization();
   test_bad_input();
   return sweep_test::finish("test_sweep_mesher");
 }

@@ -54,9 +54,10 @@ inline double band_parameter_of_uv(const Eigen::Vector2d& uv)
   return s < 0 ? s + 1 : s;
 }
 
-/// Sweeps `loft` from `source_mesh` (which must carry "v:uv") with m intervals.
+/// Sweeps `loft` from `source_mesh` (which must carry "v:uv") with m intervals (with
+/// `layers_only`, `mesher.mesh_layers()` instead of `mesher.mesh()`: not optimized).
 inline Hex_mesh sweep(const Loft& loft, const Surface_mesh& source_mesh, std::size_t m, Mesher& mesher,
-                      std::size_t sides_per_band = 4)
+                      std::size_t sides_per_band = 4, bool layers_only = false)
 {
   mesher.set_source_cap(source_mesh);
   const auto uv = source_mesh.property_map<Surface_mesh::Vertex_index, Point_2>("v:uv").first;
@@ -76,7 +77,7 @@ inline Hex_mesh sweep(const Loft& loft, const Surface_mesh& source_mesh, std::si
                                                                     CGAL::Sweep_3::uniform_levels(m), sides_per_band, K()));
   }
   mesher.set_target_cap(Surface(loft.target), target_loops);
-  return mesher.mesh();
+  return layers_only ? mesher.mesh_layers() : mesher.mesh();
 }
 
 inline Point_2 unit_circle(double s) { return Point_2(std::cos(2 * pi * s), std::sin(2 * pi * s)); }
