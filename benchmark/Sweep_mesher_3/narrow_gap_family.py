@@ -10,7 +10,8 @@ their spacing against the other's):
 - holes: the section of the revolved block of compare_sweep_with_gmsh_extrusion.py, a 1.5 x 1.2
   rectangle with two holes of radius 0.25 whose bridge is the gap;
 - wall: a 1.2 square with a hole of radius 0.3 the gap away from its right side;
-- annulus: a thin tube's cap, outer radius 1 and wall the gap (loops of different node counts).
+- annulus: a thin tube's cap, outer radius 1 and wall the gap (loops of different node counts,
+  but at a gap of 0.02, where both have 68 and the cap is a thin ring).
 Each mesh is read back from its OFF file and measured by VTK's Verdict (quad scaled Jacobian);
 a quadrilateral with nodes on both sides of the gap counts as a single row across it.
 """
