@@ -170,6 +170,7 @@ public:
     measure_only.policy = Sweep_3::Mesh_optimization::NEVER;
     optimization_report_ = Sweep_3::internal::hex_optimization::optimize(
       hexahedra, measure_only, []() { return std::vector<Sweep_3::Surface_sliding_node>(); }, traits_);
+    layers_measured_ = true;
     return hexahedra;
   }
 
@@ -177,6 +178,10 @@ public:
   /// `set_mesh_optimization()` says; `optimization_report()` then has its figures before and after.
   void optimize_mesh(Hexahedral_mesh& hexahedra)
   {
+    // Layers just measured that need no optimization keep their figures: no second quality pass.
+    const bool measured = layers_measured_;
+    layers_measured_ = false;
+    if(measured && !Sweep_3::internal::hex_optimization::optimization_runs(optimization_, optimization_report_)) return;
     optimization_report_ = Sweep_3::internal::hex_optimization::optimize(
       hexahedra, optimization_,
       [&]() {
@@ -232,6 +237,7 @@ private:
   // Steps 1 to 4: the hexahedra of the layers, not optimized.
   Hexahedral_mesh sweep_layers()
   {
+    layers_measured_ = false;
     if(!source_)
       throw Sweep_3::Sweep_error(Sweep_3::Error_code::INVALID_SOURCE_MESH, "no source cap mesh was set");
     if(!target_surface_)
@@ -468,6 +474,7 @@ private:
   std::function<void(double)> layers_progress_;
 
   std::vector<std::vector<Sweep_3::Structured_side_grid>> grids_; // step 3's, kept for the optimization's sliding nodes
+  bool layers_measured_ = false; // optimization_report_ measures the layers mesh_layers() returned
   Sweep_3::Sweep_boundary boundary_;
   Sweep_3::Parametric_affine_map_2 psi_;
   Sweep_3::Target_cap_nodes target_;

@@ -554,6 +554,14 @@ double cell_quality(const Hexahedral_mesh_3<Point_3>& mesh, std::size_t c, const
   return corner_quality(corners);
 }
 
+// Whether `options` optimize a mesh whose figures before are those of `measured`.
+inline bool optimization_runs(const Hexahedral_optimization_options& options, const Hexahedral_optimization_report& measured)
+{
+  if(options.policy == Mesh_optimization::NEVER) return false;
+  return options.policy == Mesh_optimization::ALWAYS || measured.inverted_before > 0 ||
+         measured.min_before < options.optimize_below;
+}
+
 // The body of `optimize_hexahedral_mesh()`: `make_sliding_nodes()` is called only when the mesh
 // is optimized (finding them costs a search over the linking sides' nodes).
 template <class Point_3, class MakeSlidingNodes, class Traits>
@@ -584,8 +592,7 @@ Hexahedral_optimization_report optimize(Hexahedral_mesh_3<Point_3>& mesh, const 
   report.min_after = report.min_before;
   report.mean_after = report.mean_before;
   report.inverted_after = report.inverted_before;
-  const bool needed = report.inverted_before > 0 || report.min_before < options.optimize_below;
-  if(options.policy == Mesh_optimization::NEVER || (options.policy == Mesh_optimization::WHEN_NEEDED && !needed))
+  if(!optimization_runs(options, report))
   {
     report.seconds = elapsed();
     return report;

@@ -61,6 +61,16 @@ inline Polyline_position position_at_arc_length_fraction(const std::vector<doubl
 }
 
 /// \ingroup PkgSweepMesher3CapMeshing
+/// The arc length from the first vertex to `position` of a polyline whose cumulative arc lengths
+/// are `length` (the inverse of `position_at_arc_length_fraction()`, times the total length).
+/// \param length the cumulative arc lengths
+/// \param position a position on the polyline
+inline double arc_length_at(const std::vector<double>& length, const Polyline_position& position)
+{
+  return (1 - position.t) * length[position.segment] + position.t * length[position.segment + 1];
+}
+
+/// \ingroup PkgSweepMesher3CapMeshing
 /// The `intervals + 1` positions that split the open polyline `polyline` into `intervals` pieces
 /// of equal arc length; the first and last are its end vertices exactly.
 ///

@@ -97,7 +97,7 @@ Discretized_curve<Mesh> discretize_like(const Mesh& mesh, std::vector<typename M
   Discretized_curve<Mesh> curve;
   for(const Polyline_position& p : model.nodes)
   {
-    const double at = (1 - p.t) * model_length[p.segment] + p.t * model_length[p.segment + 1];
+    const double at = arc_length_at(model_length, p);
     curve.nodes.push_back(position_at_arc_length_fraction(length, at / model_length.back()));
   }
   curve.nodes.front() = Polyline_position{0, 0.};

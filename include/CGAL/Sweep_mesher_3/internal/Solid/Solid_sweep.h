@@ -131,31 +131,23 @@ private:
 // tried (the optimization's default threshold).
 constexpr double good_layers_min_scaled_jacobian = 0.5;
 
-// The figures of a sweep's layers, before the optimization, that rank two sweeps of a solid
-// (band pairings, directions): fewer inverted or degenerate hexahedra, then the higher minimum.
-struct Layer_figures
+// The figures that rank sweeps of a solid (band pairings, directions): fewer inverted or
+// degenerate hexahedra, then the higher minimum; of the layers before the optimization
+// (`before()`), or of the optimized mesh (`after()`).
+struct Sweep_figures
 {
   double min_scaled_jacobian = -1;
   std::size_t inverted = 0;
 
-  Layer_figures() = default;
-  explicit Layer_figures(const Hexahedral_optimization_report& layers)
-    : min_scaled_jacobian(layers.min_before), inverted(layers.inverted_before)
-  {}
+  static Sweep_figures before(const Hexahedral_optimization_report& o) { return {o.min_before, o.inverted_before}; }
+  static Sweep_figures after(const Hexahedral_optimization_report& o) { return {o.min_after, o.inverted_after}; }
   bool good_enough() const { return inverted == 0 && min_scaled_jacobian >= good_layers_min_scaled_jacobian; }
-  bool better_than(const Layer_figures& other) const
+  bool better_than(const Sweep_figures& other) const
   {
     if(inverted != other.inverted) return inverted < other.inverted;
     return min_scaled_jacobian > other.min_scaled_jacobian;
   }
 };
-
-// An optimized sweep better than another: fewer inverted hexahedra, then the higher minimum.
-inline bool optimized_better(const Hexahedral_optimization_report& a, const Hexahedral_optimization_report& b)
-{
-  if(a.inverted_after != b.inverted_after) return a.inverted_after < b.inverted_after;
-  return a.min_after > b.min_after;
-}
 
 // Whether an optimization fell short of its goal (every cell `polish_margin` above the
 // threshold) by more than half the margin, boxed in by its layers: another sweep of the solid
@@ -262,7 +254,7 @@ public:
     if(!other || !falls_short(report_.optimization, settings_.optimization)) return;
     other->mesher.optimize_mesh(other->mesh);
     other->report.optimization = other->mesher.optimization_report();
-    const bool keep = optimized_better(other->report.optimization, report_.optimization);
+    const bool keep = Sweep_figures::after(other->report.optimization).better_than(Sweep_figures::after(report_.optimization));
     std::ostringstream line;
     line << std::fixed << std::setprecision(4) << "the mesh falls short of the optimization's goal; the other band pairing ("
          << other->report.band_correspondence << ") optimized too: scaled Jacobian min " << other->report.optimization.min_after
@@ -303,7 +295,7 @@ private:
       first_error = e;
     }
     report_.band_correspondence = has_annular_band() ? "affine caps" : "";
-    const Layer_figures first_figures = first ? Layer_figures(report_.optimization) : Layer_figures();
+    const Sweep_figures first_figures = first ? Sweep_figures::before(report_.optimization) : Sweep_figures();
     if(!other_correspondence_differs_ || (first && first_figures.good_enough())) return std::move(*first);
 
     const Solid_sweep_report first_report = report_;
@@ -322,7 +314,7 @@ private:
       second_failure = e.what();
     }
     quiet_stages_ = false;
-    const Layer_figures second_figures = second ? Layer_figures(report_.optimization) : Layer_figures();
+    const Sweep_figures second_figures = second ? Sweep_figures::before(report_.optimization) : Sweep_figures();
     std::ostringstream line;
     line << std::fixed << std::setprecision(4)
          << "annular band nodes paired closest in space instead of by the caps' affine fit: layers' ";
@@ -572,7 +564,7 @@ private:
               if(at.second > tolerance) continue;
               const std::vector<double> length = cumulative_arc_lengths(bottom[b][q]);
               const Polyline_position& x = at.first;
-              on_curve[b][q].emplace_back((1 - x.t) * length[x.segment] + x.t * length[x.segment + 1], x);
+              on_curve[b][q].emplace_back(arc_length_at(length, x), x);
               identified[b][q].push_back({on_curve[b][q].back().first, x, g, node});
               found = true;
             }
@@ -753,8 +745,7 @@ private:
     const std::vector<Eigen::Vector3d> own = polyline_of(solid_, curves_[raised][0].bottom);
     const std::vector<double> length = cumulative_arc_lengths(own);
     const Polyline_position facing = nearest_position_on_polyline(own, other.front()).first;
-    const double facing_at =
-      (length[facing.segment] + facing.t * (length[facing.segment + 1] - length[facing.segment])) / length.back();
+    const double facing_at = arc_length_at(length, facing) / length.back();
     // The same nodes from the one nearest the seam on, as annular_side() wants given nodes.
     const double start = facing_at - std::floor(facing_at * double(n)) / double(n);
     std::vector<Polyline_position> nodes;
@@ -1701,11 +1692,11 @@ inline void check_mesh_fills_solid(double ratio, const Solid_sweep_report& repor
 // recognition fails, and the user named neither cap and no neighbour gave one, sweeps it again
 // with the caps swapped. The better layers are optimized; when that mesh falls short of the
 // optimization's goal (falls_short()), the other layers are optimized too and the better mesh is
-// kept (fewer inverted hexahedra, then the higher minimum). The direction matters where the caps differ: the target cap is the projection of
-// the source cap's mesh, so a source with reflex corners hands its three or four quadrilaterals
-// per boundary node to a target that is straight there (measured on a six-lobed star lofted to
-// an ellipse, case 14 of the non-affine family: minimum 0.28 from the star, 0.51 from the
-// ellipse). Ranking before the optimization keeps its cost to one run in most cases (RESULTS.md,
+// kept (Sweep_figures). The direction matters where the caps differ: the target cap is the
+// projection of the source cap's mesh, so a source with reflex corners hands its three or four
+// quadrilaterals per boundary node to a target that is straight there (measured on a six-lobed
+// star lofted to an ellipse, case 14 of the non-affine family: minimum 0.28 from the star, 0.51
+// from the ellipse). Ranking before the optimization keeps its cost to one run in most cases (RESULTS.md,
 // "Cost of the hexahedral mesh optimization").
 template <class Point_3, class Visitor>
 Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
@@ -1726,7 +1717,7 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
     if(!may_swap || e.code() == Error_code::CANCELLED || e.code() == Error_code::NOT_SWEEPABLE) throw;
     first_error = e;
   }
-  const Layer_figures first_layers = first ? Layer_figures(report.optimization) : Layer_figures();
+  const Sweep_figures first_layers = first ? Sweep_figures::before(report.optimization) : Sweep_figures();
   if(!may_swap || (first && first_layers.good_enough()))
   {
     first_sweep.optimize(*first);
@@ -1750,7 +1741,7 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
     second_failure = e.what();
   }
   if(!first && !second) throw *first_error;
-  const Layer_figures second_layers = second ? Layer_figures(swapped.optimization) : Layer_figures();
+  const Sweep_figures second_layers = second ? Sweep_figures::before(swapped.optimization) : Sweep_figures();
   const bool second_ranks_first = second && (!first || second_layers.better_than(first_layers));
   const auto announce = [&visitor](const std::string& line) {
     visitor.after_stage("retry", line);
@@ -1770,15 +1761,17 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
     second_sweep.optimize(*second);
     if(swapped.optimization.optimized) visitor.after_stage("optimize", optimization_summary(swapped.optimization));
   };
+  const auto optimize_direction = [&](bool swapped_caps) {
+    if(swapped_caps) optimize_second();
+    else first_sweep.optimize(*first);
+  };
   bool keep_second = second_ranks_first;
-  if(second_ranks_first) optimize_second();
-  else first_sweep.optimize(*first);
+  optimize_direction(second_ranks_first);
   const bool other_exists = second_ranks_first ? bool(first) : bool(second);
   if(other_exists && falls_short((second_ranks_first ? swapped : report).optimization, settings.optimization))
   {
-    if(second_ranks_first) first_sweep.optimize(*first);
-    else optimize_second();
-    keep_second = optimized_better(swapped.optimization, report.optimization);
+    optimize_direction(!second_ranks_first);
+    keep_second = Sweep_figures::after(swapped.optimization).better_than(Sweep_figures::after(report.optimization));
     std::ostringstream both;
     both << std::fixed << std::setprecision(4) << "the mesh falls short of the optimization's goal; the other direction optimized too: caps swapped min "
          << swapped.optimization.min_after << ", " << swapped.optimization.inverted_after << " inverted, against min "
