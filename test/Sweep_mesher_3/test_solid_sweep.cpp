@@ -572,11 +572,56 @@ void test_imprinting()
   }
 }
 
+// An extruded profile whose end edges are chamfered and four of its vertical edges filleted (the
+// CAD family's case 120 in its CAD frame, data/cad_parts/chamfered_profile.off: ends at z = 0 and
+// z = top). No sweep at sharp edges or with planar regions; with the side faces stacked along
+// the sweep merged, a pair of walls is the composite pass's first pair (its hexahedra fill 6 %
+// of the solid: refused before), its ends the first plausible alternative.
+void test_composite_alternatives()
+{
+  const std::string file = "data/cad_parts/chamfered_profile.off";
+  Mesh part;
+  SW::read_solid(file, part);
+  double top = 0;
+  for(auto v : vertices(part)) top = std::max(top, CGAL::to_double(part.point(v).z()));
+  const auto at_end = [&](double z) { return std::abs(z) <= 1e-9 || std::abs(z - top) <= 1e-9; };
+  // Whether every vertex of the patch lies on one end plane.
+  const auto is_end = [&](const auto& topology, std::size_t patch) {
+    for(auto f : topology.patches.patches[patch].faces)
+      for(auto v : vertices_around_face(halfedge(f, part), part))
+        if(!at_end(CGAL::to_double(part.point(v).z()))) return false;
+    return true;
+  };
+  const auto first = SW::find_sweep_topology(part);
+  std::cout << "chamfered profile: pass " << first.pass << ", " << first.composite_alternatives.size() << " alternatives"
+            << std::endl;
+  SWEEP_CHECK(first.pass == 2 && first.composite_caps);
+  SWEEP_CHECK(!is_end(first, first.source_patch) && !is_end(first, first.target_patch));
+  SWEEP_CHECK(!first.composite_alternatives.empty() && first.composite_alternatives.size() <= 3);
+  SW::Sweep_topology_options<Point_3> options;
+  options.first_pass = 2;
+  options.composite_caps = first.composite_alternatives.front();
+  const auto ends = SW::find_sweep_topology(part, options);
+  SWEEP_CHECK(is_end(ends, ends.source_patch) && is_end(ends, ends.target_patch));
+  SWEEP_CHECK(ends.composite_caps == first.composite_alternatives.front() && ends.composite_alternatives.empty());
+
+  // Swept end to end: the volume check walks to the alternative; every cap node on an end.
+  SW::Hexahedral_mesh_3<Point_3> mesh;
+  const SW::Solid_sweep_report report = check_solid(file, 0.6, Choices(), &mesh); // measured 0.712
+  SWEEP_CHECK(report.recognition_pass == 2);
+  std::size_t cap_nodes_off_the_ends = 0;
+  for(const auto& q : mesh.boundary_quads())
+    if(q.tag == SW::Boundary_tag::SOURCE_CAP || q.tag == SW::Boundary_tag::TARGET_CAP)
+      for(auto v : q.vertices) cap_nodes_off_the_ends += !at_end(CGAL::to_double(mesh.points()[v].z()));
+  SWEEP_CHECK(cap_nodes_off_the_ends == 0);
+}
+
 int main()
 {
   test_entry_parameters();
   test_assemblies();
   test_imprinting();
+  test_composite_alternatives();
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse
   // fails here (measured: 0.807, 0.706, 1, 0.734, 0.729, 0.724, 0.687). The tilted tube and the

@@ -9,11 +9,13 @@
 # wall to its top with 44 % of its volume before; now bottom to top, its walls' borders cut at
 # their corners), 150 a ring whose top fillet makes its top and outer wall one face at sharp edges
 # (swept from its bottom to its bore there: 84 % of its volume, minimum 0.40; the pass with planar
-# regions, tried again since, finds its caps: 98 %, 0.66), 6
-# and 13 a shaft with a cross hole and a plate with a boss.
+# regions, tried again since, finds its caps: 98 %, 0.66), 162 a profile whose composite pass's
+# first pair fails (a linking face without a bijective parameterization; refused before session
+# 18) and whose first plausible alternative meshes (min 0.80), 6 and 13 a shaft with a cross hole
+# and a plate with a boss.
 if(TARGET sweep_mesh)
   add_test(NAME cad_family
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
-            --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 2,3,4,5,6,13,28,36,57,150 --jobs 1 --check)
+            --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 2,3,4,5,6,13,28,36,57,150,162 --jobs 1 --check)
   set_tests_properties(cad_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

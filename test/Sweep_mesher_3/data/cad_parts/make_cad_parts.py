@@ -25,12 +25,16 @@ import math
 import os
 import sys
 
+import random
+
 import numpy as np
 import gmsh
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.normpath(os.path.join(HERE, "..", "solids")))
+sys.path.insert(0, os.path.normpath(os.path.join(HERE, "..", "..", "checks")))
 import make_solids as ms  # noqa: E402
+import cad_family  # noqa: E402
 
 PER_2PI = 24
 
@@ -217,10 +221,24 @@ def bent_handle():
                 sweepable=True, hides="a thin sweep: the default size must resolve its section")
 
 
+def chamfered_profile():
+    # The CAD family's case 120 in its CAD frame (its parameters drawn by cad_family.py from
+    # random.Random(120), triangulated as the family is): an 8-sided star-shaped profile extruded
+    # 0.80, four of its vertical edges filleted (r 0.049), the edges of both ends chamfered (0.0084).
+    params, _ = cad_family.rounded_profile(random.Random(120))
+    return dict(description="8-sided star-shaped profile extruded %.2f, four vertical edges filleted (r %.3f), "
+                            "the edges of both ends chamfered (%.4f); the CAD family's case 120 unplaced" %
+                            (params["height"], params["vertical_radius"], params["end_size"]),
+                sweepable=True, hides="its ends' chamfers and fillets are side faces stacked along the sweep; merged, "
+                                      "a pair of walls is the first pair of caps (6 % of the volume), its ends an alternative",
+                per_2pi=cad_family.PER_2PI, min_size_over_diagonal=cad_family.MIN_SIZE_OVER_DIAGONAL)
+
+
 PARTS = [("slab_filleted_top", slab_filleted_top), ("slab_rounded", slab_rounded),
          ("hex_nut_filleted", lambda: hex_nut("fillet")), ("hex_nut_chamfered", lambda: hex_nut("chamfer")),
          ("bearing_ring", bearing_ring), ("grooved_shaft", grooved_shaft),
          ("bent_sheet_clamp", bent_sheet_clamp), ("chamfered_ring", chamfered_ring), ("bent_handle", bent_handle),
+         ("chamfered_profile", chamfered_profile),
          ("stepped_pin", stepped_pin), ("headed_bolt", headed_bolt), ("filleted_knob", filleted_knob)]
 
 
@@ -233,7 +251,9 @@ def build(name, builder):
     v = single_volume()
     box = gmsh.model.getBoundingBox(3, v)
     diag = math.dist(box[:3], box[3:])
-    V, F, occ_volume = ms.mesh_current_volume(diag / 40, info.pop("per_2pi", PER_2PI))
+    min_size_over_diagonal = info.pop("min_size_over_diagonal", None)
+    V, F, occ_volume = ms.mesh_current_volume(diag / 40, info.pop("per_2pi", PER_2PI),
+                                              diag / min_size_over_diagonal if min_size_over_diagonal else 0.0)
     assert ms.is_closed_oriented(F), name
     assert ms.is_vertex_manifold(F, len(V)), name
     assert ms.components(F, len(V)) == 1, name

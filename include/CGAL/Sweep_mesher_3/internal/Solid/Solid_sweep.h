@@ -22,6 +22,7 @@
 #include <CGAL/Sweep_mesher_3/Triangle_patch_parameterization.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Annular_correspondence.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Discretized_curve.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Enclosed_volume.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Given_cap_mesh.h>
 
 #include <CGAL/Bbox_3.h>
@@ -45,37 +46,6 @@ namespace Sweep_3 {
 namespace internal {
 
 // What `make_sweep_mesh_3()` reads from its named parameters.
-// Six times the signed volume of the tetrahedron (origin, a, b, c).
-template <class Point_3>
-double six_signed_volume(const Point_3& origin, const Point_3& a, const Point_3& b, const Point_3& c)
-{
-  return CGAL::to_double(CGAL::scalar_product(a - origin, CGAL::cross_product(b - origin, c - origin)));
-}
-
-template <class Point_3>
-Point_3 box_centre(const Surface_mesh<Point_3>& solid)
-{
-  Bbox_3 box;
-  for(auto v : solid.vertices()) box += solid.point(v).bbox();
-  return Point_3((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2, (box.zmin() + box.zmax()) / 2);
-}
-
-// The volume a closed, outward triangulated solid encloses (about the centre of its box, so
-// that a part far from the origin keeps its digits).
-template <class Point_3>
-double enclosed_volume(const Surface_mesh<Point_3>& solid)
-{
-  const Point_3 origin = box_centre(solid);
-  double six = 0;
-  for(auto f : solid.faces())
-  {
-    const auto h = solid.halfedge(f);
-    six += six_signed_volume(origin, solid.point(solid.source(h)), solid.point(solid.target(h)),
-                             solid.point(solid.target(solid.next(h))));
-  }
-  return six / 6;
-}
-
 template <class Point_3>
 struct Solid_sweep_settings
 {
@@ -101,6 +71,7 @@ struct Solid_sweep_settings
   Feature_edges<Point_3> feature_edges; // faces split here too (an assembly's shared surfaces)
   bool swap_caps = false; // the recognized caps swapped: the target as the source
   int first_recognition_pass = 0; // Sweep_topology_options::first_pass
+  std::optional<std::pair<std::size_t, std::size_t>> composite_caps; // Sweep_topology_options::composite_caps
 };
 
 // A linking face's surface as the sides of a sweep query it: for a band cut along a seam,
@@ -212,6 +183,9 @@ public:
     optimize(hexahedra);
     return hexahedra;
   }
+
+  // The sweep the recognition found, once sweep_layers() has passed it.
+  const std::optional<Topology>& topology() const { return topology_; }
 
   // Steps 1 to 4 without the optimization; `report().optimization` has the layers' figures, so
   // that a caller comparing sweeps (the caps swapped) optimizes only the one it keeps.
@@ -404,6 +378,7 @@ private:
     options.target_near = settings_.target_near;
     options.feature_edges = settings_.feature_edges;
     options.first_pass = settings_.first_recognition_pass;
+    options.composite_caps = settings_.composite_caps;
     try
     {
       topology_.emplace(find_sweep_topology(solid_, options));
@@ -1698,9 +1673,12 @@ inline void check_mesh_fills_solid(double ratio, const Solid_sweep_report& repor
 // star lofted to an ellipse, case 14 of the non-affine family: minimum 0.28 from the star, 0.51
 // from the ellipse). Ranking before the optimization keeps its cost to one run in most cases (RESULTS.md,
 // "Cost of the hexahedral mesh optimization").
+// `composite_alternatives`, when given, receives the recognition's
+// Sweep_topology::composite_alternatives (pairs of caps to try when this one does not fill).
 template <class Point_3, class Visitor>
 Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
-                                                  Solid_sweep_report& report, Visitor& visitor)
+                                                  Solid_sweep_report& report, Visitor& visitor,
+                                                  std::vector<std::pair<std::size_t, std::size_t>>* composite_alternatives = nullptr)
 {
   const bool may_swap = !settings.source_near && !settings.target_near && settings.given_source_meshes.empty() &&
                         settings.given_target_meshes.empty() && !settings.swap_caps;
@@ -1708,12 +1686,17 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
   Solid_sweep<Point_3, Visitor> first_sweep(solid, settings, report, visitor);
   std::optional<Hexahedral_mesh_3<Point_3>> first;
   std::optional<Sweep_error> first_error;
+  const auto give_alternatives = [&]() {
+    if(composite_alternatives && first_sweep.topology()) *composite_alternatives = first_sweep.topology()->composite_alternatives;
+  };
   try
   {
     first = first_sweep.sweep_layers();
+    give_alternatives();
   }
   catch(const Sweep_error& e)
   {
+    give_alternatives();
     if(!may_swap || e.code() == Error_code::CANCELLED || e.code() == Error_code::NOT_SWEEPABLE) throw;
     first_error = e;
   }
@@ -1726,6 +1709,11 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
 
   Solid_sweep_settings<Point_3> swapped_settings = settings;
   swapped_settings.swap_caps = true;
+  if(first_sweep.topology()) // the same recognition, without the passes and pairs that failed
+  {
+    swapped_settings.first_recognition_pass = first_sweep.topology()->pass;
+    swapped_settings.composite_caps = first_sweep.topology()->composite_caps;
+  }
   Solid_sweep_report swapped = before;
   Quiet_visitor<Visitor> quiet{visitor};
   Solid_sweep<Point_3, Quiet_visitor<Visitor>> second_sweep(solid, swapped_settings, swapped, quiet);
@@ -1787,23 +1775,25 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
 
 // sweep_solid_either_way(); when the hexahedra do not fill the solid (mesh_volume_ratio() off by
 // more than mesh_volume_retry_mismatch) or a stage after the recognition fails, and no neighbour
-// gave meshes, again from the next pass of
-// the recognition (planar regions, then composite sides: a ring whose top fillet made its top
-// and outer wall one face at sharp edges, swept from its bottom to its bore there, has its top
-// found with the planar regions), keeping the mesh that fills it best; refused when even that
-// one is off by more than max_mesh_volume_mismatch.
+// gave meshes, again from the next pass of the recognition (planar regions, then composite
+// sides: a ring whose top fillet made its top and outer wall one face at sharp edges, swept from
+// its bottom to its bore there, has its top found with the planar regions), then with the
+// composite pass's alternative pairs of caps, keeping the mesh that fills it best; refused when
+// even that one is off by more than max_mesh_volume_mismatch.
 template <class Point_3, class Visitor>
 Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
                                        Solid_sweep_report& report, Visitor& visitor)
 {
+  typedef std::pair<std::size_t, std::size_t> Caps;
   const Solid_sweep_report before = report;
   const bool may_retry = settings.given_source_meshes.empty() && settings.given_target_meshes.empty();
   std::optional<Hexahedral_mesh_3<Point_3>> mesh;
   std::optional<Sweep_error> first_error;
+  std::vector<Caps> alternatives; // of the first sweep that reached the composite pass
   double ratio = 1;
   try
   {
-    mesh = sweep_solid_either_way(solid, settings, report, visitor);
+    mesh = sweep_solid_either_way(solid, settings, report, visitor, &alternatives);
     ratio = mesh_volume_ratio(solid, *mesh);
   }
   catch(const Sweep_error& e)
@@ -1813,24 +1803,40 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
     first_error = e;
   }
   const auto fills = [](double r) { return std::abs(r - 1) <= mesh_volume_retry_mismatch; };
-  for(int pass = report.recognition_pass + 1; may_retry && pass <= 2 && !(mesh && fills(ratio));)
+  int pass = report.recognition_pass + 1;
+  std::size_t next_alternative = 0;
+  while(may_retry && !(mesh && fills(ratio)))
   {
     Solid_sweep_settings<Point_3> later = settings;
-    later.first_recognition_pass = pass;
-    Solid_sweep_report retry = before;
-    Quiet_visitor<Visitor> quiet{visitor};
     std::ostringstream line;
     if(mesh) line << "the hexahedra fill " << std::lround(100 * ratio) << " % of the solid's volume";
     else line << "the sweep failed (" << first_error->what() << ")";
-    line << "; recognition from pass " << pass << " (" << (pass == 1 ? "planar regions" : "composite sides") << "): ";
+    const bool alternative = pass > 2;
+    if(!alternative)
+    {
+      later.first_recognition_pass = pass;
+      line << "; recognition from pass " << pass << " (" << (pass == 1 ? "planar regions" : "composite sides") << "): ";
+    }
+    else if(next_alternative < alternatives.size())
+    {
+      const Caps caps = alternatives[next_alternative++];
+      later.first_recognition_pass = 2;
+      later.composite_caps = caps;
+      line << "; the composite sides' next plausible caps (faces " << caps.first << " and " << caps.second
+           << " with planar regions separated): ";
+    }
+    else break;
+    Solid_sweep_report retry = before;
+    Quiet_visitor<Visitor> quiet{visitor};
     try
     {
-      Hexahedral_mesh_3<Point_3> other = sweep_solid_either_way(solid, later, retry, quiet);
+      Hexahedral_mesh_3<Point_3> other =
+        sweep_solid_either_way(solid, later, retry, quiet, alternatives.empty() ? &alternatives : nullptr);
       const double other_ratio = mesh_volume_ratio(solid, other);
       const bool keep = !mesh || std::abs(other_ratio - 1) < std::abs(ratio - 1);
       line << "faces " << retry.source_face << "-" << retry.target_face << ", " << std::lround(100 * other_ratio) << " %"
            << (keep ? "; kept" : "; not kept");
-      pass = retry.recognition_pass + 1;
+      if(!alternative) pass = retry.recognition_pass + 1;
       if(keep)
       {
         mesh = std::move(other);
@@ -1842,7 +1848,9 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
     {
       if(e.code() == Error_code::CANCELLED) throw;
       line << "failed (" << e.what() << ")";
-      ++pass;
+      // A recognition that fails has tried the later passes too; after one that succeeds, the
+      // pass after the one it reached.
+      if(!alternative) pass = retry.recognition_pass < pass ? 3 : retry.recognition_pass + 1;
     }
     visitor.after_stage("retry", line.str());
     if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");

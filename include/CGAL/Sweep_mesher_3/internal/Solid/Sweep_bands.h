@@ -45,6 +45,10 @@ struct Sweep_topology_options
   /// separated, 2 with stacked side faces merged (a retry when an earlier pass's sweep gave
   /// hexahedra that do not fill the solid)
   int first_pass = 0;
+  /// when set, pass 2 tries only this pair (source, target) of caps, by their ids among the
+  /// patches with planar regions separated: one of `Sweep_topology::composite_alternatives` of an
+  /// earlier recognition, tried when its first pair's hexahedra do not fill the solid
+  std::optional<std::pair<std::size_t, std::size_t>> composite_caps;
 };
 
 /// \ingroup PkgSweepMesher3Solid
@@ -146,6 +150,13 @@ struct Sweep_topology
   /// every qualifying pair of caps, best score first (the chosen pair need not be first when
   /// the user named a cap)
   std::vector<Cap_pair> candidates;
+  /// pass 2: the caps (source, target) by their ids among the patches with planar regions
+  /// separated, before the side faces are merged
+  std::optional<std::pair<std::size_t, std::size_t>> composite_caps;
+  /// pass 2: other pairs of caps whose merged side faces raise no objection, by the same ids,
+  /// the most plausible first (their mean area times their distance nearest the solid's
+  /// volume); not checked further (see `Sweep_topology_options::composite_caps`)
+  std::vector<std::pair<std::size_t, std::size_t>> composite_alternatives;
   /// `true` if the source cap was named by a point
   bool source_named = false;
   /// `true` if the target cap was named by a point

@@ -15,6 +15,7 @@
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Composite_linking_sides.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Enclosed_volume.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Planar_regions.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Surface_patches.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Sweep_bands.h>
@@ -273,11 +274,21 @@ reversed_sweep_topology(const TriangleMesh& mesh, const Sweep_topology<TriangleM
   return reversed;
 }
 
+// Alternatives of the composite pass (Sweep_topology::composite_alternatives): how far a pair of
+// caps' mean area times their distance is from the solid's volume, as a factor (1 for a prism
+// swept straight; a loft or a bent sweep is off by less than this), and how many such pairs are
+// kept. Extruded profiles with tiny fillets at both ends (the CAD family's cases 15, 120, 141)
+// rank a pair of walls first by the chains merged; their real caps are the plausible pair.
+constexpr double composite_alternative_max_volume_factor = 2.;
+constexpr std::size_t max_composite_alternatives = 3;
+
 // The sweep once the side faces stacked along it are merged (internal/Composite_linking_sides.h),
 // on the patches with planar regions separated: the pairs of caps (those the user named, or all
-// with as many loops, not touching) are tried by decreasing area, the one merging the fewest
-// chains wins. Nothing when none does; `not_one_to_one` then says why the best-scoring pair of parallel
-// planar caps is no one-to-one sweep when that is the reason (a plane at a third height).
+// with as many loops, not touching; only `options.composite_caps` when set) are tried by
+// decreasing area, the one merging the fewest chains wins; the other pairs whose merge raises no
+// objection are its `composite_alternatives`, the most plausible by volume first. Nothing when
+// none qualifies; `not_one_to_one` then says why the best-scoring pair of parallel planar caps
+// is no one-to-one sweep when that is the reason (a plane at a third height).
 template <class TriangleMesh>
 std::optional<Sweep_topology<TriangleMesh>>
 find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
@@ -291,19 +302,24 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
   if(options.source_near) named_source = nearest_patch(mesh, patches, *options.source_near);
   if(options.target_near) named_target = nearest_patch(mesh, patches, *options.target_near);
 
-  struct Pair { std::size_t source, target; double score; };
+  struct Pair { std::size_t source, target; };
   std::vector<Pair> pairs;
-  for(std::size_t a = 0; a < P.size(); ++a)
-    for(std::size_t b = 0; b < P.size(); ++b)
-    {
-      if(a == b || P[a].loops.empty() || P[a].loops.size() != P[b].loops.size()) continue;
-      if(named_source && a != *named_source) continue;
-      if(named_target && b != *named_target) continue;
-      // Unnamed, the larger cap is the source (equal areas: the lower id), as for the other passes.
-      if(!named_source && !named_target && (P[a].area < P[b].area || (P[a].area == P[b].area && a > b))) continue;
-      pairs.push_back({a, b, std::sqrt(squared_distance_3(P[a].centroid, P[b].centroid)) /
-                               std::sqrt(0.5 * (P[a].area + P[b].area))});
-    }
+  if(options.composite_caps)
+  {
+    if(options.composite_caps->first < P.size() && options.composite_caps->second < P.size())
+      pairs.push_back({options.composite_caps->first, options.composite_caps->second});
+  }
+  else
+    for(std::size_t a = 0; a < P.size(); ++a)
+      for(std::size_t b = 0; b < P.size(); ++b)
+      {
+        if(a == b || P[a].loops.empty() || P[a].loops.size() != P[b].loops.size()) continue;
+        if(named_source && a != *named_source) continue;
+        if(named_target && b != *named_target) continue;
+        // Unnamed, the larger cap is the source (equal areas: the lower id), as for the other passes.
+        if(!named_source && !named_target && (P[a].area < P[b].area || (P[a].area == P[b].area && a > b))) continue;
+        pairs.push_back({a, b});
+      }
   // Tried by decreasing area of the smaller cap: caps are the large faces of such parts, fillets,
   // chamfers and grooves the small ones (by score, a grooved block has 60 pairs of its groove
   // faces and walls ahead of its caps).
@@ -313,53 +329,89 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
 
   const Stacked_side_merger<TriangleMesh, Patches> merger(mesh, patches);
   // Each try solves one Laplace problem on the side triangles (about 30 ms for 10^4 vertices):
-  // the first 64 pairs whose caps do not touch. Of the pairs that qualify,
-  // the one that merges the fewest chains wins (ties: the higher score): it keeps the most of
-  // the faces the designer drew. Merging can make a sweep of nearly anything (a nut swept from
-  // one bore chamfer around its cross-section to the other, through its top, sides and bottom
-  // merged: 12 chains), the nut's real sweep merges 2.
+  // the first 64 pairs whose caps do not touch. The pairs whose merge raises no objection are
+  // ranked by the chains they merge, fewest first (ties: in the order tried), and the first that
+  // qualifies wins: it keeps the most of the faces the designer drew. Merging can make a sweep of
+  // nearly anything (a nut swept from one bore chamfer around its cross-section to the other,
+  // through its top, sides and bottom merged: 12 chains), the nut's real sweep merges 2.
   const std::size_t max_tries = 64;
-  std::optional<Sweep_topology<TriangleMesh>> best;
-  std::size_t best_chains = 0, tries = 0;
+  struct Merge
+  {
+    Pair pair;
+    Stacked_side_faces merged;
+  };
+  std::vector<Merge> merges;
+  std::size_t tries = 0;
   for(std::size_t k = 0; k < pairs.size() && tries < max_tries; ++k)
   {
     if(merger.caps_touch(pairs[k].source, pairs[k].target)) continue;
     ++tries;
-    const Stacked_side_faces merged = merger.merge(pairs[k].source, pairs[k].target);
+    Stacked_side_faces merged = merger.merge(pairs[k].source, pairs[k].target);
     if(!merged.not_one_to_one.empty())
     {
       if(not_one_to_one.empty()) not_one_to_one = merged.not_one_to_one; // the best-scoring such pair
       continue;
     }
     if(merged.merged_chains == 0) continue; // the same patches: the planar pass has tried them
-    if(best && merged.merged_chains >= best_chains) continue;
+    merges.push_back({pairs[k], std::move(merged)});
+  }
+  std::stable_sort(merges.begin(), merges.end(),
+                   [](const Merge& x, const Merge& y) { return x.merged.merged_chains < y.merged.merged_chains; });
+
+  std::optional<Sweep_topology<TriangleMesh>> best;
+  std::size_t chosen = merges.size();
+  for(std::size_t k = 0; k < merges.size() && !best; ++k)
+  {
+    const Merge& m = merges[k];
     auto marks = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
-    for(auto e : edges(mesh)) put(marks, e, bool(merged.edge_is_sharp[get(patches.edge_index_map, e)]));
-    Patches composite =
-      surface_patches_of_sharp_edges(mesh, marks, options.corner_angle, &merged.vertex_on_merged_chain);
+    for(auto e : edges(mesh)) put(marks, e, bool(m.merged.edge_is_sharp[get(patches.edge_index_map, e)]));
+    Patches composite = surface_patches_of_sharp_edges(mesh, marks, options.corner_angle, &m.merged.vertex_on_merged_chain);
     composite.sharp_edge_angle = options.sharp_edge_angle;
     composite.planar_regions_separated = true;
     composite.stacked_faces_merged = true;
     // Merging side faces keeps the caps' triangles together; find their new ids.
-    const std::size_t source = composite.patch_of(P[pairs[k].source].faces.front());
-    const std::size_t target = composite.patch_of(P[pairs[k].target].faces.front());
+    const std::size_t source = composite.patch_of(P[m.pair.source].faces.front());
+    const std::size_t target = composite.patch_of(P[m.pair.target].faces.front());
     try
     {
       best = find_sweep_topology_of_patches(mesh, options, std::move(composite), std::make_pair(source, target));
-      best_chains = merged.merged_chains;
+      chosen = k;
     }
     catch(const Sweep_error& e)
     {
       if(e.code() != Error_code::NOT_SWEEPABLE) throw;
     }
   }
-  if(best)
+  if(!best) return best;
+  const std::size_t chains = merges[chosen].merged.merged_chains;
+  std::ostringstream note;
+  note << "; planar faces separated and side faces stacked along the sweep merged (" << chains << " chain"
+       << (chains == 1 ? "" : "s") << " of edges across it)";
+  best->description += note.str();
+  best->composite_caps = std::make_pair(merges[chosen].pair.source, merges[chosen].pair.target);
+
+  // The alternatives: pairs after the chosen one whose caps are not the chosen caps (a cap
+  // merged with a neighbour patch is reached from either), within the volume factor.
+  const auto& caps = best->patches;
+  const auto in_cap = [&](std::size_t patch, std::size_t cap) { return caps.patch_of(P[patch].faces.front()) == cap; };
+  const double volume = enclosed_volume(mesh);
+  std::vector<std::pair<double, Pair>> plausible;
+  for(std::size_t k = chosen + 1; k < merges.size(); ++k)
   {
-    std::ostringstream note;
-    note << "; planar faces separated and side faces stacked along the sweep merged (" << best_chains
-         << " chain" << (best_chains == 1 ? "" : "s") << " of edges across it)";
-    best->description += note.str();
+    const Pair x = merges[k].pair;
+    const bool same_caps = (in_cap(x.source, best->source_patch) && in_cap(x.target, best->target_patch)) ||
+                           (in_cap(x.source, best->target_patch) && in_cap(x.target, best->source_patch));
+    if(same_caps) continue;
+    const double swept = 0.5 * (P[x.source].area + P[x.target].area) *
+                         std::sqrt(squared_distance_3(P[x.source].centroid, P[x.target].centroid));
+    if(!(swept > 0) || !(volume > 0)) continue;
+    const double factor = std::abs(std::log(swept / volume));
+    if(factor <= std::log(composite_alternative_max_volume_factor)) plausible.push_back({factor, x});
   }
+  std::stable_sort(plausible.begin(), plausible.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  for(std::size_t k = 0; k < plausible.size() && k < max_composite_alternatives; ++k)
+    best->composite_alternatives.push_back({plausible[k].second.source, plausible[k].second.target});
   return best;
 }
 
@@ -373,8 +425,9 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
 /// that meets its side through a tangent fillet or at a shallow angle). When that fails too, side
 /// patches stacked along the sweep are merged into composite linking faces for each candidate
 /// pair of caps (`internal/Composite_linking_sides.h`; the pair merging the fewest chains of
-/// edges wins), and planar parallel caps with a planar side face parallel to both between them
-/// (a step, a head) are refused with that reason. Two patches `S` and `T`
+/// edges wins, the next plausible ones are kept as `Sweep_topology::composite_alternatives`),
+/// and planar parallel caps with a planar side face parallel to both between them (a step, a
+/// head) are refused with that reason. Two patches `S` and `T`
 /// qualify as caps when they have the same number of boundary loops and every other patch is a
 /// linking face, that is either
 /// - mappable: one loop with exactly four logical sides, one on `S` (bottom), one on `T` (top)
