@@ -363,6 +363,7 @@ void write_report(const std::string& filename, const Options& options, const SW:
        << "  \"source_cap_mean_scaled_jacobian\": " << sweep.source_cap_mean_scaled_jacobian << ",\n"
        << "  \"band_correspondence\": " << json_string(sweep.band_correspondence) << ",\n"
        << "  \"caps_swapped\": " << (sweep.caps_swapped ? "true" : "false") << ",\n"
+       << "  \"levels_by_height\": " << (sweep.levels_by_height ? "true" : "false") << ",\n"
        << "  \"recognition_pass\": " << sweep.recognition_pass << ",\n"
        << "  \"target_smoothed\": " << (sweep.target_smoothing.smoothed ? "true" : "false") << ",\n"
        << "  \"target_folded_before\": " << sweep.target_smoothing.folded_before << ",\n"

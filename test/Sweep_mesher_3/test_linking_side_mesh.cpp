@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -206,11 +207,58 @@ void test_assemble_sweep_boundary()
                           "the source cap has 1 boundary loop(s), the target cap 1, and 2 linking band(s) were given");
 }
 
+// Levels spaced by height (Linking_side::height_direction): a side between the planes z = 0 and
+// z = 1 whose profile is a wall rounded into the top by a fillet of radius r = u (none at u = 0,
+// a quarter circle at u = 1). Its left and right edges have their nodes at the heights k / m; respaced by arc length
+// the inner columns blend the two edges' arc-length fractions and leave those heights, by height
+// they keep them.
+void test_levels_by_height()
+{
+  const auto height_of = [](double r, double s) { // along the profile, by arc length s
+    return s <= 1 - r ? s : 1 - r + r * std::sin((s - (1 - r)) / r);
+  };
+  const auto length = [](double r) { return 1 - r + pi / 2 * r; };
+  const auto side_surface = SW::make_function_surface<K>([&](const Point_2& uv) {
+    const double r = uv.x(), s = uv.y() * length(r);
+    const double y = s <= 1 - r ? 0. : -r + r * std::cos((s - (1 - r)) / r);
+    return Point_3(uv.x(), y, height_of(r, s));
+  });
+  const auto v_at_height = [&](double r, double z) { // the inverse of height_of, as a fraction
+    const double s = z <= 1 - r ? z : 1 - r + r * std::asin((z - (1 - r)) / r);
+    return s / length(r);
+  };
+  const std::size_t columns = 5, m = 4;
+  SW::Linking_side<decltype(side_surface)> side{side_surface, {}, {}, {}, {}, SW::Level_spacing::ARC_LENGTH};
+  for(std::size_t i = 0; i < columns; ++i)
+  {
+    side.bottom.push_back(Point_2(double(i) / (columns - 1), 0));
+    side.top.push_back(Point_2(double(i) / (columns - 1), 1));
+  }
+  for(std::size_t k = 0; k <= m; ++k)
+  {
+    side.left.push_back(Point_2(0, v_at_height(0, double(k) / m)));
+    side.right.push_back(Point_2(1, v_at_height(1, double(k) / m)));
+  }
+  const auto worst_height_error = [&](const SW::Structured_side_grid& grid) {
+    double worst = 0;
+    for(std::size_t k = 0; k <= m; ++k)
+      for(std::size_t i = 0; i < columns; ++i) worst = std::max(worst, std::abs(grid.point(i, k).z() - double(k) / m));
+    return worst;
+  };
+  const double by_arc_length = worst_height_error(SW::mesh_linking_side(side, K()));
+  side.height_direction = std::array<double, 3>{0, 0, 1};
+  const double by_height = worst_height_error(SW::mesh_linking_side(side, K()));
+  std::cout << "levels off their heights: by arc length " << by_arc_length << ", by height " << by_height << std::endl;
+  SWEEP_CHECK(by_arc_length > 0.02);
+  SWEEP_CHECK(by_height <= 0.002);
+}
+
 } // namespace
 
 int main()
 {
   test_transfinite_interpolation();
   test_assemble_sweep_boundary();
+  test_levels_by_height();
   return sweep_test::finish("test_linking_side_mesh");
 }

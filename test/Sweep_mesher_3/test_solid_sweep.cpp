@@ -616,12 +616,33 @@ void test_composite_alternatives()
   SWEEP_CHECK(cap_nodes_off_the_ends == 0);
 }
 
+// Levels spaced by height (Linking_side::height_direction): a hexagonal nut whose bore edges are
+// filleted (data/cad_parts/hex_nut_filleted.off) is swept between its planar ends; by arc length
+// its bore's columns crowd their last levels into the fillets (layers' minimum 0.360, 0.520 after
+// the optimization), by height they keep level with the caps' inner nodes (0.411; 0.567). A
+// bearing ring with filleted edges has better layers by height too (0.326 against 0.253) but
+// loses 1.2 % more of its volume so, and keeps its levels by arc length. Layers that are good by
+// arc length are kept as they are (the toothed prism).
+void test_levels_by_height()
+{
+  const SW::Solid_sweep_report nut = check_solid("data/cad_parts/hex_nut_filleted.off", 0.55);
+  SWEEP_CHECK(nut.levels_by_height);
+  Mesh ring;
+  SW::read_solid("data/cad_parts/bearing_ring.off", ring);
+  SW::Solid_sweep_report ring_report;
+  const SW::Quality_summary ring_quality = SW::compute_quality_summary(sweep(ring, Choices(), ring_report));
+  std::cout << "bearing ring: min " << ring_quality.min_scaled_jacobian << std::endl;
+  SWEEP_CHECK(!ring_report.levels_by_height && ring_quality.number_of_inverted == 0);
+  SWEEP_CHECK(!check_solid("toothed_prism.off", 0.68).levels_by_height);
+}
+
 int main()
 {
   test_entry_parameters();
   test_assemblies();
   test_imprinting();
   test_composite_alternatives();
+  test_levels_by_height();
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse
   // fails here (measured: 0.807, 0.706, 1, 0.734, 0.729, 0.724, 0.687). The tilted tube and the

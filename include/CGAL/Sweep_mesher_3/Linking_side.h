@@ -8,6 +8,8 @@
 // A linking side as `Sweep_mesher_3::add_linking_band()` takes it: its surface and the nodes of
 // its four logical sides in the surface's parameters.
 
+#include <array>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -55,6 +57,11 @@ struct Linking_side
   std::vector<Point_2> top;                      ///< the nodes along the target cap
   std::vector<Point_2> left;                     ///< the left linking edge, source to target
   Level_spacing level_spacing = Level_spacing::TRANSFINITE; ///< how the inner levels are placed
+  /// with `ARC_LENGTH` or `ARC_LENGTH_CLOSED_BAND`: when set, the nodes along each column are
+  /// spaced by their height along this direction instead of their arc length (caps on parallel
+  /// planes: a column that rounds a fillet at a cap then keeps its levels as high as its
+  /// neighbours' instead of crowding them into the fillet)
+  std::optional<std::array<double, 3>> height_direction;
 };
 
 } // namespace Sweep_3

@@ -36,6 +36,9 @@ struct Solid_sweep_report
   /// `true` when the solid was swept the other way round (the smaller cap as the source) because
   /// that gave the better mesh (see `make_sweep_mesh_3()`)
   bool caps_swapped = false;
+  /// `true` when the linking sides' levels were spaced by height between the caps (on parallel
+  /// planes) instead of by arc length, because that gave the better layers
+  bool levels_by_height = false;
   /// the pass of the recognition that gave the sweep: 0 at sharp edges, 1 with planar regions
   /// separated, 2 with stacked side faces merged (`find_sweep_topology()`); a later pass is
   /// tried when the hexahedra of an earlier one do not fill the solid

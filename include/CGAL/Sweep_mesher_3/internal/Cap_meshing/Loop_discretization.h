@@ -42,6 +42,17 @@ inline std::vector<double> cumulative_arc_lengths(const std::vector<Eigen::Vecto
   return length;
 }
 
+// The cumulative climb of a polyline along the unit vector `height` (the sum of the segments'
+// |rise|): the measure of levels spaced by height (Linking_side::height_direction), used where
+// cumulative_arc_lengths() is otherwise.
+inline std::vector<double> cumulative_climb(const std::vector<Eigen::Vector3d>& polyline, const Eigen::Vector3d& height)
+{
+  std::vector<double> climb(polyline.size(), 0.);
+  for(std::size_t i = 1; i < polyline.size(); ++i)
+    climb[i] = climb[i - 1] + std::abs((polyline[i] - polyline[i - 1]).dot(height));
+  return climb;
+}
+
 /// \ingroup PkgSweepMesher3CapMeshing
 /// The position at arc-length fraction `fraction` (in [0, 1]) of a polyline whose cumulative
 /// arc lengths are `length` (see `cumulative_arc_lengths()`).

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <vector>
 
 namespace CGAL {
@@ -82,6 +83,25 @@ Discretized_curve<Mesh> discretize(const Mesh& mesh, std::vector<typename Mesh::
 {
   Discretized_curve<Mesh> curve;
   curve.nodes = split_polyline_by_element_size(polyline_of(mesh, vertices), intervals, size);
+  curve.vertices = std::move(vertices);
+  return curve;
+}
+
+// The same with nodes at equal steps of the climb along `height` (a unit vector): a linking
+// edge between caps on parallel planes that rounds a fillet keeps its nodes at the heights of a
+// straight one's. By arc length when the curve does not climb.
+template <class Mesh>
+Discretized_curve<Mesh> discretize_by_height(const Mesh& mesh, std::vector<typename Mesh::Vertex_index> vertices,
+                                             std::size_t intervals, const Eigen::Vector3d& height)
+{
+  const std::vector<Eigen::Vector3d> polyline = polyline_of(mesh, vertices);
+  const std::vector<double> climb = cumulative_climb(polyline, height);
+  if(polyline.size() < 2 || !(climb.back() > 0)) return discretize(mesh, std::move(vertices), intervals);
+  Discretized_curve<Mesh> curve;
+  for(std::size_t k = 0; k <= intervals; ++k)
+    curve.nodes.push_back(position_at_arc_length_fraction(climb, double(k) / double(intervals)));
+  curve.nodes.front() = Polyline_position{0, 0.};
+  curve.nodes.back() = Polyline_position{polyline.size() - 2, 1.};
   curve.vertices = std::move(vertices);
   return curve;
 }

@@ -141,6 +141,13 @@ inline std::string optimization_summary(const Hexahedral_optimization_report& o)
   return line.str();
 }
 
+template <class Point_3>
+double mesh_volume_ratio(const Surface_mesh<Point_3>& solid, const Hexahedral_mesh_3<Point_3>& mesh);
+
+// Layers spaced by height are kept over those by arc length only when they lose at most this
+// much more of the solid's volume (a fraction of it).
+constexpr double levels_by_height_max_volume_loss = 0.005;
+
 // The sweep of one solid; `run()` calls the stages in order, and the visitor after each.
 template <class Point_3, class Visitor>
 class Solid_sweep
@@ -205,6 +212,27 @@ public:
     // tens of degrees, and the pairing closest in space gives the better mesh, or the other way
     // round (the measure is in RESULTS.md). When the first layers are poor, the other pairing is
     // tried and the better layers kept.
+    levels_by_height_ = false;
+    std::optional<Sweep_error> first_error;
+    std::optional<Hexahedral_mesh_3<Point_3>> first;
+    try
+    {
+      first = sweep_with_pairing();
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() == Error_code::CANCELLED || !parallel_caps_normal()) throw;
+      first_error = e;
+    }
+    const Sweep_figures first_figures = first ? Sweep_figures::before(report_.optimization) : Sweep_figures();
+    if(!parallel_caps_normal() || (first && first_figures.good_enough())) return std::move(*first);
+    return sweep_with_levels_by_height(std::move(first), first_figures, first_error);
+  }
+
+  // The layers with the bands paired as the settings say (both ways and the better kept, by
+  // default).
+  Hexahedral_mesh_3<Point_3> sweep_with_pairing()
+  {
     const Band_correspondence policy = settings_.band_correspondence;
     correspondence_ = policy == Band_correspondence::CLOSEST_IN_SPACE ? policy : Band_correspondence::AFFINE_CAPS;
     if(policy != Band_correspondence::BETTER_OF_BOTH)
@@ -215,32 +243,114 @@ public:
     return sweep_with_better_of_both_pairings();
   }
 
+  // Between caps on parallel planes, poor layers (`first`) are made again with the linking sides'
+  // levels spaced by height instead of arc length (Linking_side::height_direction): where a side
+  // rounds a fillet into a cap, its columns by arc length crowd their last levels into the
+  // fillet while the cap's inner nodes follow, and the last layer comes out thin and sheared
+  // (a box with filleted edges, CAD family case 63: 0.135 -> 0.322). Where the sides do not
+  // round into the caps the two spacings differ little, and on lofts either may be the better,
+  // so the better layers are kept (Sweep_figures).
+  Hexahedral_mesh_3<Point_3> sweep_with_levels_by_height(std::optional<Hexahedral_mesh_3<Point_3>> first,
+                                                         const Sweep_figures& first_figures,
+                                                         const std::optional<Sweep_error>& first_error)
+  {
+    const Solid_sweep_report first_report = report_;
+    Mesher first_mesher = std::move(mesher_);
+    std::vector<Other_layers> first_others = std::move(other_layers_);
+    other_layers_.clear();
+    const bool was_quiet = quiet_stages_;
+    quiet_stages_ = true;
+    levels_by_height_ = true;
+    std::optional<Hexahedral_mesh_3<Point_3>> second;
+    std::string second_failure;
+    try
+    {
+      second = sweep_with_pairing();
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() == Error_code::CANCELLED) throw;
+      second_failure = e.what();
+    }
+    quiet_stages_ = was_quiet;
+    const Sweep_figures second_figures = second ? Sweep_figures::before(report_.optimization) : Sweep_figures();
+    // Fewer nodes round a fillet cut more of it off: the better layers are kept only when they
+    // fill the solid nearly as well (a bearing ring with filleted edges: minimum 0.434 -> 0.578
+    // but 1.4 -> 2.6 % of its volume lost; refused for that).
+    const double volume_loss = first && second ? std::abs(mesh_volume_ratio(solid_, *second) - 1) -
+                                                   std::abs(mesh_volume_ratio(solid_, *first) - 1)
+                                               : 0.;
+    const bool keep_second = second && (!first || (second_figures.better_than(first_figures) &&
+                                                   volume_loss <= levels_by_height_max_volume_loss));
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(4) << "linking sides' levels spaced by height between the parallel caps: layers' ";
+    if(second) line << "scaled Jacobian min " << second_figures.min_scaled_jacobian << ", " << second_figures.inverted << " inverted";
+    else line << "failed (" << second_failure << ")";
+    if(first) line << ", against min " << first_figures.min_scaled_jacobian << ", " << first_figures.inverted << " inverted";
+    else line << ", against a failure";
+    if(volume_loss > levels_by_height_max_volume_loss)
+      line << ", but " << std::setprecision(1) << 100 * volume_loss << " % more of the volume lost";
+    line << (keep_second ? "; kept" : "; not kept");
+    // The layers not kept, the other spacing's best first, then the pairings not kept.
+    std::vector<Other_layers> others;
+    if(!keep_second)
+    {
+      if(second && volume_loss <= levels_by_height_max_volume_loss) // else no candidate for the optimization either
+      {
+        others.push_back(Other_layers{std::move(mesher_), std::move(*second), report_, "the levels spaced by height"});
+        others.back().report.levels_by_height = true;
+      }
+      levels_by_height_ = false;
+      report_ = first_report;
+      mesher_ = std::move(first_mesher);
+      for(Other_layers& o : first_others) others.push_back(std::move(o));
+      for(Other_layers& o : other_layers_) others.push_back(std::move(o));
+      other_layers_ = std::move(others);
+      if(!first) throw *first_error;
+    }
+    else
+    {
+      if(first) others.push_back(Other_layers{std::move(first_mesher), std::move(*first), first_report, "the levels spaced by arc length"});
+      for(Other_layers& o : other_layers_) others.push_back(std::move(o));
+      for(Other_layers& o : first_others) others.push_back(std::move(o));
+      other_layers_ = std::move(others);
+    }
+    report_.levels_by_height = keep_second;
+    stage_done("retry", line.str());
+    return keep_second ? std::move(*second) : std::move(*first);
+  }
+
   // Optimizes the mesh that `sweep_layers()` returned (as the settings say; by default only when
-  // needed) and reports it; when that falls short and the other band pairing's layers were made,
-  // optimizes those too and keeps the better mesh.
+  // needed) and reports it; while that falls short, optimizes the layers made and not kept (the
+  // other band pairing, the other level spacing; the best ranked first, at most
+  // max_other_layers_optimized) and keeps the better mesh.
   void optimize(Hexahedral_mesh_3<Point_3>& hexahedra)
   {
     mesher_.optimize_mesh(hexahedra);
     report_.optimization = mesher_.optimization_report();
     if(report_.optimization.optimized) stage_done("optimize", optimization_summary(report_.optimization));
-    std::optional<Other_pairing> other = std::move(other_pairing_);
-    other_pairing_.reset();
-    if(!other || !falls_short(report_.optimization, settings_.optimization)) return;
-    other->mesher.optimize_mesh(other->mesh);
-    other->report.optimization = other->mesher.optimization_report();
-    const bool keep = Sweep_figures::after(other->report.optimization).better_than(Sweep_figures::after(report_.optimization));
-    std::ostringstream line;
-    line << std::fixed << std::setprecision(4) << "the mesh falls short of the optimization's goal; the other band pairing ("
-         << other->report.band_correspondence << ") optimized too: scaled Jacobian min " << other->report.optimization.min_after
-         << ", " << other->report.optimization.inverted_after << " inverted, against min " << report_.optimization.min_after
-         << ", " << report_.optimization.inverted_after << " inverted" << (keep ? "; kept" : "; not kept");
-    if(keep)
+    std::vector<Other_layers> others = std::move(other_layers_);
+    other_layers_.clear();
+    for(std::size_t k = 0; k < others.size() && k < max_other_layers_optimized; ++k)
     {
-      hexahedra = std::move(other->mesh);
-      mesher_ = std::move(other->mesher);
-      report_ = other->report;
+      if(!falls_short(report_.optimization, settings_.optimization)) return;
+      Other_layers& other = others[k];
+      other.mesher.optimize_mesh(other.mesh);
+      other.report.optimization = other.mesher.optimization_report();
+      const bool keep = Sweep_figures::after(other.report.optimization).better_than(Sweep_figures::after(report_.optimization));
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(4) << "the mesh falls short of the optimization's goal; " << other.what
+           << " optimized too: scaled Jacobian min " << other.report.optimization.min_after << ", "
+           << other.report.optimization.inverted_after << " inverted, against min " << report_.optimization.min_after << ", "
+           << report_.optimization.inverted_after << " inverted" << (keep ? "; kept" : "; not kept");
+      if(keep)
+      {
+        hexahedra = std::move(other.mesh);
+        mesher_ = std::move(other.mesher);
+        report_ = other.report;
+      }
+      stage_done("retry", line.str());
     }
-    stage_done("retry", line.str());
   }
 
   // For each node of the source cap (level 0 of the mesh `run()` returns), the given mesh and
@@ -275,6 +385,7 @@ private:
     const Solid_sweep_report first_report = report_;
     Mesher first_mesher = std::move(mesher_);
     correspondence_ = Band_correspondence::CLOSEST_IN_SPACE;
+    const bool was_quiet = quiet_stages_;
     quiet_stages_ = true;
     std::optional<Hexahedral_mesh_3<Point_3>> second;
     std::string second_failure;
@@ -287,7 +398,7 @@ private:
       if(e.code() == Error_code::CANCELLED) throw;
       second_failure = e.what();
     }
-    quiet_stages_ = false;
+    quiet_stages_ = was_quiet;
     const Sweep_figures second_figures = second ? Sweep_figures::before(report_.optimization) : Sweep_figures();
     std::ostringstream line;
     line << std::fixed << std::setprecision(4)
@@ -302,8 +413,9 @@ private:
     {
       if(second)
       {
-        other_pairing_.emplace(Other_pairing{std::move(mesher_), std::move(*second), report_});
-        other_pairing_->report.band_correspondence = "closest in space";
+        other_layers_.push_back(Other_layers{std::move(mesher_), std::move(*second), report_,
+                                             "the other band pairing (closest in space)"});
+        other_layers_.back().report.band_correspondence = "closest in space";
       }
       report_ = first_report;
       mesher_ = std::move(first_mesher);
@@ -312,7 +424,9 @@ private:
     else
     {
       report_.band_correspondence = "closest in space";
-      if(first) other_pairing_.emplace(Other_pairing{std::move(first_mesher), std::move(*first), first_report});
+      if(first)
+        other_layers_.push_back(Other_layers{std::move(first_mesher), std::move(*first), first_report,
+                                             "the other band pairing (affine caps)"});
     }
     stage_done("retry", line.str());
     return keep_second ? std::move(*second) : std::move(*first);
@@ -893,6 +1007,52 @@ private:
     counts_[0][0] = imprint.nodes.size();
   }
 
+  // The normal of the caps when both are planar and parallel (every triangle within
+  // planar_face_max_angle of their mean normal, the two within that of each other).
+  std::optional<std::array<double, 3>> parallel_caps_normal() const
+  {
+    if(parallel_caps_normal_) return *parallel_caps_normal_;
+    const auto plane_normal = [&](std::size_t patch) -> Eigen::Vector3d {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      std::vector<Eigen::Vector3d> normals;
+      for(Face_index f : topology_->patches.patches[patch].faces)
+      {
+        const auto h = solid_.halfedge(f);
+        const std::vector<Eigen::Vector3d> p =
+          polyline_of(solid_, {solid_.source(h), solid_.target(h), solid_.target(solid_.next(h))});
+        normals.push_back((p[1] - p[0]).cross(p[2] - p[0]));
+        mean += normals.back();
+      }
+      if(!(mean.norm() > 0)) return Eigen::Vector3d::Zero();
+      mean.normalize();
+      const double cos_max = std::cos(planar_face_max_angle * CGAL_PI / 180.);
+      for(const Eigen::Vector3d& n : normals)
+        if(n.norm() > 0 && n.dot(mean) < cos_max * n.norm()) return Eigen::Vector3d::Zero();
+      return mean;
+    };
+    const Eigen::Vector3d source = plane_normal(topology_->source_patch), target = plane_normal(topology_->target_patch);
+    std::optional<std::array<double, 3>> normal;
+    if(source.norm() > 0 && target.norm() > 0 &&
+       std::abs(source.dot(target)) >= std::cos(planar_face_max_angle * CGAL_PI / 180.))
+      normal = std::array<double, 3>{source.x(), source.y(), source.z()};
+    parallel_caps_normal_ = normal;
+    return normal;
+  }
+
+  // The direction the levels are spaced along when they are spaced by height.
+  std::optional<std::array<double, 3>> height_direction() const
+  {
+    return levels_by_height_ ? parallel_caps_normal() : std::nullopt;
+  }
+
+  // A linking edge's m_ + 1 nodes: by height between parallel planar caps, else by arc length.
+  Discretized_curve<Mesh> linking_edge(const std::vector<Vertex_index>& vertices) const
+  {
+    const std::optional<std::array<double, 3>> d = height_direction();
+    if(!d) return discretize(solid_, vertices, m_);
+    return discretize_by_height(solid_, vertices, m_, Eigen::Vector3d((*d)[0], (*d)[1], (*d)[2]));
+  }
+
   // The nodes of one mappable linking face with their parameters in the face and in the caps.
   typename Mesher::Linking_side mappable_side(const Face_curves& c, const Patch_surface& face, std::size_t n,
                                                const std::optional<std::vector<Polyline_position>>& given_bottom,
@@ -918,8 +1078,9 @@ private:
     target_uv = top.template parameters<Point_2>([this](Vertex_index v, std::size_t) { return target_cap_->uv_of(v); });
     side.bottom = bottom.template parameters<Point_2>(in_face(Seam_copy::AT_S_1, Seam_copy::AT_S_0));
     side.top = top.template parameters<Point_2>(in_face(Seam_copy::AT_S_1, Seam_copy::AT_S_0));
-    side.left = discretize(solid_, c.left, m_).template parameters<Point_2>(in_face(Seam_copy::AT_S_1, Seam_copy::AT_S_1));
-    side.right = discretize(solid_, c.right, m_).template parameters<Point_2>(in_face(Seam_copy::AT_S_0, Seam_copy::AT_S_0));
+    side.left = linking_edge(c.left).template parameters<Point_2>(in_face(Seam_copy::AT_S_1, Seam_copy::AT_S_1));
+    side.right = linking_edge(c.right).template parameters<Point_2>(in_face(Seam_copy::AT_S_0, Seam_copy::AT_S_0));
+    side.height_direction = height_direction();
     return side;
   }
 
@@ -978,8 +1139,9 @@ private:
       side.top.emplace_back(f, 1.);
       side.bottom.push_back(bottom_uv[k]);
     }
-    const auto seam = discretize(solid_, c.left, m_).template parameters<Point_2>(
+    const auto seam = linking_edge(c.left).template parameters<Point_2>(
       [&face](Vertex_index v, std::size_t) { return face.uv_of(v); });
+    side.height_direction = height_direction();
     for(const Point_2& p : seam)
     {
       const double t = CGAL::to_double(p.y());
@@ -1563,6 +1725,8 @@ private:
   Solid_sweep_report& report_;
   Visitor& visitor_;
   std::optional<Topology> topology_;
+  mutable std::optional<std::optional<std::array<double, 3>>> parallel_caps_normal_; // computed once
+  bool levels_by_height_ = false; // linking sides' levels spaced by height (parallel_caps_normal())
   std::optional<Patch_surface> source_cap_, target_cap_;
   std::vector<std::vector<Patch_surface>> face_surfaces_;
   std::vector<std::vector<Face_curves>> curves_;
@@ -1574,15 +1738,20 @@ private:
   Band_correspondence correspondence_ = Band_correspondence::AFFINE_CAPS;
   bool other_correspondence_differs_ = false; // some annular band pairs its nodes otherwise closest in space
   bool quiet_stages_ = false;                 // the retry's stages are not reported to the visitor
-  // The layers of the band pairing not kept, with their mesher and report: optimized too when the
-  // kept ones' optimization falls short (optimize()).
-  struct Other_pairing
+  // Layers made and not kept (the other band pairing, the other level spacing), with their mesher
+  // and report, best ranked first: optimized in turn when the kept ones' optimization falls short
+  // (optimize()).
+  struct Other_layers
   {
     Mesher mesher;
     Hexahedral_mesh_3<Point_3> mesh;
     Solid_sweep_report report;
+    std::string what; // for the stage line: "the other band pairing (closest in space)"
   };
-  std::optional<Other_pairing> other_pairing_;
+  std::vector<Other_layers> other_layers_;
+  // At most this many of them are optimized: each optimization of poor layers can cost more than
+  // a sweep.
+  static constexpr std::size_t max_other_layers_optimized = 2;
   Mesher mesher_;
   std::vector<std::vector<Point_2>> source_loops_uv_, target_loops_uv_;
   Mesh source_mesh_;

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -160,17 +161,30 @@ inline std::vector<double> normalized_arc_lengths(const std::vector<Eigen::Vecto
   return s;
 }
 
+// The fractions of a column's nodes: by arc length, or with a height direction by the climb
+// along it (the sum of |rise| of the segments; arc length where the column does not climb).
+inline std::vector<double> normalized_column_measure(const std::vector<Eigen::Vector3d>& p,
+                                                     const std::optional<Eigen::Vector3d>& height)
+{
+  if(!height) return normalized_arc_lengths(p);
+  std::vector<double> s = cumulative_climb(p, *height);
+  if(!(s.back() > 0)) return normalized_arc_lengths(p);
+  for(double& x : s) x /= s.back();
+  return s;
+}
+
 // Moves the inner nodes of one grid line (the nodes `first + j * stride`, j = 0..count-1) along
 // the line, measured as the polyline of its nodes and interpolated in parameter space between
 // them, to the normalized arc-length fractions `wanted` (end nodes stay).
 template <class ParametricSurface, class Traits>
 void respace_grid_line(Structured_side_grid& grid, std::size_t first, std::size_t stride, std::size_t count,
-                       const std::vector<double>& wanted, const ParametricSurface& surface, const Traits& traits)
+                       const std::vector<double>& wanted, const ParametricSurface& surface, const Traits& traits,
+                       const std::optional<Eigen::Vector3d>& height = std::nullopt)
 {
   std::vector<Eigen::Vector3d> line;
   std::vector<Eigen::Vector2d> line_uv;
   for(std::size_t j = 0; j < count; ++j) { line.push_back(grid.points[first + j * stride]); line_uv.push_back(grid.uv[first + j * stride]); }
-  const std::vector<double> f = normalized_arc_lengths(line);
+  const std::vector<double> f = normalized_column_measure(line, height);
   for(std::size_t j = 1; j + 1 < count; ++j)
   {
     const Polyline_position at = position_at_arc_length_fraction(f, wanted[j]);
@@ -282,11 +296,11 @@ inline double worst_side_quad_corner(const Structured_side_grid& grid)
 
 template <class ParametricSurface, class Traits>
 void respace_grid_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits,
-                                bool closed_band, bool follow_level_below);
+                                bool closed_band, bool follow_level_below, const std::optional<Eigen::Vector3d>& height);
 
 template <class ParametricSurface, class Traits>
 void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits,
-                                        bool closed_band)
+                                        bool closed_band, const std::optional<Eigen::Vector3d>& height = std::nullopt)
 {
   // A closed band's levels follow the level below them, then share the top's turn (below); on a
   // thin helical pipe of 133 levels that chain drifted until the band's quadrilaterals folded
@@ -297,19 +311,19 @@ void respace_inner_levels_by_arc_length(Structured_side_grid& grid, const Parame
   if(closed_band && grid.levels > 2)
   {
     Structured_side_grid shared_turn = grid;
-    respace_grid_by_arc_length(grid, surface, traits, true, true);
-    respace_grid_by_arc_length(shared_turn, surface, traits, true, false);
+    respace_grid_by_arc_length(grid, surface, traits, true, true, height);
+    respace_grid_by_arc_length(shared_turn, surface, traits, true, false, height);
     if(worst_side_quad_corner(shared_turn) > worst_side_quad_corner(grid)) grid = std::move(shared_turn);
     return;
   }
-  respace_grid_by_arc_length(grid, surface, traits, closed_band, true);
+  respace_grid_by_arc_length(grid, surface, traits, closed_band, true, height);
 }
 
 // The body of respace_inner_levels_by_arc_length(), with or without each level first turned to
 // the one below it.
 template <class ParametricSurface, class Traits>
 void respace_grid_by_arc_length(Structured_side_grid& grid, const ParametricSurface& surface, const Traits& traits,
-                                bool closed_band, bool follow_level_below)
+                                bool closed_band, bool follow_level_below, const std::optional<Eigen::Vector3d>& height)
 {
   const std::size_t columns = grid.columns, levels = grid.levels;
   if(columns < 3 && levels < 3) return;
@@ -317,7 +331,7 @@ void respace_grid_by_arc_length(Structured_side_grid& grid, const ParametricSurf
   for(std::size_t i = 0; i < columns; ++i) { bottom.push_back(grid.point(i, 0)); top.push_back(grid.point(i, levels - 1)); }
   for(std::size_t k = 0; k < levels; ++k) { left.push_back(grid.point(0, k)); right.push_back(grid.point(columns - 1, k)); }
   const std::vector<double> f_bottom = normalized_arc_lengths(bottom), f_top = normalized_arc_lengths(top);
-  const std::vector<double> t_left = normalized_arc_lengths(left), t_right = normalized_arc_lengths(right);
+  const std::vector<double> t_left = normalized_column_measure(left, height), t_right = normalized_column_measure(right, height);
   for(int pass = 0; pass < 2; ++pass) // the second pass measures the lines on the moved nodes
   {
     // The levels of a closed band are turned round it in two steps. First each level, from the
@@ -345,7 +359,7 @@ void respace_grid_by_arc_length(Structured_side_grid& grid, const ParametricSurf
     {
       std::vector<double> wanted(levels);
       for(std::size_t k = 0; k < levels; ++k) wanted[k] = (1 - f_bottom[i]) * t_left[k] + f_bottom[i] * t_right[k];
-      respace_grid_line(grid, i, columns, levels, wanted, surface, traits);
+      respace_grid_line(grid, i, columns, levels, wanted, surface, traits, height);
     }
     for(std::size_t k = 1; k + 1 < levels; ++k)
     {
@@ -390,8 +404,11 @@ Structured_side_grid mesh_linking_side(const Linking_side<ParametricSurface>& si
     }
   }
   if(side.level_spacing != Level_spacing::TRANSFINITE)
-    internal::respace_inner_levels_by_arc_length(grid, side.surface, traits,
-                                                 side.level_spacing == Level_spacing::ARC_LENGTH_CLOSED_BAND);
+    internal::respace_inner_levels_by_arc_length(
+      grid, side.surface, traits, side.level_spacing == Level_spacing::ARC_LENGTH_CLOSED_BAND,
+      side.height_direction ? std::optional<Eigen::Vector3d>(Eigen::Vector3d((*side.height_direction)[0], (*side.height_direction)[1],
+                                                                             (*side.height_direction)[2]))
+                            : std::nullopt);
   return grid;
 }
 
