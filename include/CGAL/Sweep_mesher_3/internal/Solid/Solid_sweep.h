@@ -247,7 +247,7 @@ public:
   // levels spaced by height instead of arc length (Linking_side::height_direction): where a side
   // rounds a fillet into a cap, its columns by arc length crowd their last levels into the
   // fillet while the cap's inner nodes follow, and the last layer comes out thin and sheared
-  // (a box with filleted edges, CAD family case 63: 0.135 -> 0.322). Where the sides do not
+  // (a shaft with a round groove, CAD family case 137: 0.49 -> 0.67). Where the sides do not
   // round into the caps the two spacings differ little, and on lofts either may be the better,
   // so the better layers are kept (Sweep_figures).
   Hexahedral_mesh_3<Point_3> sweep_with_levels_by_height(std::optional<Hexahedral_mesh_3<Point_3>> first,
