@@ -52,6 +52,34 @@ constexpr double stacked_chain_max_turn = 40.;
 constexpr double planar_face_max_angle = 2.;
 constexpr double parallel_planes_max_angle = 10.;
 
+// The unit normal of a patch (its faces) when it is planar: every triangle normal within
+// planar_face_max_angle of their area-weighted mean; zero otherwise.
+template <class TriangleMesh, class FaceRange>
+Eigen::Vector3d planar_patch_normal(const TriangleMesh& mesh, const FaceRange& faces)
+{
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  const auto at = [&](auto v) {
+    const auto& p = get(vpm, v);
+    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  const auto normal = [&](auto f) {
+    const auto h = halfedge(f, mesh);
+    const Eigen::Vector3d a = at(source(h, mesh)), b = at(target(h, mesh)), c = at(target(next(h, mesh), mesh));
+    return Eigen::Vector3d((b - a).cross(c - a));
+  };
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for(auto f : faces) mean += normal(f);
+  if(mean.norm() == 0) return mean;
+  mean.normalize();
+  const double cos_max = std::cos(planar_face_max_angle * CGAL_PI / 180.);
+  for(auto f : faces)
+  {
+    const Eigen::Vector3d n = normal(f);
+    if(n.norm() > 0 && n.dot(mean) < cos_max * n.norm()) return Eigen::Vector3d::Zero();
+  }
+  return mean;
+}
+
 // What merge_stacked_side_faces() found for one pair of caps.
 struct Stacked_side_faces
 {
@@ -194,26 +222,8 @@ private:
     return point_[get(vertex_index_, source(g, mesh_))];
   }
 
-  Eigen::Vector3d normal(face_descriptor f) const
-  {
-    return (corner(f, 1) - corner(f, 0)).cross(corner(f, 2) - corner(f, 0));
-  }
-
   // The unit normal of a planar patch, or zero when the patch is not planar.
-  Eigen::Vector3d plane_normal(std::size_t p) const
-  {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for(face_descriptor f : patches_.patches[p].faces) mean += normal(f);
-    if(mean.norm() == 0) return mean;
-    mean.normalize();
-    const double cos_max = std::cos(planar_face_max_angle * CGAL_PI / 180.);
-    for(face_descriptor f : patches_.patches[p].faces)
-    {
-      const Eigen::Vector3d n = normal(f);
-      if(n.norm() > 0 && n.dot(mean) < cos_max * n.norm()) return Eigen::Vector3d::Zero();
-    }
-    return mean;
-  }
+  Eigen::Vector3d plane_normal(std::size_t p) const { return planar_patch_normal(mesh_, patches_.patches[p].faces); }
 
   Eigen::Vector3d centroid(std::size_t p) const
   {

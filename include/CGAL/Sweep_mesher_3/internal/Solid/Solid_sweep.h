@@ -141,6 +141,20 @@ inline std::string optimization_summary(const Hexahedral_optimization_report& o)
   return line.str();
 }
 
+// The stage line's comparison of other layers with the first: "<what>: layers' scaled Jacobian
+// min A, N inverted, against min B, M inverted" (or a failure on either side).
+inline std::string other_layers_line(const std::string& what, bool second, const Sweep_figures& second_figures,
+                                     const std::string& second_failure, bool first, const Sweep_figures& first_figures)
+{
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(4) << what << ": layers' ";
+  if(second) line << "scaled Jacobian min " << second_figures.min_scaled_jacobian << ", " << second_figures.inverted << " inverted";
+  else line << "failed (" << second_failure << ")";
+  if(first) line << ", against min " << first_figures.min_scaled_jacobian << ", " << first_figures.inverted << " inverted";
+  else line << ", against a failure";
+  return line.str();
+}
+
 template <class Point_3>
 double mesh_volume_ratio(const Surface_mesh<Point_3>& solid, const Hexahedral_mesh_3<Point_3>& mesh);
 
@@ -229,6 +243,28 @@ public:
     return sweep_with_levels_by_height(std::move(first), first_figures, first_error);
   }
 
+  // Makes other layers (`make`, a sweep of the layers) with their stages not reported; a failure
+  // other than a cancellation is kept as text.
+  template <class Make>
+  std::optional<Hexahedral_mesh_3<Point_3>> quietly(const Make& make, std::string& failure)
+  {
+    const bool was_quiet = quiet_stages_;
+    quiet_stages_ = true;
+    std::optional<Hexahedral_mesh_3<Point_3>> layers;
+    try
+    {
+      layers = make();
+    }
+    catch(const Sweep_error& e)
+    {
+      quiet_stages_ = was_quiet;
+      if(e.code() == Error_code::CANCELLED) throw;
+      failure = e.what();
+    }
+    quiet_stages_ = was_quiet;
+    return layers;
+  }
+
   // The layers with the bands paired as the settings say (both ways and the better kept, by
   // default).
   Hexahedral_mesh_3<Point_3> sweep_with_pairing()
@@ -258,21 +294,9 @@ public:
     Mesher first_mesher = std::move(mesher_);
     std::vector<Other_layers> first_others = std::move(other_layers_);
     other_layers_.clear();
-    const bool was_quiet = quiet_stages_;
-    quiet_stages_ = true;
     levels_by_height_ = true;
-    std::optional<Hexahedral_mesh_3<Point_3>> second;
     std::string second_failure;
-    try
-    {
-      second = sweep_with_pairing();
-    }
-    catch(const Sweep_error& e)
-    {
-      if(e.code() == Error_code::CANCELLED) throw;
-      second_failure = e.what();
-    }
-    quiet_stages_ = was_quiet;
+    std::optional<Hexahedral_mesh_3<Point_3>> second = quietly([this]() { return sweep_with_pairing(); }, second_failure);
     const Sweep_figures second_figures = second ? Sweep_figures::before(report_.optimization) : Sweep_figures();
     // Fewer nodes round a fillet cut more of it off: the better layers are kept only when they
     // fill the solid nearly as well (a bearing ring with filleted edges: minimum 0.434 -> 0.578
@@ -283,13 +307,10 @@ public:
     const bool keep_second = second && (!first || (second_figures.better_than(first_figures) &&
                                                    volume_loss <= levels_by_height_max_volume_loss));
     std::ostringstream line;
-    line << std::fixed << std::setprecision(4) << "linking sides' levels spaced by height between the parallel caps: layers' ";
-    if(second) line << "scaled Jacobian min " << second_figures.min_scaled_jacobian << ", " << second_figures.inverted << " inverted";
-    else line << "failed (" << second_failure << ")";
-    if(first) line << ", against min " << first_figures.min_scaled_jacobian << ", " << first_figures.inverted << " inverted";
-    else line << ", against a failure";
+    line << other_layers_line("linking sides' levels spaced by height between the parallel caps", bool(second), second_figures,
+                              second_failure, bool(first), first_figures);
     if(volume_loss > levels_by_height_max_volume_loss)
-      line << ", but " << std::setprecision(1) << 100 * volume_loss << " % more of the volume lost";
+      line << ", but " << std::fixed << std::setprecision(1) << 100 * volume_loss << " % more of the volume lost";
     line << (keep_second ? "; kept" : "; not kept");
     // The layers not kept, the other spacing's best first, then the pairings not kept.
     std::vector<Other_layers> others;
@@ -385,28 +406,12 @@ private:
     const Solid_sweep_report first_report = report_;
     Mesher first_mesher = std::move(mesher_);
     correspondence_ = Band_correspondence::CLOSEST_IN_SPACE;
-    const bool was_quiet = quiet_stages_;
-    quiet_stages_ = true;
-    std::optional<Hexahedral_mesh_3<Point_3>> second;
     std::string second_failure;
-    try
-    {
-      second = sweep_with_bands();
-    }
-    catch(const Sweep_error& e)
-    {
-      if(e.code() == Error_code::CANCELLED) throw;
-      second_failure = e.what();
-    }
-    quiet_stages_ = was_quiet;
+    std::optional<Hexahedral_mesh_3<Point_3>> second = quietly([this]() { return sweep_with_bands(); }, second_failure);
     const Sweep_figures second_figures = second ? Sweep_figures::before(report_.optimization) : Sweep_figures();
     std::ostringstream line;
-    line << std::fixed << std::setprecision(4)
-         << "annular band nodes paired closest in space instead of by the caps' affine fit: layers' ";
-    if(second) line << "scaled Jacobian min " << second_figures.min_scaled_jacobian << ", " << second_figures.inverted << " inverted";
-    else line << "failed (" << second_failure << ")";
-    if(first) line << ", against min " << first_figures.min_scaled_jacobian << ", " << first_figures.inverted << " inverted";
-    else line << ", against a failure";
+    line << other_layers_line("annular band nodes paired closest in space instead of by the caps' affine fit", bool(second),
+                              second_figures, second_failure, bool(first), first_figures);
     const bool keep_second = second && (!first || second_figures.better_than(first_figures));
     line << (keep_second ? "; kept" : "; not kept");
     if(!keep_second)
@@ -1007,28 +1012,13 @@ private:
     counts_[0][0] = imprint.nodes.size();
   }
 
-  // The normal of the caps when both are planar and parallel (every triangle within
-  // planar_face_max_angle of their mean normal, the two within that of each other).
+  // The normal of the caps when both are planar and parallel (planar_patch_normal(), the two
+  // within planar_face_max_angle of each other).
   std::optional<std::array<double, 3>> parallel_caps_normal() const
   {
     if(parallel_caps_normal_) return *parallel_caps_normal_;
-    const auto plane_normal = [&](std::size_t patch) -> Eigen::Vector3d {
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      std::vector<Eigen::Vector3d> normals;
-      for(Face_index f : topology_->patches.patches[patch].faces)
-      {
-        const auto h = solid_.halfedge(f);
-        const std::vector<Eigen::Vector3d> p =
-          polyline_of(solid_, {solid_.source(h), solid_.target(h), solid_.target(solid_.next(h))});
-        normals.push_back((p[1] - p[0]).cross(p[2] - p[0]));
-        mean += normals.back();
-      }
-      if(!(mean.norm() > 0)) return Eigen::Vector3d::Zero();
-      mean.normalize();
-      const double cos_max = std::cos(planar_face_max_angle * CGAL_PI / 180.);
-      for(const Eigen::Vector3d& n : normals)
-        if(n.norm() > 0 && n.dot(mean) < cos_max * n.norm()) return Eigen::Vector3d::Zero();
-      return mean;
+    const auto plane_normal = [&](std::size_t patch) {
+      return planar_patch_normal(solid_, topology_->patches.patches[patch].faces);
     };
     const Eigen::Vector3d source = plane_normal(topology_->source_patch), target = plane_normal(topology_->target_patch);
     std::optional<std::array<double, 3>> normal;
