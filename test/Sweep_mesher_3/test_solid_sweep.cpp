@@ -575,8 +575,10 @@ void test_imprinting()
 // An extruded profile whose end edges are chamfered and four of its vertical edges filleted (the
 // CAD family's case 120 in its CAD frame, data/cad_parts/chamfered_profile.off: ends at z = 0 and
 // z = top). No sweep at sharp edges or with planar regions; with the side faces stacked along
-// the sweep merged, a pair of walls is the composite pass's first pair (its hexahedra fill 6 %
-// of the solid: refused before), its ends the first plausible alternative.
+// the sweep merged, its ends are the composite pass's first pair (20 chains). A pair of walls
+// merges fewer (12) but has a wall parallel to a cap: before the pairs were ranked by such planes
+// it came first, its hexahedra filled 6 % of the solid and the volume check walked to the ends.
+// Named by `composite_caps`, a pair is merged alone and has no alternatives.
 void test_composite_alternatives()
 {
   const std::string file = "data/cad_parts/chamfered_profile.off";
@@ -596,24 +598,51 @@ void test_composite_alternatives()
   std::cout << "chamfered profile: pass " << first.pass << ", " << first.composite_alternatives.size() << " alternatives"
             << std::endl;
   SWEEP_CHECK(first.pass == 2 && first.composite_caps);
-  SWEEP_CHECK(!is_end(first, first.source_patch) && !is_end(first, first.target_patch));
-  SWEEP_CHECK(!first.composite_alternatives.empty() && first.composite_alternatives.size() <= 3);
+  SWEEP_CHECK(is_end(first, first.source_patch) && is_end(first, first.target_patch));
+  SWEEP_CHECK(first.composite_alternatives.size() <= 3);
+  for(const auto& alternative : first.composite_alternatives) SWEEP_CHECK(alternative != *first.composite_caps);
   SW::Sweep_topology_options<Point_3> options;
   options.first_pass = 2;
-  options.composite_caps = first.composite_alternatives.front();
-  const auto ends = SW::find_sweep_topology(part, options);
-  SWEEP_CHECK(is_end(ends, ends.source_patch) && is_end(ends, ends.target_patch));
-  SWEEP_CHECK(ends.composite_caps == first.composite_alternatives.front() && ends.composite_alternatives.empty());
+  options.composite_caps = first.composite_caps;
+  const auto named = SW::find_sweep_topology(part, options);
+  SWEEP_CHECK(named.source_patch == first.source_patch && named.target_patch == first.target_patch);
+  SWEEP_CHECK(named.composite_caps == first.composite_caps && named.composite_alternatives.empty());
 
-  // Swept end to end: the volume check walks to the alternative; every cap node on an end.
+  // Swept end to end; every cap node on an end.
   SW::Hexahedral_mesh_3<Point_3> mesh;
-  const SW::Solid_sweep_report report = check_solid(file, 0.6, Choices(), &mesh); // measured 0.712
+  const SW::Solid_sweep_report report = check_solid(file, 0.69, Choices(), &mesh); // measured 0.712
   SWEEP_CHECK(report.recognition_pass == 2);
   std::size_t cap_nodes_off_the_ends = 0;
   for(const auto& q : mesh.boundary_quads())
     if(q.tag == SW::Boundary_tag::SOURCE_CAP || q.tag == SW::Boundary_tag::TARGET_CAP)
       for(auto v : q.vertices) cap_nodes_off_the_ends += !at_end(CGAL::to_double(mesh.points()[v].z()));
   SWEEP_CHECK(cap_nodes_off_the_ends == 0);
+}
+
+// The composite pass ranks the pairs of caps by the planar side faces parallel to a planar cap
+// before the chains merged: a nut whose top's outer edges are filleted
+// (data/cad_parts/nut_filleted_top.off) is swept from its bottom to its top plane (5 chains
+// merged), not to its top's fillet band with the top made a linking face (2 chains; its layers
+// crossed the top level, min 0.073 after the optimization; now 0.590).
+void test_planar_sides_parallel_to_a_cap()
+{
+  const std::string file = "data/cad_parts/nut_filleted_top.off";
+  Mesh part;
+  SW::read_solid(file, part);
+  double top = 0;
+  for(auto v : vertices(part)) top = std::max(top, CGAL::to_double(part.point(v).z()));
+  const auto on_plane = [&](const auto& topology, std::size_t patch, double z) {
+    for(auto f : topology.patches.patches[patch].faces)
+      for(auto v : vertices_around_face(halfedge(f, part), part))
+        if(std::abs(CGAL::to_double(part.point(v).z()) - z) > 1e-9) return false;
+    return true;
+  };
+  const auto found = SW::find_sweep_topology(part);
+  SWEEP_CHECK(found.pass == 2);
+  const bool bottom_to_top = on_plane(found, found.source_patch, 0) && on_plane(found, found.target_patch, top);
+  const bool top_to_bottom = on_plane(found, found.source_patch, top) && on_plane(found, found.target_patch, 0);
+  SWEEP_CHECK(bottom_to_top || top_to_bottom);
+  check_solid(file, 0.57);
 }
 
 // Levels spaced by height (Linking_side::height_direction): a hexagonal nut whose bore edges are
@@ -642,6 +671,7 @@ int main()
   test_assemblies();
   test_imprinting();
   test_composite_alternatives();
+  test_planar_sides_parallel_to_a_cap();
   test_levels_by_height();
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse

@@ -19,3 +19,19 @@ if(TARGET sweep_mesh)
             --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 2,3,4,5,6,13,28,36,57,150,162 --jobs 1 --check)
   set_tests_properties(cad_family PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()
+
+# cad_family_composite_choice: cases whose composite pass's first pair is not the part's sweep,
+# each held to 0.5 (measured 0.790, 0.658, 0.574, 0.540). 15, an extruded profile whose two
+# non-parallel walls rank first, fills the part from wall to wall but poorly (0.361): since
+# session 19 such a mesh is compared with the alternatives, and 15 is meshed from its ends. 141,
+# a profile whose first pair's hexahedra fill 7 % of it, is meshed from the next alternative by
+# the volume check. 201 and 208, nuts whose top's outer edges are rounded, were swept to the top's
+# fillet band with the top a linking face (0.061 and 0.164) before the pairs were ranked by the
+# planar side faces parallel to a planar cap.
+if(TARGET sweep_mesh)
+  add_test(NAME cad_family_composite_choice
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
+            --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 15,141,201,208 --jobs 1 --check
+            --min-scaled-jacobian 0.5)
+  set_tests_properties(cad_family_composite_choice PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()

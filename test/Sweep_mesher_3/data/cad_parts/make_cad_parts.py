@@ -234,11 +234,24 @@ def chamfered_profile():
                 per_2pi=cad_family.PER_2PI, min_size_over_diagonal=cad_family.MIN_SIZE_OVER_DIAGONAL)
 
 
+def nut_filleted_top():
+    # The CAD family's case 201 in its CAD frame (drawn by cad_family.py from random.Random(201)):
+    # a hexagonal nut whose bore edges and outer top edges are rounded.
+    params, _ = cad_family.nut(random.Random(201))
+    return dict(description="%d-sided nut %.2f high, bore radius %.2f, bore ends %s and %s (%.3f), "
+                            "outer top edges %s (%.3f); the CAD family's case 201 unplaced" %
+                            (params["sides"], params["height"], params["bore_radius"], params["bore_ends"][0],
+                             params["bore_ends"][1], params["edge_size"], params["top"], 0.7 * params["edge_size"]),
+                sweepable=True, hides="the top's fillet band is a side face stacked along the sweep; merged, the "
+                                      "band is a target cap with the top a linking face (the top's layers thin)",
+                per_2pi=cad_family.PER_2PI, min_size_over_diagonal=cad_family.MIN_SIZE_OVER_DIAGONAL)
+
+
 PARTS = [("slab_filleted_top", slab_filleted_top), ("slab_rounded", slab_rounded),
          ("hex_nut_filleted", lambda: hex_nut("fillet")), ("hex_nut_chamfered", lambda: hex_nut("chamfer")),
          ("bearing_ring", bearing_ring), ("grooved_shaft", grooved_shaft),
          ("bent_sheet_clamp", bent_sheet_clamp), ("chamfered_ring", chamfered_ring), ("bent_handle", bent_handle),
-         ("chamfered_profile", chamfered_profile),
+         ("chamfered_profile", chamfered_profile), ("nut_filleted_top", nut_filleted_top),
          ("stepped_pin", stepped_pin), ("headed_bolt", headed_bolt), ("filleted_knob", filleted_knob)]
 
 

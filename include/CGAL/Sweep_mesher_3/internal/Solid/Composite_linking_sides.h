@@ -85,6 +85,9 @@ struct Stacked_side_faces
 {
   std::vector<bool> edge_is_sharp; // the patches' marks without the chains across the sweep
   std::size_t merged_chains = 0;   // chains of sharp edges removed
+  // Planar side patches parallel to a planar cap: a face the sweep can only cross level (a nut's
+  // top made a linking face when its fillet band is the target cap), so its layers end thin.
+  std::size_t planar_sides_parallel_to_a_cap = 0;
   std::vector<bool> vertex_on_merged_chain; // by vertex index: its angle in a face measures a crease
   std::string not_one_to_one;      // non-empty: why the caps are no one-to-one sweep
 };
@@ -110,6 +113,8 @@ public:
       const auto& p = get(vpm, v);
       point_[get(vertex_index_, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     }
+    plane_normal_.reserve(patches.patches.size());
+    for(const auto& patch : patches.patches) plane_normal_.push_back(planar_patch_normal(mesh, patch.faces));
   }
 
   Stacked_side_faces merge(std::size_t s, std::size_t t) const
@@ -118,6 +123,7 @@ public:
     result.edge_is_sharp = patches_.edge_is_sharp;
     result.not_one_to_one = plane_at_a_third_height(s, t);
     if(!result.not_one_to_one.empty()) return result;
+    result.planar_sides_parallel_to_a_cap = planar_sides_parallel_to_a_cap(s, t);
     const std::vector<double> h = sweep_height(s, t);
     if(h.empty()) return result;
 
@@ -223,7 +229,21 @@ private:
   }
 
   // The unit normal of a planar patch, or zero when the patch is not planar.
-  Eigen::Vector3d plane_normal(std::size_t p) const { return planar_patch_normal(mesh_, patches_.patches[p].faces); }
+  const Eigen::Vector3d& plane_normal(std::size_t p) const { return plane_normal_[p]; }
+
+  static bool parallel(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+  {
+    return a.norm() > 0 && b.norm() > 0 && std::abs(a.dot(b)) >= std::cos(parallel_planes_max_angle * CGAL_PI / 180.);
+  }
+
+  std::size_t planar_sides_parallel_to_a_cap(std::size_t s, std::size_t t) const
+  {
+    std::size_t count = 0;
+    for(std::size_t p = 0; p < patches_.patches.size(); ++p)
+      if(p != s && p != t && (parallel(plane_normal(p), plane_normal(s)) || parallel(plane_normal(p), plane_normal(t))))
+        ++count;
+    return count;
+  }
 
   Eigen::Vector3d centroid(std::size_t p) const
   {
@@ -235,15 +255,13 @@ private:
   // strictly between them (a step, a head's underside). Empty when there is none.
   std::string plane_at_a_third_height(std::size_t s, std::size_t t) const
   {
-    const Eigen::Vector3d ns = plane_normal(s), nt = plane_normal(t);
-    const double cos_parallel = std::cos(parallel_planes_max_angle * CGAL_PI / 180.);
-    if(ns.norm() == 0 || nt.norm() == 0 || std::abs(ns.dot(nt)) < cos_parallel) return std::string();
+    const Eigen::Vector3d& ns = plane_normal(s);
+    if(!parallel(ns, plane_normal(t))) return std::string();
     const double hs = ns.dot(centroid(s)), ht = ns.dot(centroid(t));
+    if(!(std::abs(ht - hs) > 0)) return std::string(); // caps in one plane (a U): no heights between
     for(std::size_t p = 0; p < patches_.patches.size(); ++p)
     {
-      if(p == s || p == t) continue;
-      const Eigen::Vector3d n = plane_normal(p);
-      if(n.norm() == 0 || std::abs(n.dot(ns)) < cos_parallel) continue;
+      if(p == s || p == t || !parallel(plane_normal(p), ns)) continue;
       const double fraction = (ns.dot(centroid(p)) - hs) / (ht - hs);
       if(fraction <= 0.01 || fraction >= 0.99) continue;
       std::ostringstream why;
@@ -343,6 +361,7 @@ private:
   const Patches& patches_;
   typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type vertex_index_;
   std::vector<Eigen::Vector3d> point_;
+  std::vector<Eigen::Vector3d> plane_normal_; // by patch: planar_patch_normal()
   mutable std::vector<bool> on_cap_;
 };
 

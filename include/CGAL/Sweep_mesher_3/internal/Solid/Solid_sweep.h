@@ -158,9 +158,10 @@ inline std::string other_layers_line(const std::string& what, bool second, const
 template <class Point_3>
 double mesh_volume_ratio(const Surface_mesh<Point_3>& solid, const Hexahedral_mesh_3<Point_3>& mesh);
 
-// Layers spaced by height are kept over those by arc length only when they lose at most this
-// much more of the solid's volume (a fraction of it).
-constexpr double levels_by_height_max_volume_loss = 0.005;
+// A mesh made again for its quality (layers spaced by height, a composite alternative's caps) is
+// kept over the first only when it loses at most this much more of the solid's volume (a
+// fraction of it).
+constexpr double better_mesh_max_volume_loss = 0.005;
 
 // The sweep of one solid; `run()` calls the stages in order, and the visitor after each.
 template <class Point_3, class Visitor>
@@ -305,18 +306,18 @@ public:
                                                    std::abs(mesh_volume_ratio(solid_, *first) - 1)
                                                : 0.;
     const bool keep_second = second && (!first || (second_figures.better_than(first_figures) &&
-                                                   volume_loss <= levels_by_height_max_volume_loss));
+                                                   volume_loss <= better_mesh_max_volume_loss));
     std::ostringstream line;
     line << other_layers_line("linking sides' levels spaced by height between the parallel caps", bool(second), second_figures,
                               second_failure, bool(first), first_figures);
-    if(volume_loss > levels_by_height_max_volume_loss)
+    if(volume_loss > better_mesh_max_volume_loss)
       line << ", but " << std::fixed << std::setprecision(1) << 100 * volume_loss << " % more of the volume lost";
     line << (keep_second ? "; kept" : "; not kept");
     // The layers not kept, the other spacing's best first, then the pairings not kept.
     std::vector<Other_layers> others;
     if(!keep_second)
     {
-      if(second && volume_loss <= levels_by_height_max_volume_loss) // else no candidate for the optimization either
+      if(second && volume_loss <= better_mesh_max_volume_loss) // else no candidate for the optimization either
       {
         others.push_back(Other_layers{std::move(mesher_), std::move(*second), report_, "the levels spaced by height"});
         others.back().report.levels_by_height = true;
@@ -1938,7 +1939,8 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
 // sides: a ring whose top fillet made its top and outer wall one face at sharp edges, swept from
 // its bottom to its bore there, has its top found with the planar regions), then with the
 // composite pass's alternative pairs of caps, keeping the mesh that fills it best; refused when
-// even that one is off by more than max_mesh_volume_mismatch.
+// even that one is off by more than max_mesh_volume_mismatch. A composite mesh that fills but
+// falls short of the optimization's goal is compared with the remaining alternatives too.
 template <class Point_3, class Visitor>
 Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
                                        Solid_sweep_report& report, Visitor& visitor)
@@ -2010,6 +2012,52 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
       // A recognition that fails has tried the later passes too; after one that succeeds, the
       // pass after the one it reached.
       if(!alternative) pass = retry.recognition_pass < pass ? 3 : retry.recognition_pass + 1;
+    }
+    visitor.after_stage("retry", line.str());
+    if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");
+  }
+  // A composite sweep that fills the solid and still falls short of the optimization's goal may
+  // be a sweep across the part (the CAD family's case 15, an extruded profile swept from wall to
+  // wall: 0.36); the remaining alternatives are tried too, and one that fills and is better kept
+  // (from its ends: 0.79).
+  while(may_retry && mesh && fills(ratio) && next_alternative < alternatives.size() &&
+        falls_short(report.optimization, settings.optimization))
+  {
+    const Caps caps = alternatives[next_alternative++];
+    Solid_sweep_settings<Point_3> later = settings;
+    later.first_recognition_pass = 2;
+    later.composite_caps = caps;
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(4) << "the mesh falls short of the optimization's goal (min "
+         << report.optimization.min_after << ", " << report.optimization.inverted_after
+         << " inverted); the composite sides' next plausible caps (faces " << caps.first << " and " << caps.second
+         << " with planar regions separated): ";
+    Solid_sweep_report retry = before;
+    Quiet_visitor<Visitor> quiet{visitor};
+    try
+    {
+      Hexahedral_mesh_3<Point_3> other = sweep_solid_either_way(solid, later, retry, quiet);
+      const double other_ratio = mesh_volume_ratio(solid, other);
+      // Quality is not bought with volume: a filleted ring (the CAD family's case 122) swept
+      // radially has 0.36 and -1.1 %, axially 0.53 but -3.9 %.
+      const double volume_loss = std::abs(other_ratio - 1) - std::abs(ratio - 1);
+      const bool keep = fills(other_ratio) && volume_loss <= better_mesh_max_volume_loss &&
+                        Sweep_figures::after(retry.optimization).better_than(Sweep_figures::after(report.optimization));
+      line << "faces " << retry.source_face << "-" << retry.target_face << ", min " << retry.optimization.min_after << ", "
+           << retry.optimization.inverted_after << " inverted, " << std::setprecision(1) << 100 * other_ratio << " %"
+           << (volume_loss > better_mesh_max_volume_loss ? " (too much of the volume lost)" : "")
+           << (keep ? "; kept" : "; not kept");
+      if(keep)
+      {
+        mesh = std::move(other);
+        report = retry;
+        ratio = other_ratio;
+      }
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() == Error_code::CANCELLED) throw;
+      line << "failed (" << e.what() << ")";
     }
     visitor.after_stage("retry", line.str());
     if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");

@@ -330,10 +330,12 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
   const Stacked_side_merger<TriangleMesh, Patches> merger(mesh, patches);
   // Each try solves one Laplace problem on the side triangles (about 30 ms for 10^4 vertices):
   // the first 64 pairs whose caps do not touch. The pairs whose merge raises no objection are
-  // ranked by the chains they merge, fewest first (ties: in the order tried), and the first that
-  // qualifies wins: it keeps the most of the faces the designer drew. Merging can make a sweep of
-  // nearly anything (a nut swept from one bore chamfer around its cross-section to the other,
-  // through its top, sides and bottom merged: 12 chains), the nut's real sweep merges 2.
+  // ranked by the planar side faces parallel to a planar cap (a plane the layers can only cross
+  // level: a nut's top made a linking face when its top fillet band is the target, a thin last
+  // layer), then by the chains they merge, fewest first (ties: in the order tried), and the first
+  // that qualifies wins: it keeps the most of the faces the designer drew. Merging can make a
+  // sweep of nearly anything (a nut swept from one bore chamfer around its cross-section to the
+  // other, through its top, sides and bottom merged: 12 chains), the nut's real sweep merges 2.
   const std::size_t max_tries = 64;
   struct Merge
   {
@@ -355,8 +357,10 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
     if(merged.merged_chains == 0) continue; // the same patches: the planar pass has tried them
     merges.push_back({pairs[k], std::move(merged)});
   }
-  std::stable_sort(merges.begin(), merges.end(),
-                   [](const Merge& x, const Merge& y) { return x.merged.merged_chains < y.merged.merged_chains; });
+  const auto rank = [](const Merge& m) {
+    return std::make_pair(m.merged.planar_sides_parallel_to_a_cap, m.merged.merged_chains);
+  };
+  std::stable_sort(merges.begin(), merges.end(), [&](const Merge& x, const Merge& y) { return rank(x) < rank(y); });
 
   std::optional<Sweep_topology<TriangleMesh>> best;
   std::size_t chosen = merges.size();
