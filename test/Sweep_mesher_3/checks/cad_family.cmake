@@ -35,3 +35,15 @@ if(TARGET sweep_mesh)
             --min-scaled-jacobian 0.5)
   set_tests_properties(cad_family_composite_choice PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()
+
+# cad_family_poor_layers: blocks with filleted edges whose layers by arc length are poor (below
+# 0.2 before the optimization) and whose layers spaced by height lose 0.5 to 1 % more of the
+# volume; since session 19 those are kept (measured 0.292, 0.322, 0.381 with -2.0, -1.8, -2.4 %;
+# 0.189, 0.135, 0.219 with -1.3, -1.0, -1.4 % before), each held to 0.28 and 3 %.
+if(TARGET sweep_mesh)
+  add_test(NAME cad_family_poor_layers
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
+            --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 21,63,112 --jobs 1 --check
+            --min-scaled-jacobian 0.28)
+  set_tests_properties(cad_family_poor_layers PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()

@@ -160,8 +160,17 @@ double mesh_volume_ratio(const Surface_mesh<Point_3>& solid, const Hexahedral_me
 
 // A mesh made again for its quality (layers spaced by height, a composite alternative's caps) is
 // kept over the first only when it loses at most this much more of the solid's volume (a
-// fraction of it).
+// fraction of it); twice as much when the first is poor (inverted, or a minimum below 0.2): such
+// a mesh is of little use to an analysis, a fillet cut 1 % more is (the CAD family's filleted
+// blocks 21 and 63: 0.19 and 0.14 with -1.3 and -1.0 %, 0.29 and 0.32 with -2.0 and -1.8 %).
 constexpr double better_mesh_max_volume_loss = 0.005;
+constexpr double poor_mesh_min_scaled_jacobian = 0.2;
+
+inline double max_volume_loss_for_a_better_mesh(const Sweep_figures& first)
+{
+  const bool poor = first.inverted > 0 || first.min_scaled_jacobian < poor_mesh_min_scaled_jacobian;
+  return poor ? 2 * better_mesh_max_volume_loss : better_mesh_max_volume_loss;
+}
 
 // The sweep of one solid; `run()` calls the stages in order, and the visitor after each.
 template <class Point_3, class Visitor>
@@ -305,19 +314,20 @@ public:
     const double volume_loss = first && second ? std::abs(mesh_volume_ratio(solid_, *second) - 1) -
                                                    std::abs(mesh_volume_ratio(solid_, *first) - 1)
                                                : 0.;
+    const double max_volume_loss = max_volume_loss_for_a_better_mesh(first_figures);
     const bool keep_second = second && (!first || (second_figures.better_than(first_figures) &&
-                                                   volume_loss <= better_mesh_max_volume_loss));
+                                                   volume_loss <= max_volume_loss));
     std::ostringstream line;
     line << other_layers_line("linking sides' levels spaced by height between the parallel caps", bool(second), second_figures,
                               second_failure, bool(first), first_figures);
-    if(volume_loss > better_mesh_max_volume_loss)
+    if(volume_loss > max_volume_loss)
       line << ", but " << std::fixed << std::setprecision(1) << 100 * volume_loss << " % more of the volume lost";
     line << (keep_second ? "; kept" : "; not kept");
     // The layers not kept, the other spacing's best first, then the pairings not kept.
     std::vector<Other_layers> others;
     if(!keep_second)
     {
-      if(second && volume_loss <= better_mesh_max_volume_loss) // else no candidate for the optimization either
+      if(second && volume_loss <= max_volume_loss) // else no candidate for the optimization either
       {
         others.push_back(Other_layers{std::move(mesher_), std::move(*second), report_, "the levels spaced by height"});
         others.back().report.levels_by_height = true;
@@ -1941,6 +1951,11 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
 // composite pass's alternative pairs of caps, keeping the mesh that fills it best; refused when
 // even that one is off by more than max_mesh_volume_mismatch. A composite mesh that fills but
 // falls short of the optimization's goal is compared with the remaining alternatives too.
+// Another pair of caps is another sweep of the solid: kept for its quality only when its minimum
+// is this much higher (the filleted slab, data/cad_parts/slab_filleted_top.off, would take twice
+// the hexahedra, a mean of 0.851 instead of 0.934, for 0.3832 instead of 0.3819).
+constexpr double composite_alternative_min_gain = 0.05;
+
 template <class Point_3, class Visitor>
 Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
                                        Solid_sweep_report& report, Visitor& visitor)
@@ -2041,11 +2056,15 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
       // Quality is not bought with volume: a filleted ring (the CAD family's case 122) swept
       // radially has 0.36 and -1.1 %, axially 0.53 but -3.9 %.
       const double volume_loss = std::abs(other_ratio - 1) - std::abs(ratio - 1);
-      const bool keep = fills(other_ratio) && volume_loss <= better_mesh_max_volume_loss &&
-                        Sweep_figures::after(retry.optimization).better_than(Sweep_figures::after(report.optimization));
+      const Sweep_figures kept = Sweep_figures::after(report.optimization), tried = Sweep_figures::after(retry.optimization);
+      const double max_volume_loss = max_volume_loss_for_a_better_mesh(kept);
+      const bool keep = fills(other_ratio) && volume_loss <= max_volume_loss &&
+                        (tried.inverted < kept.inverted ||
+                         (tried.inverted == kept.inverted &&
+                          tried.min_scaled_jacobian >= kept.min_scaled_jacobian + composite_alternative_min_gain));
       line << "faces " << retry.source_face << "-" << retry.target_face << ", min " << retry.optimization.min_after << ", "
            << retry.optimization.inverted_after << " inverted, " << std::setprecision(1) << 100 * other_ratio << " %"
-           << (volume_loss > better_mesh_max_volume_loss ? " (too much of the volume lost)" : "")
+           << (volume_loss > max_volume_loss ? " (too much of the volume lost)" : "")
            << (keep ? "; kept" : "; not kept");
       if(keep)
       {
