@@ -320,8 +320,17 @@ void finish_report(const std::string& filename, std::ostringstream& json, const 
        << "  \"inverted\": " << quality.number_of_inverted << ",\n"
        << "  \"threads\": " << worker_threads() << ",\n"
        << "  \"stage_seconds\": {";
-  for(std::size_t i = 0; i < stage_seconds.size(); ++i)
-    json << (i ? ", " : "") << json_string(stage_seconds[i].first) << ": " << stage_seconds[i].second;
+  // A stage that ran more than once (retry, optimize) is one key with its total: JSON readers
+  // keep one value per key.
+  std::vector<std::pair<std::string, double>> totals;
+  for(const auto& [stage, seconds] : stage_seconds)
+  {
+    const auto same = std::find_if(totals.begin(), totals.end(), [&](const auto& t) { return t.first == stage; });
+    if(same == totals.end()) totals.emplace_back(stage, seconds);
+    else same->second += seconds;
+  }
+  for(std::size_t i = 0; i < totals.size(); ++i)
+    json << (i ? ", " : "") << json_string(totals[i].first) << ": " << totals[i].second;
   json << "}\n}\n";
   SW::IO::internal::Atomic_output_file file(filename);
   file.stream() << json.str();

@@ -151,6 +151,28 @@ assert len(set(pin.cell_data["FaceId"][0].tolist())) == 5 and set(pin.cell_data[
 print("--faces: nut 9 faces with roles 0, 1, 2; refused pin 5 faces, roles -1")
 PY
 
+# The report's stage times: one key per stage, a stage that ran more than once (the filleted-top
+# nut retries three times and optimizes twice) with its total, equal to the sum of its stage lines.
+"$sweep_mesh" "$parts/nut_filleted_top.off" -o "$scratch/nut.vtu" --report "$scratch/nut.json" > "$scratch/nut.txt" 2>&1
+[[ $? -eq 0 ]] || fail "nut_filleted_top: exit status not 0"
+"$python" - "$scratch/nut.json" "$scratch/nut.txt" <<'PY' || fail "nut_filleted_top: the report's stage times"
+import json, re, sys
+pairs = json.load(open(sys.argv[1]), object_pairs_hook=lambda p: p)
+stages = dict(pairs)["stage_seconds"]
+names = [name for name, _ in stages]
+assert len(names) == len(set(names)), names
+lines = {}
+for line in open(sys.argv[2]):
+    m = re.match(r"^(\S.*?)\s{2,}(\d+\.\d+) s", line)
+    if m:
+        lines.setdefault(m.group(1), []).append(float(m.group(2)))
+assert len(lines["retry"]) >= 2 and len(lines["optimize"]) >= 2, lines
+for name, seconds in stages:
+    assert abs(seconds - sum(lines[name])) <= 0.002 * len(lines[name]), (name, seconds, lines[name])
+print("report: %d stages, each once; retry %d times, optimize %d times, totals as the stage lines" %
+      (len(names), len(lines["retry"]), len(lines["optimize"])))
+PY
+
 # --threads: the parallel stages give the same mesh, byte for byte, on one thread and on two
 # (the spring: inner layers, closed-band turns, quality; the bent block with --optimize always:
 # the optimizer's passes), and the same report but for the times and the thread count.
