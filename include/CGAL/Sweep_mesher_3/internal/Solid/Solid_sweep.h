@@ -1979,6 +1979,38 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
     first_error = e;
   }
   const auto fills = [](double r) { return std::abs(r - 1) <= mesh_volume_retry_mismatch; };
+  // One retry, swept quietly with `later`: `keep_it(retry, its volume ratio, line)` completes the
+  // stage line and says whether its mesh replaces the kept one; the stage line is announced.
+  // Returns whether the sweep succeeded, and its report.
+  const auto retry_with = [&](const Solid_sweep_settings<Point_3>& later, std::ostringstream& line,
+                              std::vector<Caps>* more_alternatives, const auto& keep_it) {
+    Solid_sweep_report retry = before;
+    Quiet_visitor<Visitor> quiet{visitor};
+    bool succeeded = false;
+    try
+    {
+      Hexahedral_mesh_3<Point_3> other = sweep_solid_either_way(solid, later, retry, quiet, more_alternatives);
+      succeeded = true;
+      const double other_ratio = mesh_volume_ratio(solid, other);
+      const bool keep = keep_it(retry, other_ratio, line);
+      line << (keep ? "; kept" : "; not kept");
+      if(keep)
+      {
+        mesh = std::move(other);
+        report = retry;
+        ratio = other_ratio;
+      }
+    }
+    catch(const Sweep_error& e)
+    {
+      if(e.code() == Error_code::CANCELLED) throw;
+      line << "failed (" << e.what() << ")";
+    }
+    visitor.after_stage("retry", line.str());
+    if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");
+    return std::make_pair(succeeded, retry);
+  };
+
   int pass = report.recognition_pass + 1;
   std::size_t next_alternative = 0;
   while(may_retry && !(mesh && fills(ratio)))
@@ -2002,34 +2034,14 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
            << " with planar regions separated): ";
     }
     else break;
-    Solid_sweep_report retry = before;
-    Quiet_visitor<Visitor> quiet{visitor};
-    try
-    {
-      Hexahedral_mesh_3<Point_3> other =
-        sweep_solid_either_way(solid, later, retry, quiet, alternatives.empty() ? &alternatives : nullptr);
-      const double other_ratio = mesh_volume_ratio(solid, other);
-      const bool keep = !mesh || std::abs(other_ratio - 1) < std::abs(ratio - 1);
-      line << "faces " << retry.source_face << "-" << retry.target_face << ", " << std::lround(100 * other_ratio) << " %"
-           << (keep ? "; kept" : "; not kept");
-      if(!alternative) pass = retry.recognition_pass + 1;
-      if(keep)
-      {
-        mesh = std::move(other);
-        report = retry;
-        ratio = other_ratio;
-      }
-    }
-    catch(const Sweep_error& e)
-    {
-      if(e.code() == Error_code::CANCELLED) throw;
-      line << "failed (" << e.what() << ")";
-      // A recognition that fails has tried the later passes too; after one that succeeds, the
-      // pass after the one it reached.
-      if(!alternative) pass = retry.recognition_pass < pass ? 3 : retry.recognition_pass + 1;
-    }
-    visitor.after_stage("retry", line.str());
-    if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");
+    const auto [succeeded, retry] = retry_with(later, line, alternatives.empty() ? &alternatives : nullptr,
+                                               [&](const Solid_sweep_report& r, double other_ratio, std::ostringstream& l) {
+      l << "faces " << r.source_face << "-" << r.target_face << ", " << std::lround(100 * other_ratio) << " %";
+      return !mesh || std::abs(other_ratio - 1) < std::abs(ratio - 1);
+    });
+    // A recognition that fails has tried the later passes too; after one that succeeds, the
+    // pass after the one it reached.
+    if(!alternative) pass = succeeded || retry.recognition_pass >= pass ? retry.recognition_pass + 1 : 3;
   }
   // A composite sweep that fills the solid and still falls short of the optimization's goal may
   // be a sweep across the part (the CAD family's case 15, an extruded profile swept from wall to
@@ -2047,39 +2059,20 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
          << report.optimization.min_after << ", " << report.optimization.inverted_after
          << " inverted); the composite sides' next plausible caps (faces " << caps.first << " and " << caps.second
          << " with planar regions separated): ";
-    Solid_sweep_report retry = before;
-    Quiet_visitor<Visitor> quiet{visitor};
-    try
-    {
-      Hexahedral_mesh_3<Point_3> other = sweep_solid_either_way(solid, later, retry, quiet);
-      const double other_ratio = mesh_volume_ratio(solid, other);
+    retry_with(later, line, nullptr, [&](const Solid_sweep_report& r, double other_ratio, std::ostringstream& l) {
       // Quality is not bought with volume: a filleted ring (the CAD family's case 122) swept
       // radially has 0.36 and -1.1 %, axially 0.53 but -3.9 %.
       const double volume_loss = std::abs(other_ratio - 1) - std::abs(ratio - 1);
-      const Sweep_figures kept = Sweep_figures::after(report.optimization), tried = Sweep_figures::after(retry.optimization);
+      const Sweep_figures kept = Sweep_figures::after(report.optimization), tried = Sweep_figures::after(r.optimization);
       const double max_volume_loss = max_volume_loss_for_a_better_mesh(kept);
-      const bool keep = fills(other_ratio) && volume_loss <= max_volume_loss &&
-                        (tried.inverted < kept.inverted ||
-                         (tried.inverted == kept.inverted &&
-                          tried.min_scaled_jacobian >= kept.min_scaled_jacobian + composite_alternative_min_gain));
-      line << "faces " << retry.source_face << "-" << retry.target_face << ", min " << retry.optimization.min_after << ", "
-           << retry.optimization.inverted_after << " inverted, " << std::setprecision(1) << 100 * other_ratio << " %"
-           << (volume_loss > max_volume_loss ? " (too much of the volume lost)" : "")
-           << (keep ? "; kept" : "; not kept");
-      if(keep)
-      {
-        mesh = std::move(other);
-        report = retry;
-        ratio = other_ratio;
-      }
-    }
-    catch(const Sweep_error& e)
-    {
-      if(e.code() == Error_code::CANCELLED) throw;
-      line << "failed (" << e.what() << ")";
-    }
-    visitor.after_stage("retry", line.str());
-    if(visitor.stop_requested()) throw Sweep_error(Error_code::CANCELLED, "stopped by the visitor after the stage 'retry'");
+      l << "faces " << r.source_face << "-" << r.target_face << ", min " << r.optimization.min_after << ", "
+        << r.optimization.inverted_after << " inverted, " << std::setprecision(1) << 100 * other_ratio << " %"
+        << (volume_loss > max_volume_loss ? " (too much of the volume lost)" : "");
+      return fills(other_ratio) && volume_loss <= max_volume_loss &&
+             (tried.inverted < kept.inverted ||
+              (tried.inverted == kept.inverted &&
+               tried.min_scaled_jacobian >= kept.min_scaled_jacobian + composite_alternative_min_gain));
+    });
   }
   if(!mesh) throw *first_error;
   check_mesh_fills_solid(ratio, report);
