@@ -26,6 +26,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <limits>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -572,6 +573,23 @@ void test_imprinting()
   }
 }
 
+// The highest z of a solid's vertices, and whether every vertex of a patch of it lies at height z.
+double highest_z(const Mesh& solid)
+{
+  double top = -std::numeric_limits<double>::infinity();
+  for(auto v : vertices(solid)) top = std::max(top, CGAL::to_double(solid.point(v).z()));
+  return top;
+}
+
+template <class Topology>
+bool patch_at_height(const Mesh& solid, const Topology& topology, std::size_t patch, double z)
+{
+  for(auto f : topology.patches.patches[patch].faces)
+    for(auto v : vertices_around_face(halfedge(f, solid), solid))
+      if(std::abs(CGAL::to_double(solid.point(v).z()) - z) > 1e-9) return false;
+  return true;
+}
+
 // An extruded profile whose end edges are chamfered and four of its vertical edges filleted (the
 // CAD family's case 120 in its CAD frame, data/cad_parts/chamfered_profile.off: ends at z = 0 and
 // z = top). No sweep at sharp edges or with planar regions; with the side faces stacked along
@@ -584,15 +602,10 @@ void test_composite_alternatives()
   const std::string file = "data/cad_parts/chamfered_profile.off";
   Mesh part;
   SW::read_solid(file, part);
-  double top = 0;
-  for(auto v : vertices(part)) top = std::max(top, CGAL::to_double(part.point(v).z()));
+  const double top = highest_z(part);
   const auto at_end = [&](double z) { return std::abs(z) <= 1e-9 || std::abs(z - top) <= 1e-9; };
-  // Whether every vertex of the patch lies on one end plane.
   const auto is_end = [&](const auto& topology, std::size_t patch) {
-    for(auto f : topology.patches.patches[patch].faces)
-      for(auto v : vertices_around_face(halfedge(f, part), part))
-        if(!at_end(CGAL::to_double(part.point(v).z()))) return false;
-    return true;
+    return patch_at_height(part, topology, patch, 0) || patch_at_height(part, topology, patch, top);
   };
   const auto first = SW::find_sweep_topology(part);
   std::cout << "chamfered profile: pass " << first.pass << ", " << first.composite_alternatives.size() << " alternatives"
@@ -629,18 +642,12 @@ void test_planar_sides_parallel_to_a_cap()
   const std::string file = "data/cad_parts/nut_filleted_top.off";
   Mesh part;
   SW::read_solid(file, part);
-  double top = 0;
-  for(auto v : vertices(part)) top = std::max(top, CGAL::to_double(part.point(v).z()));
-  const auto on_plane = [&](const auto& topology, std::size_t patch, double z) {
-    for(auto f : topology.patches.patches[patch].faces)
-      for(auto v : vertices_around_face(halfedge(f, part), part))
-        if(std::abs(CGAL::to_double(part.point(v).z()) - z) > 1e-9) return false;
-    return true;
-  };
+  const double top = highest_z(part);
   const auto found = SW::find_sweep_topology(part);
   SWEEP_CHECK(found.pass == 2);
-  const bool bottom_to_top = on_plane(found, found.source_patch, 0) && on_plane(found, found.target_patch, top);
-  const bool top_to_bottom = on_plane(found, found.source_patch, top) && on_plane(found, found.target_patch, 0);
+  const auto at = [&](std::size_t patch, double z) { return patch_at_height(part, found, patch, z); };
+  const bool bottom_to_top = at(found.source_patch, 0) && at(found.target_patch, top);
+  const bool top_to_bottom = at(found.source_patch, top) && at(found.target_patch, 0);
   SWEEP_CHECK(bottom_to_top || top_to_bottom);
   check_solid(file, 0.57);
 }
