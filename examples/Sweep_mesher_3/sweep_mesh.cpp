@@ -323,11 +323,11 @@ void finish_report(const std::string& filename, std::ostringstream& json, const 
   // A stage that ran more than once (retry, optimize) is one key with its total: JSON readers
   // keep one value per key.
   std::vector<std::pair<std::string, double>> totals;
-  for(const auto& [stage, seconds] : stage_seconds)
+  for(const auto& stage : stage_seconds)
   {
-    const auto same = std::find_if(totals.begin(), totals.end(), [&](const auto& t) { return t.first == stage; });
-    if(same == totals.end()) totals.emplace_back(stage, seconds);
-    else same->second += seconds;
+    const auto same = std::find_if(totals.begin(), totals.end(), [&](const auto& t) { return t.first == stage.first; });
+    if(same == totals.end()) totals.push_back(stage);
+    else same->second += stage.second;
   }
   for(std::size_t i = 0; i < totals.size(); ++i)
     json << (i ? ", " : "") << json_string(totals[i].first) << ": " << totals[i].second;
