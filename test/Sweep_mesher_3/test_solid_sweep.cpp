@@ -652,6 +652,45 @@ void test_planar_sides_parallel_to_a_cap()
   check_solid(file, 0.57);
 }
 
+// Whether all the vertices of the patch lie at `radius` from the z axis.
+template <class Topology>
+bool patch_at_radius(const Mesh& solid, const Topology& topology, std::size_t patch, double radius)
+{
+  for(auto f : topology.patches.patches[patch].faces)
+    for(auto v : vertices_around_face(halfedge(f, solid), solid))
+    {
+      const Point_3& p = solid.point(v);
+      if(std::abs(std::hypot(CGAL::to_double(p.x()), CGAL::to_double(p.y())) - radius) > 1e-6) return false;
+    }
+  return true;
+}
+
+// A curved cover (data/cad_parts/curved_cover.off: a quarter of a cylindrical shell of radii 1.5
+// and 2 about the z axis, a radial hole, the edges of its outer face filleted): its outer cap is
+// one face with its fillets and sides at sharp edges and is no plane, so no sweep is found before
+// cylindrical regions are separated (pass 3); then it is swept through its thickness, between
+// its two cylinders. Refused before with "caps 2 and 1 share an edge".
+void test_cylindrical_caps()
+{
+  const std::string file = "data/cad_parts/curved_cover.off";
+  Mesh part;
+  SW::read_solid(file, part);
+  const auto planar = SW::make_surface_patches(part, SW::default_sharp_edge_angle, SW::default_corner_angle, true);
+  const auto cylindrical =
+    SW::make_surface_patches(part, SW::default_sharp_edge_angle, SW::default_corner_angle, true, {}, true);
+  SWEEP_CHECK(cylindrical.cylindrical_regions_separated && !planar.cylindrical_regions_separated);
+  SWEEP_CHECK(cylindrical.patches.size() > planar.patches.size());
+  const auto found = SW::find_sweep_topology(part);
+  SWEEP_CHECK(found.pass == 3);
+  SWEEP_CHECK(found.patches.cylindrical_regions_separated);
+  const auto at = [&](std::size_t patch, double r) { return patch_at_radius(part, found, patch, r); };
+  SWEEP_CHECK((at(found.source_patch, 2.0) && at(found.target_patch, 1.5)) ||
+              (at(found.source_patch, 1.5) && at(found.target_patch, 2.0)));
+  std::cout << file << ": " << found.description << std::endl;
+  const SW::Solid_sweep_report report = check_solid(file, 0.22); // measured 0.2396
+  SWEEP_CHECK(report.recognition_pass == 3);
+}
+
 // Levels spaced by height (Linking_side::height_direction): a hexagonal nut whose bore edges are
 // filleted (data/cad_parts/hex_nut_filleted.off) is swept between its planar ends; by arc length
 // its bore's columns crowd their last levels into the fillets (layers' minimum 0.360, 0.520 after
@@ -679,6 +718,7 @@ int main()
   test_imprinting();
   test_composite_alternatives();
   test_planar_sides_parallel_to_a_cap();
+  test_cylindrical_caps();
   test_levels_by_height();
   // The solid issue asks for >= 0.2 everywhere and >= 0.5 on the disc and the loft; the floors
   // below are the measured minima less about 0.02, so that a change that makes a solid worse

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -600,6 +601,55 @@ void test_planar_faces()
   SWEEP_CHECK(!CGAL::Sweep_3::find_sweep_topology(cylinder).patches.planar_regions_separated);
 }
 
+// The cylinder fit of internal/Cylindrical_regions.h on a family of cylinders (random axes, radii
+// and arcs of 30 to 180 degrees, seeds fixed): from an axis 3 degrees off, the fit finds the
+// axis, the radius and every point on the cylinder to rounding; the normals' turning axis is
+// found for a cylinder's normals and refused for a plane's and for a sphere's.
+void test_cylinder_fit()
+{
+  namespace I = CGAL::Sweep_3::internal;
+  std::mt19937 random(20261218);
+  std::uniform_real_distribution<double> unit(-1, 1), in(0, 1);
+  const auto random_direction = [&] {
+    Eigen::Vector3d d(unit(random), unit(random), unit(random));
+    return Eigen::Vector3d(d.normalized());
+  };
+  for(int k = 0; k < 20; ++k)
+  {
+    const Eigen::Vector3d axis = random_direction(), e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+    const Eigen::Vector3d origin(unit(random), unit(random), unit(random));
+    const double radius = 0.2 + 3 * in(random), arc = (30 + 150 * in(random)) * CGAL_PI / 180, length = 0.5 + in(random);
+    std::vector<Eigen::Vector3d> points, normals;
+    for(int i = 0; i < 200; ++i)
+    {
+      const double t = arc * in(random), h = length * in(random);
+      const Eigen::Vector3d radial = std::cos(t) * e1 + std::sin(t) * e2;
+      points.push_back(origin + h * axis + radius * radial);
+      normals.push_back(radial);
+    }
+    const std::vector<double> weights(normals.size(), 1.);
+    const auto turning = I::turning_axis(normals, weights, 3 * CGAL_PI / 180);
+    SWEEP_CHECK(turning && turning->cross(axis).norm() < 1e-9);
+    const Eigen::Vector3d off = (axis + std::tan(3 * CGAL_PI / 180) * e1).normalized();
+    const auto fitted = I::fit_cylinder(points, off);
+    SWEEP_CHECK(fitted.has_value());
+    SWEEP_CHECK(fitted->axis.cross(axis).norm() < 1e-8);
+    SWEEP_CHECK(std::abs(fitted->radius - radius) < 1e-8 * radius);
+    double worst = 0;
+    for(const Eigen::Vector3d& p : points) worst = std::max(worst, fitted->distance(p));
+    SWEEP_CHECK(worst < 1e-9);
+    // a plane's normals (to 1e-3) do not turn; a sphere's turn about every axis
+    std::vector<Eigen::Vector3d> plane, sphere;
+    for(int i = 0; i < 200; ++i)
+    {
+      plane.push_back((axis + 1e-3 * random_direction()).normalized());
+      sphere.push_back((axis + 0.3 * unit(random) * e1 + 0.3 * unit(random) * e2).normalized());
+    }
+    SWEEP_CHECK(!I::turning_axis(plane, weights, 3 * CGAL_PI / 180));
+    SWEEP_CHECK(!I::turning_axis(sphere, weights, 3 * CGAL_PI / 180));
+  }
+}
+
 // A prism of `polygon` whose section is scaled by `levels[k].second` at height `levels[k].first`:
 // one band of side faces between consecutive levels, fan-triangulated caps.
 Mesh stacked_prism(const Polygon_2& polygon, const std::vector<std::pair<double, double>>& levels)
@@ -673,6 +723,7 @@ int main()
   test_pentagonal_prism();
   test_corner_angle();
   test_planar_faces();
+  test_cylinder_fit();
   test_composite_sides();
   return sweep_test::finish("test_sweep_topology");
 }

@@ -40,7 +40,8 @@ struct Solid_sweep_report
   /// planes) instead of by arc length, because that gave the better layers
   bool levels_by_height = false;
   /// the pass of the recognition that gave the sweep: 0 at sharp edges, 1 with planar regions
-  /// separated, 2 with stacked side faces merged (`find_sweep_topology()`); a later pass is
+  /// separated, 2 with stacked side faces merged, 3 with cylindrical regions separated too
+  /// (`find_sweep_topology()`); a later pass is
   /// tried when the hexahedra of an earlier one do not fill the solid
   int recognition_pass = 0;
   Target_smoothing_report target_smoothing;   ///< whether the target cap was smoothed, and why

@@ -7,7 +7,7 @@ are not one-to-one sweepable and must be refused.
 
 writes DIR/cad_IIII_<kind>.off for the cases I .. I+N-1 and DIR/family.json with their metadata
 (the interface of nonaffine_family.py, whose command line and make_cases() it uses, so that
-benchmark/Sweep_mesher_3/run_nonaffine_family.py --family cad runs them). Case `index` has the kind KINDS[index % 7] and draws every parameter
+benchmark/Sweep_mesher_3/run_nonaffine_family.py --family cad runs them). Case `index` < 1000 has the kind KINDS[index % 7] and draws every parameter
 from random.Random(index). Each part is built with Gmsh's OpenCASCADE kernel as a designer draws
 it (boxes, cylinders, extruded polygons, booleans, then fillets and chamfers on chosen edges):
 
@@ -23,7 +23,10 @@ it (boxes, cylinders, extruded polygons, booleans, then fillets and chamfers on 
 - nut: a 4-8-sided prism with a bore, the bore's edges and the prism's top edges plain,
   filleted or chamfered;
 - not_sweepable: a stepped pin (2-3 radii, the steps filleted or not), a headed bolt, a plate
-  with a boss on top (filleted or not), or a shaft with a cross hole (`sweepable: false`).
+  with a boss on top (filleted or not), or a shaft with a cross hole (`sweepable: false`);
+- curved_panel (the cases from CURVED_FIRST = 1000 on; the seven kinds above cycle below it): a
+  sector of a thick cylindrical shell with 0-2 radial holes, the edges of its outer face, its
+  inner face or both filleted or chamfered (its caps are cylinders, not planes).
 
 Each draw is checked as the bundled parts are (make_cad_parts.py): one OCC volume, its Gmsh
 triangulation (Frontal-Delaunay, size the bounding-box diagonal / 40, 16 elements per 2 pi of
@@ -49,7 +52,12 @@ import make_solids as ms  # noqa: E402
 import nonaffine_family  # noqa: E402
 from nonaffine_family import draw_placement, ensure_gmsh, is_gmsh_error, place_points  # noqa: E402
 
-KINDS = ("filleted_block", "rounded_profile", "holed_plate", "ring", "grooved_shaft", "nut", "not_sweepable")
+# Cases 0, 1, ... cycle through the first seven kinds; from CURVED_FIRST on every case is a
+# curved panel (added later: the first seven keep their indices).
+KINDS = ("filleted_block", "rounded_profile", "holed_plate", "ring", "grooved_shaft", "nut", "not_sweepable",
+         "curved_panel")
+CYCLED_KINDS = KINDS[:7]
+CURVED_FIRST = 1000
 PER_2PI = 16
 SIZE_OVER_DIAGONAL = 40.0
 # Curvature sizing stops at diagonal / 300: a fillet of 0.5 % of the part (the family draws them)
@@ -326,8 +334,58 @@ def not_sweepable(rng):
     return params, False
 
 
+def curved_panel(rng):
+    """A sector of a thick cylindrical shell (a curved cover) with 0-2 radial holes; the edges of
+    its outer face, of its inner face, or of both filleted or chamfered. Its caps are the two
+    cylindrical faces: with rounded edges no sharp edge and no plane bounds the rounded one."""
+    r_in = rng.uniform(1, 3)
+    t = r_in * rng.uniform(0.1, 0.35)
+    r_out = r_in + t
+    angle = math.radians(rng.uniform(40, 150))
+    length = r_in * rng.uniform(0.6, 2.0)
+    shell, _ = occ().cut([(3, occ().addCylinder(0, 0, 0, 0, 0, length, r_out, angle=angle))],
+                         [(3, occ().addCylinder(0, 0, -0.1, 0, 0, length + 0.2, r_in))])
+    v = shell[0][1]
+    occ().rotate([(3, v)], 0, 0, 0, 0, 0, 1, -angle / 2)  # symmetric about +x: the outer face reaches x = r_out
+    edges = {}
+    size = rng.uniform(0.15, 0.45) * t
+    hows = [treatment(rng, 0.2), treatment(rng, 0.5)]
+    rng.shuffle(hows)
+    for radius, how in zip((r_out, r_in), hows):
+        edges["outer" if radius == r_out else "inner"] = how
+        faces = faces_of(v, lambda x0, y0, z0, x1, y1, z1: abs(x1 - radius) < 1e-6 and z1 - z0 > length - 1e-6, "Cylinder")
+        if how == "plain":
+            continue
+        if len(faces) != 1:
+            raise Rejected("%d cylindrical faces at radius %g" % (len(faces), radius))
+        curves = sorted({abs(t) for d, t in gmsh.model.getBoundary([(2, faces[0])], combined=False, oriented=False)})
+        out = (occ().fillet([v], curves, [size]) if how == "fillet"
+               else occ().chamfer([v], curves, [faces[0]] * len(curves), [size] * len(curves)))
+        volumes = [tag for d, tag in out if d == 3]
+        if len(volumes) != 1:
+            raise Rejected("the %s gave %d volumes" % (how, len(volumes)))
+        v = volumes[0]
+    holes = []
+    arc = r_in * angle
+    for _ in range(rng.choice((0, 1, 1, 2))):
+        for _ in range(50):
+            rh = rng.uniform(0.08, 0.2) * min(length, arc)
+            phi = rng.uniform(-angle / 2 + (rh + size + 0.1 * arc) / r_in, angle / 2 - (rh + size + 0.1 * arc) / r_in)
+            z = rng.uniform(rh + size + 0.1 * length, length - rh - size - 0.1 * length)
+            if all(math.dist((phi * r_in, z), (p * r_in, hz)) > 1.6 * (rh + hr) for p, hz, hr in holes):
+                holes.append((phi, z, rh))
+                break
+    if holes:
+        drills = [(3, occ().addCylinder(0.5 * r_in * math.cos(p), 0.5 * r_in * math.sin(p), z,
+                                        r_out * math.cos(p), r_out * math.sin(p), 0, rh)) for p, z, rh in holes]
+        out, _ = occ().cut([(3, v)], drills)
+        v = out[0][1]
+    return dict(inner_radius=r_in, thickness=t, angle_degrees=math.degrees(angle), length=length, edges=edges,
+                edge_size=size, holes=holes), True
+
+
 BUILDERS = dict(filleted_block=filleted_block, rounded_profile=rounded_profile, holed_plate=holed_plate,
-                ring=ring, grooved_shaft=grooved_shaft, nut=nut, not_sweepable=not_sweepable)
+                ring=ring, grooved_shaft=grooved_shaft, nut=nut, not_sweepable=not_sweepable, curved_panel=curved_panel)
 
 
 # --------------------------------------------------------------------------
@@ -335,7 +393,7 @@ BUILDERS = dict(filleted_block=filleted_block, rounded_profile=rounded_profile, 
 # --------------------------------------------------------------------------
 
 def kind_of(index):
-    return KINDS[index % len(KINDS)]
+    return "curved_panel" if index >= CURVED_FIRST else CYCLED_KINDS[index % len(CYCLED_KINDS)]
 
 
 def case_name(index):

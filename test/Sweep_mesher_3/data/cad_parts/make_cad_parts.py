@@ -247,11 +247,34 @@ def nut_filleted_top():
                 per_2pi=cad_family.PER_2PI, min_size_over_diagonal=cad_family.MIN_SIZE_OVER_DIAGONAL)
 
 
+def curved_cover():
+    # A curved cover: a quarter of a thick cylindrical shell (radii 1.5 and 2, 3 long) with a
+    # radial bolt hole, the four edges of its outer face filleted. Swept through its thickness
+    # (the hole allows no other sweep); its outer cap meets the sides through tangent fillets
+    # and is no plane: only cylinder fitting separates it.
+    occ = gmsh.model.occ
+    shell, _ = occ.cut([(3, occ.addCylinder(0, 0, 0, 0, 0, 3, 2.0, angle=math.pi / 2))],
+                       [(3, occ.addCylinder(0, 0, -0.1, 0, 0, 3.2, 1.5))])
+    v = shell[0][1]
+    occ.synchronize()
+    outer = [t for d, t in gmsh.model.getBoundary([(3, v)], oriented=False)
+             if gmsh.model.getType(2, t) == "Cylinder" and occ.getBoundingBox(2, t)[3] > 2.0 - 1e-6]
+    assert len(outer) == 1, outer
+    curves = sorted({abs(t) for d, t in gmsh.model.getBoundary([(2, outer[0])], combined=False, oriented=False)})
+    out = occ.fillet([v], curves, [0.15])
+    v = [t for d, t in out if d == 3][0]
+    c = math.cos(math.pi / 4)
+    occ.cut([(3, v)], [(3, occ.addCylinder(0.5 * c, 0.5 * c, 1.5, 2.5 * c, 2.5 * c, 0, 0.3))])
+    return dict(description="quarter of a cylindrical shell (radii 1.5 and 2, 3 long) with a radial hole (r 0.3), "
+                            "the edges of its outer face filleted (r 0.15)",
+                sweepable=True, hides="tangent fillets merge the outer cylindrical cap with the sides, and no plane bounds it")
+
+
 PARTS = [("slab_filleted_top", slab_filleted_top), ("slab_rounded", slab_rounded),
          ("hex_nut_filleted", lambda: hex_nut("fillet")), ("hex_nut_chamfered", lambda: hex_nut("chamfer")),
          ("bearing_ring", bearing_ring), ("grooved_shaft", grooved_shaft),
          ("bent_sheet_clamp", bent_sheet_clamp), ("chamfered_ring", chamfered_ring), ("bent_handle", bent_handle),
-         ("chamfered_profile", chamfered_profile), ("nut_filleted_top", nut_filleted_top),
+         ("chamfered_profile", chamfered_profile), ("nut_filleted_top", nut_filleted_top), ("curved_cover", curved_cover),
          ("stepped_pin", stepped_pin), ("headed_bolt", headed_bolt), ("filleted_knob", filleted_knob)]
 
 

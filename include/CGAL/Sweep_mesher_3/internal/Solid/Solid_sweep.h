@@ -1956,6 +1956,9 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
 // the hexahedra, a mean of 0.851 instead of 0.934, for 0.3832 instead of 0.3819).
 constexpr double composite_alternative_min_gain = 0.05;
 
+// What the patches of a recognition pass from 2 on separate, for the stage lines.
+inline const char* regions_separated(int pass) { return pass >= 3 ? "planar and cylindrical regions" : "planar regions"; }
+
 template <class Point_3, class Visitor>
 Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const Solid_sweep_settings<Point_3>& settings,
                                        Solid_sweep_report& report, Visitor& visitor)
@@ -1966,6 +1969,7 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
   std::optional<Hexahedral_mesh_3<Point_3>> mesh;
   std::optional<Sweep_error> first_error;
   std::vector<Caps> alternatives; // of the first sweep that reached the composite pass
+  int alternatives_pass = 2;       // the pass whose patches number them (3: cylinders separated)
   double ratio = 1;
   try
   {
@@ -1978,6 +1982,7 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
     if(!may_retry || e.code() == Error_code::CANCELLED || e.code() == Error_code::NOT_SWEEPABLE) throw;
     first_error = e;
   }
+  if(report.recognition_pass == 3) alternatives_pass = 3;
   const auto fills = [](double r) { return std::abs(r - 1) <= mesh_volume_retry_mismatch; };
   // One retry, swept quietly with `later`: `keep_it(retry, its volume ratio, line)` completes the
   // stage line and says whether its mesh replaces the kept one; the stage line is announced.
@@ -2028,19 +2033,21 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
     else if(next_alternative < alternatives.size())
     {
       const Caps caps = alternatives[next_alternative++];
-      later.first_recognition_pass = 2;
+      later.first_recognition_pass = alternatives_pass;
       later.composite_caps = caps;
       line << "; the composite sides' next plausible caps (faces " << caps.first << " and " << caps.second
-           << " with planar regions separated): ";
+           << " with " << regions_separated(alternatives_pass) << " separated): ";
     }
     else break;
-    const auto [succeeded, retry] = retry_with(later, line, alternatives.empty() ? &alternatives : nullptr,
+    const bool first_alternatives = alternatives.empty();
+    const auto [succeeded, retry] = retry_with(later, line, first_alternatives ? &alternatives : nullptr,
                                                [&](const Solid_sweep_report& r, double other_ratio, std::ostringstream& l) {
       l << "faces " << r.source_face << "-" << r.target_face << ", " << std::lround(100 * other_ratio) << " %";
       return !mesh || std::abs(other_ratio - 1) < std::abs(ratio - 1);
     });
     // A recognition that fails has tried the later passes too; after one that succeeds, the
     // pass after the one it reached.
+    if(first_alternatives && !alternatives.empty() && retry.recognition_pass == 3) alternatives_pass = 3;
     if(!alternative) pass = succeeded || retry.recognition_pass >= pass ? retry.recognition_pass + 1 : 3;
   }
   // A composite sweep that fills the solid and still falls short of the optimization's goal may
@@ -2052,13 +2059,13 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
   {
     const Caps caps = alternatives[next_alternative++];
     Solid_sweep_settings<Point_3> later = settings;
-    later.first_recognition_pass = 2;
+    later.first_recognition_pass = alternatives_pass;
     later.composite_caps = caps;
     std::ostringstream line;
     line << std::fixed << std::setprecision(4) << "the mesh falls short of the optimization's goal (min "
          << report.optimization.min_after << ", " << report.optimization.inverted_after
          << " inverted); the composite sides' next plausible caps (faces " << caps.first << " and " << caps.second
-         << " with planar regions separated): ";
+         << " with " << regions_separated(alternatives_pass) << " separated): ";
     retry_with(later, line, nullptr, [&](const Solid_sweep_report& r, double other_ratio, std::ostringstream& l) {
       // Quality is not bought with volume: a filleted ring (the CAD family's case 122) swept
       // radially has 0.36 and -1.1 %, axially 0.53 but -3.9 %.

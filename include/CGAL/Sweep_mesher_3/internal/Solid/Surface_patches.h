@@ -9,6 +9,8 @@
 // loops, their logical sides (split at corners) and the patch across each side.
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Cylindrical_regions.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Planar_regions.h>
 
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Kernel_traits.h>
@@ -128,6 +130,8 @@ struct Surface_patches
   double corner_angle = default_corner_angle;
   /// whether planar regions were separated from their smooth neighbours
   bool planar_regions_separated = false;
+  /// whether cylindrical regions were separated from their smooth neighbours too
+  bool cylindrical_regions_separated = false;
   /// whether side faces stacked along the sweep were merged into composite linking faces
   bool stacked_faces_merged = false;
   /// the edge index map that indexes `edge_is_sharp`
@@ -491,6 +495,10 @@ private:
 /// \param separate_planar_regions whether planar regions that sharp edges do not bound (a planar
 ///        cap meeting its side through a tangent fillet or at a shallow angle) become patches of
 ///        their own (see `internal/Planar_regions.h`)
+/// \param feature_edges edges that split patches whatever their angle
+/// \param separate_cylindrical_regions whether cylindrical regions that neither sharp edges nor
+///        planar regions bound (a cylindrical cap meeting its sides through tangent fillets)
+///        become patches of their own too (see `internal/Cylindrical_regions.h`)
 /// \pre `CGAL::is_closed(mesh)` and `CGAL::is_triangle_mesh(mesh)`
 ///
 /// \sa `find_sweep_topology()`, `nearest_patch()`
@@ -498,7 +506,8 @@ template <class TriangleMesh>
 Surface_patches<TriangleMesh>
 make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default_sharp_edge_angle,
                      double corner_angle = default_corner_angle, bool separate_planar_regions = false,
-                     const Feature_edges<typename Surface_patches<TriangleMesh>::Point_3>& feature_edges = {})
+                     const Feature_edges<typename Surface_patches<TriangleMesh>::Point_3>& feature_edges = {},
+                     bool separate_cylindrical_regions = false)
 {
   CGAL_precondition(CGAL::is_closed(mesh) && CGAL::is_triangle_mesh(mesh));
   auto is_sharp = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
@@ -516,9 +525,11 @@ make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default
   }
   internal::merge_triangle_islands(mesh, is_sharp, patch_id, number_of_patches);
   if(separate_planar_regions) internal::mark_planar_region_borders(mesh, is_sharp, patch_id, number_of_patches);
+  if(separate_cylindrical_regions) internal::mark_cylindrical_region_borders(mesh, is_sharp, patch_id, number_of_patches);
   Surface_patches<TriangleMesh> result = internal::surface_patches_of_sharp_edges(mesh, is_sharp, corner_angle);
   result.sharp_edge_angle = sharp_edge_angle;
   result.planar_regions_separated = separate_planar_regions;
+  result.cylindrical_regions_separated = separate_cylindrical_regions;
   return result;
 }
 

@@ -43,11 +43,11 @@ struct Sweep_topology_options
   Feature_edges<Point_3> feature_edges;
   /// the first pass of `find_sweep_topology()` to try: 0 at sharp edges, 1 with planar regions
   /// separated, 2 with stacked side faces merged (a retry when an earlier pass's sweep gave
-  /// hexahedra that do not fill the solid)
+  /// hexahedra that do not fill the solid), 3 with cylindrical regions separated too
   int first_pass = 0;
-  /// when set, pass 2 tries only this pair (source, target) of caps, by their ids among the
-  /// patches with planar regions separated: one of `Sweep_topology::composite_alternatives` of an
-  /// earlier recognition, tried when its first pair's hexahedra do not fill the solid
+  /// when set, pass 2 (or 3, when `first_pass` is 3) tries only this pair (source, target) of
+  /// caps, by their ids among that pass's patches: one of `Sweep_topology::composite_alternatives`
+  /// of an earlier recognition, tried when its first pair's hexahedra do not fill the solid
   std::optional<std::pair<std::size_t, std::size_t>> composite_caps;
 };
 

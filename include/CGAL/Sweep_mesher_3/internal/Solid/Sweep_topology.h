@@ -288,15 +288,17 @@ constexpr std::size_t max_composite_alternatives = 3;
 // decreasing area, the one merging the fewest chains wins; the other pairs whose merge raises no
 // objection are its `composite_alternatives`, the most plausible by volume first. Nothing when
 // none qualifies; `not_one_to_one` then says why the best-scoring pair of parallel planar caps
-// is no one-to-one sweep when that is the reason (a plane at a third height).
+// is no one-to-one sweep when that is the reason (a plane at a third height). With
+// `separate_cylinders`, on the patches with cylindrical regions separated too.
 template <class TriangleMesh>
 std::optional<Sweep_topology<TriangleMesh>>
 find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
                                        const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options,
-                                       std::string& not_one_to_one)
+                                       std::string& not_one_to_one, bool separate_cylinders = false)
 {
   typedef Surface_patches<TriangleMesh> Patches;
-  const Patches patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true, options.feature_edges);
+  const Patches patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true,
+                                               options.feature_edges, separate_cylinders);
   const auto& P = patches.patches;
   std::optional<std::size_t> named_source, named_target;
   if(options.source_near) named_source = nearest_patch(mesh, patches, *options.source_near);
@@ -372,6 +374,7 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
     Patches composite = surface_patches_of_sharp_edges(mesh, marks, options.corner_angle, &m.merged.vertex_on_merged_chain);
     composite.sharp_edge_angle = options.sharp_edge_angle;
     composite.planar_regions_separated = true;
+    composite.cylindrical_regions_separated = separate_cylinders;
     composite.stacked_faces_merged = true;
     // Merging side faces keeps the caps' triangles together; find their new ids.
     const std::size_t source = composite.patch_of(P[m.pair.source].faces.front());
@@ -389,7 +392,8 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
   if(!best) return best;
   const std::size_t chains = merges[chosen].merged.merged_chains;
   std::ostringstream note;
-  note << "; planar faces separated and side faces stacked along the sweep merged (" << chains << " chain"
+  note << (separate_cylinders ? "; planar and cylindrical faces separated" : "; planar faces separated")
+       << " and side faces stacked along the sweep merged (" << chains << " chain"
        << (chains == 1 ? "" : "s") << " of edges across it)";
   best->description += note.str();
   best->composite_caps = std::make_pair(merges[chosen].pair.source, merges[chosen].pair.target);
@@ -495,10 +499,40 @@ find_sweep_topology(const TriangleMesh& mesh,
     }
   }
   std::string not_one_to_one;
-  if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, not_one_to_one))
+  if(options.first_pass <= 2)
+    if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, not_one_to_one))
+    {
+      topology->pass = 2;
+      return *topology;
+    }
+  // Last, cylindrical faces separated too (a curved cover whose rounded edges hide its outer
+  // cap): only when nothing else qualifies, since a smooth side face may hold cylinder-like
+  // regions. Pairs named by `composite_caps` are ids of this pass only when it was the first.
+  if(!options.composite_caps || options.first_pass == 3)
   {
-    topology->pass = 2;
-    return *topology;
+    if(!options.composite_caps)
+    {
+      try
+      {
+        Sweep_topology<TriangleMesh> topology = internal::find_sweep_topology_of_patches(
+          mesh, options, make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true,
+                                              options.feature_edges, true));
+        topology.description += "; planar and cylindrical faces separated where no sharp edge bounds them";
+        topology.pass = 3;
+        return topology;
+      }
+      catch(const Sweep_error& e)
+      {
+        if(e.code() != Error_code::NOT_SWEEPABLE) throw;
+      }
+    }
+    std::string cylinders_not_one_to_one;
+    if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, cylinders_not_one_to_one, true))
+    {
+      topology->pass = 3;
+      return *topology;
+    }
+    if(not_one_to_one.empty()) not_one_to_one = cylinders_not_one_to_one;
   }
   if(!not_one_to_one.empty()) throw Sweep_error(Error_code::NOT_SWEEPABLE, not_one_to_one);
   if(at_sharp_edges) throw *at_sharp_edges; // the first reason is the one the user can act on
