@@ -2018,6 +2018,9 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
 
   int pass = report.recognition_pass + 1;
   std::size_t next_alternative = 0;
+  // Last, the recognition with cylindrical regions separated, which no earlier pass reaches when
+  // it finds caps (a curved cover without holes: the composite sides give a sweep that fails).
+  bool cylinders_tried = report.recognition_pass == 3;
   while(may_retry && !(mesh && fills(ratio)))
   {
     Solid_sweep_settings<Point_3> later = settings;
@@ -2038,6 +2041,11 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
       line << "; the composite sides' next plausible caps (faces " << caps.first << " and " << caps.second
            << " with " << regions_separated(alternatives_pass) << " separated): ";
     }
+    else if(!cylinders_tried)
+    {
+      later.first_recognition_pass = 3;
+      line << "; recognition from pass 3 (cylindrical regions): ";
+    }
     else break;
     const bool first_alternatives = alternatives.empty();
     const auto [succeeded, retry] = retry_with(later, line, first_alternatives ? &alternatives : nullptr,
@@ -2048,6 +2056,7 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
     // A recognition that fails has tried the later passes too; after one that succeeds, the
     // pass after the one it reached.
     if(first_alternatives && !alternatives.empty() && retry.recognition_pass == 3) alternatives_pass = 3;
+    cylinders_tried = cylinders_tried || later.first_recognition_pass == 3 || retry.recognition_pass == 3;
     if(!alternative) pass = succeeded || retry.recognition_pass >= pass ? retry.recognition_pass + 1 : 3;
   }
   // A composite sweep that fills the solid and still falls short of the optimization's goal may
@@ -2068,10 +2077,14 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
          << " with " << regions_separated(alternatives_pass) << " separated): ";
     retry_with(later, line, nullptr, [&](const Solid_sweep_report& r, double other_ratio, std::ostringstream& l) {
       // Quality is not bought with volume: a filleted ring (the CAD family's case 122) swept
-      // radially has 0.36 and -1.1 %, axially 0.53 but -3.9 %.
+      // radially has 0.36 and -1.1 %, axially 0.53 but -3.9 %. But an optimized mesh that is
+      // still inverted is of no use: one without, that fills the solid, replaces it (a curved
+      // panel whose inner edges are filleted, swept along its axis with 9 inverted, through its
+      // thickness with none, 0.295, 97.9 % of the volume).
       const double volume_loss = std::abs(other_ratio - 1) - std::abs(ratio - 1);
       const Sweep_figures kept = Sweep_figures::after(report.optimization), tried = Sweep_figures::after(r.optimization);
-      const double max_volume_loss = max_volume_loss_for_a_better_mesh(kept);
+      const double max_volume_loss =
+        kept.inverted > 0 && tried.inverted == 0 ? HUGE_VAL : max_volume_loss_for_a_better_mesh(kept);
       l << "faces " << r.source_face << "-" << r.target_face << ", min " << r.optimization.min_after << ", "
         << r.optimization.inverted_after << " inverted, " << std::setprecision(1) << 100 * other_ratio << " %"
         << (volume_loss > max_volume_loss ? " (too much of the volume lost)" : "");
