@@ -599,6 +599,11 @@ void test_planar_faces()
   // A solid that sharp edges already split keeps its faces: no retry.
   const Mesh cylinder = prism(regular_polygon(24, 1), 2, 2);
   SWEEP_CHECK(!CGAL::Sweep_3::find_sweep_topology(cylinder).patches.planar_regions_separated);
+  // Its side is a row of 24 exactly planar strips, each 4 % of the area, whose vertices all lie
+  // on their borders: facets of a curved face, not planes; only the caps and the side are faces.
+  const auto strips = CGAL::Sweep_3::make_surface_patches(cylinder, CGAL::Sweep_3::default_sharp_edge_angle,
+                                                          CGAL::Sweep_3::default_corner_angle, true);
+  SWEEP_CHECK(strips.patches.size() == 3);
 }
 
 // The cylinder fit of internal/Cylindrical_regions.h on a family of cylinders (random axes, radii

@@ -47,3 +47,18 @@ if(TARGET sweep_mesh)
             --min-scaled-jacobian 0.28)
   set_tests_properties(cad_family_poor_layers PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()
+
+# cad_family_curved_panels: curved panels (cases from 1000 on: a sector of a thick cylindrical
+# shell, 0-2 radial holes, the edges of its outer, inner or both faces rounded), all refused
+# before session 20. 1021 and 1036 (outer edges filleted) are found only with cylindrical regions
+# separated (recognition pass 3; measured 0.520, 0.542); 1014 (outer edges chamfered, a hole) was
+# refused at the planar regions, which took each triangle strip of its plain inner cylinder for a
+# plane (0.446 since a planar region needs a vertex inside it); 1037 (inner edges filleted) was
+# written with 9 inverted hexahedra swept along its axis, and is swept through its thickness
+# (0.295, volume -2.3 %).
+if(TARGET sweep_mesh)
+  add_test(NAME cad_family_curved_panels
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmark/Sweep_mesher_3/run_nonaffine_family.py
+            --family cad --sweep-mesh $<TARGET_FILE:sweep_mesh> --indices 1014,1021,1036,1037 --jobs 1 --check)
+  set_tests_properties(cad_family_curved_panels PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()

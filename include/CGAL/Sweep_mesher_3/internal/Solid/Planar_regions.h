@@ -37,6 +37,9 @@ constexpr double planar_region_distance = 1e-4;
 // Regions under this fraction of the surface's area are not separated (a few coplanar
 // triangles of a curved face).
 constexpr double planar_region_min_area = 0.01;
+// A region whose vertices leave its plane by more than this fraction of the tolerance is a facet
+// of a curved face.
+constexpr double planar_region_max_rounding = 0.5;
 
 /// Marks as sharp the border edges of the planar regions of `mesh` that are smaller than the
 /// patch they lie in (`patch_id`, faces between sharp edges); returns how many were separated.
@@ -77,6 +80,22 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
   std::sort(all_faces.begin(), all_faces.end(),
             [&](face_descriptor f, face_descriptor g) { return area[get(face_index, f)] > area[get(face_index, g)]; });
   std::vector<int> region(bound, -1);
+  // A facet of a curved face is no plane a designer drew: a cylinder triangulated between its
+  // generator lines is a row of strips, each exactly planar, whose triangles all touch its two
+  // long borders (a 40 degree sector of a shell had 25 such strips over 1 % of the area each,
+  // neighbours within 10 degrees: "a plane parallel to the caps at a third height"). A planar
+  // CAD face triangulated has vertices inside it.
+  const auto has_inner_vertex = [&](const std::vector<face_descriptor>& members, int r) {
+    for(face_descriptor f : members)
+      for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+      {
+        bool inner = true;
+        for(auto h : halfedges_around_target(halfedge(v, mesh), mesh))
+          if(is_border(h, mesh) || region[get(face_index, face(h, mesh))] != r) { inner = false; break; }
+        if(inner) return true;
+      }
+    return false;
+  };
   std::size_t separated = 0;
   int regions = 0;
   for(face_descriptor seed : all_faces)
@@ -121,6 +140,16 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
     }
     const double whole = patch_area[get(patch_id, seed)];
     if(region_area < planar_region_min_area * total_area || region_area >= whole * (1 - 1e-9)) continue;
+    if(!has_inner_vertex(members, r)) continue;
+    // A facet of a large curved face grows until its far vertices reach the tolerance or its
+    // normals turn by the angle: its vertices leave the plane by a good part of the tolerance
+    // (the strips of a finely meshed shell of radius 1.8: 0.98 to 1.43 of it); a CAD plane's
+    // only by the rounding (bundled parts as float STL 1000 sizes away: at most 0.23).
+    double off_plane = 0;
+    for(face_descriptor f : members)
+      for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+        off_plane = (std::max)(off_plane, std::abs((point(v) - origin).dot(n)));
+    if(off_plane > planar_region_max_rounding * tolerance) continue;
     ++separated;
     for(face_descriptor f : members)
       for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
