@@ -18,7 +18,9 @@ import vtk
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PARTS_DIR = os.path.normpath(os.path.join(HERE, "..", "..", "test", "Sweep_mesher_3", "data", "cad_parts"))
-PARTS = ["slab_rounded", "hex_nut_chamfered", "grooved_shaft", "stepped_pin"]
+PARTS = ["slab_rounded", "hex_nut_chamfered", "grooved_shaft", "curved_cover", "stepped_pin"]
+# Where each part is seen from (default (1, -1.6, 1.1)); the cover from outside its outer cap.
+VIEW_FROM = {"curved_cover": (2.2, 1.2, 1.1)}
 LINKING = [(0.55, 0.75, 0.55), (0.75, 0.8, 0.6), (0.5, 0.65, 0.65), (0.7, 0.7, 0.5), (0.6, 0.8, 0.75)]
 UNASSIGNED = [(0.9, 0.6, 0.2), (0.3, 0.7, 0.9), (0.8, 0.3, 0.6), (0.5, 0.8, 0.3), (0.9, 0.85, 0.3)]
 
@@ -69,7 +71,7 @@ def main():
             renderer.SetBackground(1, 1, 1)
             renderer.AddActor(actor)
             camera = renderer.GetActiveCamera()
-            camera.SetPosition(1, -1.6, 1.1)
+            camera.SetPosition(*VIEW_FROM.get(name, (1, -1.6, 1.1)))
             camera.SetFocalPoint(0, 0, 0)
             camera.SetViewUp(0, 0, 1)
             renderer.ResetCamera()
