@@ -13,6 +13,8 @@
 // gets its border marked as sharp. A fillet meets the cylinder tangentially but on another axis
 // or radius: its first vertices leave the cylinder by far more than the tolerance.
 
+#include <CGAL/Sweep_mesher_3/internal/Solid/Triangle_geometry.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
@@ -154,34 +156,13 @@ std::size_t mark_cylindrical_region_borders(const TriangleMesh& mesh, EdgeIsShar
                                             std::size_t number_of_patches)
 {
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
-  const auto vpm = get(CGAL::vertex_point, mesh);
-  const auto point = [&](auto v) {
-    const auto& p = get(vpm, v);
-    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
-  const auto face_index = CGAL::get_initialized_face_index_map(mesh);
-  std::vector<face_descriptor> all_faces(faces(mesh).begin(), faces(mesh).end());
-  std::size_t bound = 0;
-  for(face_descriptor f : all_faces) bound = (std::max)(bound, std::size_t(get(face_index, f)) + 1);
-  std::vector<Eigen::Vector3d> normal(bound);
-  std::vector<std::array<Eigen::Vector3d, 3>> corners(bound);
-  std::vector<double> area(bound, 0.);
-  std::vector<double> patch_area(number_of_patches, 0.);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
-  double total_area = 0;
-  for(face_descriptor f : all_faces)
-  {
-    const auto h = halfedge(f, mesh);
-    const std::size_t i = get(face_index, f);
-    corners[i] = {point(source(h, mesh)), point(target(h, mesh)), point(target(next(h, mesh), mesh))};
-    const Eigen::Vector3d n = (corners[i][1] - corners[i][0]).cross(corners[i][2] - corners[i][0]);
-    area[i] = 0.5 * n.norm();
-    normal[i] = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
-    patch_area[get(patch_id, f)] += area[i];
-    total_area += area[i];
-    for(const Eigen::Vector3d& p : corners[i]) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-  }
-  const double diagonal = (hi - lo).norm();
+  const Triangle_geometry<TriangleMesh> triangles(mesh, patch_id, number_of_patches);
+  const auto& normal = triangles.normal;
+  const auto& corners = triangles.corners;
+  const auto& area = triangles.area;
+  const auto face_index = triangles.face_index;
+  const std::size_t bound = triangles.bound();
+  const double diagonal = triangles.diagonal;
   const double tolerance = cylindrical_region_distance * diagonal;
   const double max_tilt = std::sin(cylindrical_region_max_normal_tilt * CGAL_PI / 180.);
   const double min_radial = std::cos(cylindrical_region_max_normal_tilt * CGAL_PI / 180.);
@@ -201,20 +182,17 @@ std::size_t mark_cylindrical_region_borders(const TriangleMesh& mesh, EdgeIsShar
   // The sign of the normal against the radial direction (+1: outside of a cylinder, -1: a bore).
   const auto fits = [&](const Fitted_cylinder& c, std::size_t i, double side) {
     if(std::abs(normal[i].dot(c.axis)) > max_tilt) return false;
-    const Eigen::Vector3d centroid = (corners[i][0] + corners[i][1] + corners[i][2]) / 3;
-    if(side * normal[i].dot(c.radial(centroid)) < min_radial) return false;
+    if(side * normal[i].dot(c.radial(triangles.centroid(i))) < min_radial) return false;
     for(const Eigen::Vector3d& p : corners[i])
       if(c.distance(p) > tolerance) return false;
     return true;
   };
 
-  std::sort(all_faces.begin(), all_faces.end(),
-            [&](face_descriptor f, face_descriptor g) { return area[get(face_index, f)] > area[get(face_index, g)]; });
   std::vector<int> region(bound, -1);
   std::vector<char> in_near(bound, 0); // cleared after each seed through its neighbourhood
   std::size_t separated = 0;
   int regions = 0;
-  for(face_descriptor seed : all_faces)
+  for(face_descriptor seed : triangles.faces_by_area)
   {
     const std::size_t s = get(face_index, seed);
     if(region[s] >= 0 || normal[s].squaredNorm() == 0) continue;
@@ -241,8 +219,7 @@ std::size_t mark_cylindrical_region_borders(const TriangleMesh& mesh, EdgeIsShar
     if(!axis) continue;
     std::optional<Fitted_cylinder> cylinder = fit_cylinder(points_of(near), *axis);
     if(!cylinder || cylinder->radius > cylinder_max_radius * diagonal) continue;
-    const Eigen::Vector3d seed_centroid = (corners[s][0] + corners[s][1] + corners[s][2]) / 3;
-    const double side = normal[s].dot(cylinder->radial(seed_centroid)) > 0 ? 1. : -1.;
+    const double side = normal[s].dot(cylinder->radial(triangles.centroid(s))) > 0 ? 1. : -1.;
     bool all_fit = true;
     for(face_descriptor f : near) all_fit = all_fit && fits(*cylinder, get(face_index, f), side);
     if(!all_fit) continue;
@@ -290,8 +267,8 @@ std::size_t mark_cylindrical_region_borders(const TriangleMesh& mesh, EdgeIsShar
     }
     double region_area = 0;
     for(face_descriptor f : members) region_area += area[get(face_index, f)];
-    const double whole = patch_area[get(patch_id, seed)];
-    if(region_area < cylindrical_region_min_area * total_area || region_area >= whole * (1 - 1e-9)) continue;
+    const double whole = triangles.patch_area[get(patch_id, seed)];
+    if(region_area < cylindrical_region_min_area * triangles.total_area || region_area >= whole * (1 - 1e-9)) continue;
     ++separated;
     for(face_descriptor f : members)
       for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))

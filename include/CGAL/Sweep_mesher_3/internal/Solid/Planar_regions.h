@@ -10,6 +10,8 @@
 // region's and its vertices lie on the region's plane (refitted as it grows); a region large
 // enough, and smaller than the sharp-edge patch it lies in, gets its border marked as sharp.
 
+#include <CGAL/Sweep_mesher_3/internal/Solid/Triangle_geometry.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
@@ -48,38 +50,13 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
                                        std::size_t number_of_patches)
 {
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
-  const auto vpm = get(CGAL::vertex_point, mesh);
-  const auto point = [&](auto v) {
-    const auto& p = get(vpm, v);
-    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
-  const auto face_index = CGAL::get_initialized_face_index_map(mesh);
-  std::vector<face_descriptor> all_faces(faces(mesh).begin(), faces(mesh).end());
-  std::size_t bound = 0;
-  for(face_descriptor f : all_faces) bound = (std::max)(bound, std::size_t(get(face_index, f)) + 1);
-  std::vector<Eigen::Vector3d> normal(bound);
-  std::vector<double> area(bound, 0.);
-  std::vector<double> patch_area(number_of_patches, 0.);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
-  double total_area = 0;
-  for(face_descriptor f : all_faces)
-  {
-    const auto h = halfedge(f, mesh);
-    const Eigen::Vector3d a = point(source(h, mesh)), b = point(target(h, mesh)), c = point(target(next(h, mesh), mesh));
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    const std::size_t i = get(face_index, f);
-    area[i] = 0.5 * n.norm();
-    normal[i] = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
-    patch_area[get(patch_id, f)] += area[i];
-    total_area += area[i];
-    for(const Eigen::Vector3d& p : {a, b, c}) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-  }
-  const double tolerance = planar_region_distance * (hi - lo).norm();
+  const Triangle_geometry<TriangleMesh> triangles(mesh, patch_id, number_of_patches);
+  const auto& normal = triangles.normal;
+  const auto& area = triangles.area;
+  const double tolerance = planar_region_distance * triangles.diagonal;
   const double cos_max = std::cos(planar_region_max_angle * CGAL_PI / 180.);
 
-  std::sort(all_faces.begin(), all_faces.end(),
-            [&](face_descriptor f, face_descriptor g) { return area[get(face_index, f)] > area[get(face_index, g)]; });
-  std::vector<int> region(bound, -1);
+  std::vector<int> region(triangles.bound(), -1);
   // A facet of a curved face is no plane a designer drew: a cylinder triangulated between its
   // generator lines is a row of strips, each exactly planar, whose triangles all touch its two
   // long borders (a 40 degree sector of a shell had 25 such strips over 1 % of the area each,
@@ -91,27 +68,28 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
       {
         bool inner = true;
         for(auto h : halfedges_around_target(halfedge(v, mesh), mesh))
-          if(is_border(h, mesh) || region[get(face_index, face(h, mesh))] != r) { inner = false; break; }
+          if(is_border(h, mesh) || region[triangles.index(face(h, mesh))] != r) { inner = false; break; }
         if(inner) return true;
       }
     return false;
   };
   std::size_t separated = 0;
   int regions = 0;
-  for(face_descriptor seed : all_faces)
+  for(face_descriptor seed : triangles.faces_by_area)
   {
-    const std::size_t s = get(face_index, seed);
+    const std::size_t s = triangles.index(seed);
     if(region[s] >= 0 || normal[s].squaredNorm() == 0) continue;
     const int r = regions++;
     // The plane is refitted as the region grows (area-weighted normal and centroid): the seed's
     // own normal, rounded with its vertices, tilts by noise / its size, which carried across a
     // whole face leaves its far end off the plane.
-    const auto centroid_of = [&](face_descriptor f) {
-      const auto h = halfedge(f, mesh);
-      return Eigen::Vector3d((point(source(h, mesh)) + point(target(h, mesh)) + point(target(next(h, mesh), mesh))) / 3);
+    Eigen::Vector3d normal_sum = area[s] * normal[s], centroid_sum = area[s] * triangles.centroid(s);
+    Eigen::Vector3d n = normal[s], origin = triangles.centroid(s);
+    const auto off_plane = [&](std::size_t i) {
+      double farthest = 0;
+      for(const Eigen::Vector3d& p : triangles.corners[i]) farthest = (std::max)(farthest, std::abs((p - origin).dot(n)));
+      return farthest;
     };
-    Eigen::Vector3d normal_sum = area[s] * normal[s], centroid_sum = area[s] * centroid_of(seed);
-    Eigen::Vector3d n = normal[s], origin = centroid_of(seed);
     std::vector<face_descriptor> members = {seed}, stack = {seed};
     region[s] = r;
     double region_area = area[s];
@@ -123,37 +101,32 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
       {
         if(get(is_sharp, edge(h, mesh))) continue;
         const face_descriptor g = face(opposite(h, mesh), mesh);
-        const std::size_t j = get(face_index, g);
-        if(region[j] >= 0 || normal[j].dot(n) < cos_max) continue;
-        const auto hg = halfedge(g, mesh);
-        const auto off_plane = [&](auto v) { return std::abs((point(v) - origin).dot(n)) > tolerance; };
-        if(off_plane(source(hg, mesh)) || off_plane(target(hg, mesh)) || off_plane(target(next(hg, mesh), mesh))) continue;
+        const std::size_t j = triangles.index(g);
+        if(region[j] >= 0 || normal[j].dot(n) < cos_max || off_plane(j) > tolerance) continue;
         region[j] = r;
         region_area += area[j];
         normal_sum += area[j] * normal[j];
-        centroid_sum += area[j] * centroid_of(g);
+        centroid_sum += area[j] * triangles.centroid(j);
         n = normal_sum.normalized();
         origin = centroid_sum / region_area;
         members.push_back(g);
         stack.push_back(g);
       }
     }
-    const double whole = patch_area[get(patch_id, seed)];
-    if(region_area < planar_region_min_area * total_area || region_area >= whole * (1 - 1e-9)) continue;
+    const double whole = triangles.patch_area[get(patch_id, seed)];
+    if(region_area < planar_region_min_area * triangles.total_area || region_area >= whole * (1 - 1e-9)) continue;
     if(!has_inner_vertex(members, r)) continue;
     // A facet of a large curved face grows until its far vertices reach the tolerance or its
     // normals turn by the angle: its vertices leave the plane by a good part of the tolerance
     // (the strips of a finely meshed shell of radius 1.8: 0.98 to 1.43 of it); a CAD plane's
     // only by the rounding (bundled parts as float STL 1000 sizes away: at most 0.23).
-    double off_plane = 0;
-    for(face_descriptor f : members)
-      for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
-        off_plane = (std::max)(off_plane, std::abs((point(v) - origin).dot(n)));
-    if(off_plane > planar_region_max_rounding * tolerance) continue;
+    double farthest = 0;
+    for(face_descriptor f : members) farthest = (std::max)(farthest, off_plane(triangles.index(f)));
+    if(farthest > planar_region_max_rounding * tolerance) continue;
     ++separated;
     for(face_descriptor f : members)
       for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
-        if(region[get(face_index, face(opposite(h, mesh), mesh))] != r) put(is_sharp, edge(h, mesh), true);
+        if(region[triangles.index(face(opposite(h, mesh), mesh))] != r) put(is_sharp, edge(h, mesh), true);
   }
   return separated;
 }
