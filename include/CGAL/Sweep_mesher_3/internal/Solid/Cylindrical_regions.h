@@ -29,6 +29,8 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
