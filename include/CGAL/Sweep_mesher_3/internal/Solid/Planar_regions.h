@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -40,8 +41,10 @@ constexpr double planar_region_distance = 1e-4;
 // triangles of a curved face).
 constexpr double planar_region_min_area = 0.01;
 // A region whose vertices leave its plane by more than this fraction of the tolerance is a facet
-// of a curved face.
+// of a curved face; so is one without a vertex inside it that meets another large region across
+// a smooth edge at under this angle (in degrees).
 constexpr double planar_region_max_rounding = 0.5;
+constexpr double planar_region_max_strip_angle = 30.0;
 
 /// Marks as sharp the border edges of the planar regions of `mesh` that are smaller than the
 /// patch they lie in (`patch_id`, faces between sharp edges); returns how many were separated.
@@ -60,8 +63,7 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
   // A facet of a curved face is no plane a designer drew: a cylinder triangulated between its
   // generator lines is a row of strips, each exactly planar, whose triangles all touch its two
   // long borders (a 40 degree sector of a shell had 25 such strips over 1 % of the area each,
-  // neighbours within 10 degrees: "a plane parallel to the caps at a third height"). A planar
-  // CAD face triangulated has vertices inside it.
+  // neighbours within 10 degrees: "a plane parallel to the caps at a third height").
   const auto has_inner_vertex = [&](const std::vector<face_descriptor>& members, int r) {
     for(face_descriptor f : members)
       for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
@@ -73,13 +75,15 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
       }
     return false;
   };
-  std::size_t separated = 0;
   int regions = 0;
+  std::vector<char> large; // by region: large enough, not the whole face, flat to rounding
+  std::vector<std::pair<int, std::vector<face_descriptor>>> candidates; // those, with their triangles
   for(face_descriptor seed : triangles.faces_by_area)
   {
     const std::size_t s = triangles.index(seed);
     if(region[s] >= 0 || normal[s].squaredNorm() == 0) continue;
     const int r = regions++;
+    large.push_back(0);
     // The plane is refitted as the region grows (area-weighted normal and centroid): the seed's
     // own normal, rounded with its vertices, tilts by noise / its size, which carried across a
     // whole face leaves its far end off the plane.
@@ -115,7 +119,6 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
     }
     const double whole = triangles.patch_area[get(patch_id, seed)];
     if(region_area < planar_region_min_area * triangles.total_area || region_area >= whole * (1 - 1e-9)) continue;
-    if(!has_inner_vertex(members, r)) continue;
     // A facet of a large curved face grows until its far vertices reach the tolerance or its
     // normals turn by the angle: its vertices leave the plane by a good part of the tolerance
     // (the strips of a finely meshed shell of radius 1.8: 0.98 to 1.43 of it); a CAD plane's
@@ -123,6 +126,29 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
     double farthest = 0;
     for(face_descriptor f : members) farthest = (std::max)(farthest, off_plane(triangles.index(f)));
     if(farthest > planar_region_max_rounding * tolerance) continue;
+    large[r] = 1;
+    candidates.push_back({r, std::move(members)});
+  }
+  // A strip of a curved face (no vertex inside it) lies between other strips, large regions
+  // across smooth edges at the facet angle; a plane triangulated without inner vertices (a box
+  // face of two triangles, a cap fanned from its border) meets the side faces, whose regions are
+  // small, or other planes at a crease.
+  const double cos_strip = std::cos(planar_region_max_strip_angle * CGAL_PI / 180.);
+  std::size_t separated = 0;
+  for(const auto& [r, members] : candidates)
+  {
+    if(!has_inner_vertex(members, r))
+    {
+      bool between_strips = false;
+      for(face_descriptor f : members)
+        for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
+        {
+          const std::size_t i = triangles.index(f), j = triangles.index(face(opposite(h, mesh), mesh));
+          between_strips = between_strips || (region[j] != r && region[j] >= 0 && !get(is_sharp, edge(h, mesh)) &&
+                                              large[region[j]] && normal[i].dot(normal[j]) > cos_strip);
+        }
+      if(between_strips) continue;
+    }
     ++separated;
     for(face_descriptor f : members)
       for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))

@@ -132,6 +132,8 @@ struct Surface_patches
   bool planar_regions_separated = false;
   /// whether cylindrical regions were separated from their smooth neighbours too
   bool cylindrical_regions_separated = false;
+  /// how many cylindrical regions that pass separated (0 when none or not asked)
+  std::size_t cylindrical_regions = 0;
   /// whether side faces stacked along the sweep were merged into composite linking faces
   bool stacked_faces_merged = false;
   /// the edge index map that indexes `edge_is_sharp`
@@ -525,11 +527,13 @@ make_surface_patches(const TriangleMesh& mesh, double sharp_edge_angle = default
   }
   internal::merge_triangle_islands(mesh, is_sharp, patch_id, number_of_patches);
   if(separate_planar_regions) internal::mark_planar_region_borders(mesh, is_sharp, patch_id, number_of_patches);
-  if(separate_cylindrical_regions) internal::mark_cylindrical_region_borders(mesh, is_sharp, patch_id, number_of_patches);
+  const std::size_t cylindrical_regions =
+    separate_cylindrical_regions ? internal::mark_cylindrical_region_borders(mesh, is_sharp, patch_id, number_of_patches) : 0;
   Surface_patches<TriangleMesh> result = internal::surface_patches_of_sharp_edges(mesh, is_sharp, corner_angle);
   result.sharp_edge_angle = sharp_edge_angle;
   result.planar_regions_separated = separate_planar_regions;
   result.cylindrical_regions_separated = separate_cylindrical_regions;
+  result.cylindrical_regions = cylindrical_regions;
   return result;
 }
 

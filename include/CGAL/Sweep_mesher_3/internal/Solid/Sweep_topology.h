@@ -507,16 +507,21 @@ find_sweep_topology(const TriangleMesh& mesh,
     }
   // Last, cylindrical faces separated too (a curved cover whose rounded edges hide its outer
   // cap): only when nothing else qualifies, since a smooth side face may hold cylinder-like
-  // regions. Pairs named by `composite_caps` are ids of this pass only when it was the first.
+  // regions, and only when some cylindrical region is separated (else its faces are the
+  // composite pass's: a stepped pin of 273k triangles was refused 0.6 s later for nothing). Pairs
+  // named by `composite_caps` are ids of this pass only when it was the first.
+  std::optional<Surface_patches<TriangleMesh>> with_cylinders;
   if(!options.composite_caps || options.first_pass == 3)
+    with_cylinders = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true,
+                                          options.feature_edges, true);
+  if(with_cylinders && with_cylinders->cylindrical_regions > 0)
   {
     if(!options.composite_caps)
     {
       try
       {
-        Sweep_topology<TriangleMesh> topology = internal::find_sweep_topology_of_patches(
-          mesh, options, make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true,
-                                              options.feature_edges, true));
+        Sweep_topology<TriangleMesh> topology =
+          internal::find_sweep_topology_of_patches(mesh, options, std::move(*with_cylinders));
         topology.description += "; planar and cylindrical faces separated where no sharp edge bounds them";
         topology.pass = 3;
         return topology;
