@@ -41,8 +41,8 @@ constexpr double planar_region_distance = 1e-4;
 // triangles of a curved face).
 constexpr double planar_region_min_area = 0.01;
 // A region whose vertices leave its plane by more than this fraction of the tolerance is a facet
-// of a curved face; so is one without a vertex inside it that meets another large region across
-// a smooth edge at under this angle (in degrees).
+// of a curved face; so is one without a vertex inside it that meets another region across a
+// smooth edge at under this angle (in degrees).
 constexpr double planar_region_max_rounding = 0.5;
 constexpr double planar_region_max_strip_angle = 30.0;
 
@@ -76,14 +76,13 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
     return false;
   };
   int regions = 0;
-  std::vector<char> large; // by region: large enough, not the whole face, flat to rounding
-  std::vector<std::pair<int, std::vector<face_descriptor>>> candidates; // those, with their triangles
+  // the regions large enough, not the whole face and flat to rounding, with their triangles
+  std::vector<std::pair<int, std::vector<face_descriptor>>> candidates;
   for(face_descriptor seed : triangles.faces_by_area)
   {
     const std::size_t s = triangles.index(seed);
     if(region[s] >= 0 || normal[s].squaredNorm() == 0) continue;
     const int r = regions++;
-    large.push_back(0);
     // The plane is refitted as the region grows (area-weighted normal and centroid): the seed's
     // own normal, rounded with its vertices, tilts by noise / its size, which carried across a
     // whole face leaves its far end off the plane.
@@ -126,13 +125,11 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
     double farthest = 0;
     for(face_descriptor f : members) farthest = (std::max)(farthest, off_plane(triangles.index(f)));
     if(farthest > planar_region_max_rounding * tolerance) continue;
-    large[r] = 1;
     candidates.push_back({r, std::move(members)});
   }
-  // A strip of a curved face (no vertex inside it) lies between other strips, large regions
-  // across smooth edges at the facet angle; a plane triangulated without inner vertices (a box
-  // face of two triangles, a cap fanned from its border) meets the side faces, whose regions are
-  // small, or other planes at a crease.
+  // A strip of a curved face (no vertex inside it) meets the next strip across a smooth edge at
+  // the facet angle; a plane triangulated without inner vertices (a box face of two triangles at
+  // --sharp-angle 100) meets its neighbours at a crease.
   const double cos_strip = std::cos(planar_region_max_strip_angle * CGAL_PI / 180.);
   std::size_t separated = 0;
   for(const auto& [r, members] : candidates)
@@ -144,8 +141,8 @@ std::size_t mark_planar_region_borders(const TriangleMesh& mesh, EdgeIsSharpMap 
         for(auto h : halfedges_around_face(halfedge(f, mesh), mesh))
         {
           const std::size_t i = triangles.index(f), j = triangles.index(face(opposite(h, mesh), mesh));
-          between_strips = between_strips || (region[j] != r && region[j] >= 0 && !get(is_sharp, edge(h, mesh)) &&
-                                              large[region[j]] && normal[i].dot(normal[j]) > cos_strip);
+          between_strips = between_strips ||
+                           (region[j] != r && !get(is_sharp, edge(h, mesh)) && normal[i].dot(normal[j]) > cos_strip);
         }
       if(between_strips) continue;
     }
