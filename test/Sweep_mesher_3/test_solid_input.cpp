@@ -6,6 +6,7 @@
 #undef NDEBUG
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Sweep_mesher_3/Solid_input.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include "sweep_test_checks.h"
 
@@ -18,6 +19,8 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -485,6 +488,19 @@ void test_every_format()
   Mesh mesh;
   const S3::Solid_input_report r = expect_solid(write("prism_inward.stl", binary_stl_bytes(reversed(s))), mesh);
   SWEEP_CHECK(r.reoriented);
+
+  // A facet written twice (once reversed) in STL: the two become one face once their corners
+  // are merged, and the repeated one is removed.
+  Soup twice = s;
+  twice.faces.push_back(twice.faces[5]);
+  std::reverse(twice.faces.back().begin(), twice.faces.back().end());
+  for(const bool binary : {true, false})
+  {
+    const S3::Solid_input_report t = expect_solid(
+      write(binary ? "prism_twice.stl" : "prism_twice_ascii.stl", binary ? binary_stl_bytes(twice) : ascii_stl_text(twice)), mesh);
+    SWEEP_CHECK(t.removed_duplicate_faces == 1 && t.merged_duplicate_vertices == 0);
+    SWEEP_CHECK(t.number_of_input_faces == s.faces.size() + 1 && t.number_of_faces == s.faces.size());
+  }
   SWEEP_CHECK_NEAR(r.volume, exact, 1e-12 * exact);
 }
 
@@ -862,6 +878,138 @@ void test_memory_ceiling()
   }
 }
 
+// ---------------------------------------------------------------- self-intersection test
+
+// The surface of the cube [0,n]^3, each side an n x n grid of unit squares split in two: exact
+// integer coordinates, so that a vertex moved within its side keeps the side exactly planar.
+Mesh grid_box(int n)
+{
+  Mesh m;
+  std::map<std::array<int, 3>, Mesh::Vertex_index> at;
+  const auto vertex = [&](std::array<int, 3> p) {
+    const auto found = at.find(p);
+    if(found != at.end()) return found->second;
+    return at[p] = m.add_vertex(Point_3(p[0], p[1], p[2]));
+  };
+  for(int axis = 0; axis < 3; ++axis)
+    for(int level : {0, n})
+      for(int i = 0; i < n; ++i)
+        for(int j = 0; j < n; ++j)
+        {
+          std::array<Mesh::Vertex_index, 4> q;
+          const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+          for(int c = 0; c < 4; ++c)
+          {
+            std::array<int, 3> p;
+            p[axis] = level;
+            p[(axis + 1) % 3] = i + di[c];
+            p[(axis + 2) % 3] = j + dj[c];
+            q[c] = vertex(p);
+          }
+          if(level == 0) std::swap(q[1], q[3]); // outward
+          m.add_face(q[0], q[1], q[2]);
+          m.add_face(q[0], q[2], q[3]);
+        }
+  return m;
+}
+
+// A cylinder of radius 1 and height 2, `around` x `rows` quads split in two, fans on the caps.
+Mesh grid_cylinder(int around, int rows)
+{
+  Mesh m;
+  std::vector<Mesh::Vertex_index> ring;
+  for(int r = 0; r <= rows; ++r)
+    for(int a = 0; a < around; ++a)
+    {
+      const double t = 2 * CGAL_PI * a / around;
+      ring.push_back(m.add_vertex(Point_3(std::cos(t), std::sin(t), 2.0 * r / rows)));
+    }
+  const auto at = [&](int r, int a) { return ring[r * around + (a % around)]; };
+  for(int r = 0; r < rows; ++r)
+    for(int a = 0; a < around; ++a)
+    {
+      m.add_face(at(r, a), at(r, a + 1), at(r + 1, a + 1));
+      m.add_face(at(r, a), at(r + 1, a + 1), at(r + 1, a));
+    }
+  const Mesh::Vertex_index bottom = m.add_vertex(Point_3(0, 0, 0)), top = m.add_vertex(Point_3(0, 0, 2));
+  for(int a = 0; a < around; ++a)
+  {
+    m.add_face(bottom, at(0, a + 1), at(0, a));
+    m.add_face(top, at(rows, a), at(rows, a + 1));
+  }
+  return m;
+}
+
+// internal::surface_self_intersects() (the validation's test) answers as PMP::does_self_intersect()
+// on a family of damaged surfaces: vertices of a grid box moved within their side by multiples of
+// a quarter (exactly coplanar folds and overlaps) or out of it, vertices of a cylinder moved a
+// little, a lot, or through the opposite wall. Seeds fixed; both answers must be common.
+void test_self_intersection_family()
+{
+  std::mt19937 random(20261218);
+  const auto unit = [&random]() { return double(random()) / 4294967296.0; }; // [0, 1), same on every platform
+  std::size_t intersecting = 0, cases = 0, disagreements = 0;
+  for(int c = 0; c < 240; ++c)
+  {
+    Mesh m = c % 2 == 0 ? grid_box(6 + c % 5) : grid_cylinder(24 + c % 7, 8 + c % 3);
+    const std::size_t moved = 1 + random() % 3;
+    for(std::size_t k = 0; k < moved; ++k)
+    {
+      const Mesh::Vertex_index v(random() % m.number_of_vertices());
+      const Point_3 p = m.point(v);
+      if(c % 2 == 0)
+      {
+        // Within the side when the vertex is inside one (one coordinate 0 or n, the others not).
+        const int n = 6 + c % 5;
+        std::array<double, 3> x = {p.x(), p.y(), p.z()};
+        int on = 0;
+        for(double xi : x) on += (xi == 0 || xi == n) ? 1 : 0;
+        for(double& xi : x)
+        {
+          const bool fixed = on == 1 && (xi == 0 || xi == n) && random() % 4 != 0; // mostly in the plane
+          if(!fixed) xi += 0.25 * (int(random() % 17) - 8);
+        }
+        m.point(v) = Point_3(x[0], x[1], x[2]);
+      }
+      else
+      {
+        const int how = int(random() % 3);
+        const double reach = how == 0 ? 0.08 : how == 1 ? 0.6 : 0.;
+        m.point(v) = how == 2 ? Point_3(-1.2 * p.x(), -1.2 * p.y(), p.z()) // through the opposite wall
+                              : Point_3(p.x() + reach * (2 * unit() - 1), p.y() + reach * (2 * unit() - 1),
+                                        p.z() + reach * (2 * unit() - 1));
+      }
+    }
+    const bool pmp = PMP::does_self_intersect(m);
+    const bool ours = S3::internal::surface_self_intersects(m);
+    if(pmp != ours && disagreements++ < 3)
+      std::cerr << "case " << c << ": PMP says " << pmp << ", the validation's test " << ours << std::endl;
+    intersecting += pmp ? 1 : 0;
+    ++cases;
+  }
+  SWEEP_CHECK(disagreements == 0);
+  std::cout << "  " << intersecting << " of " << cases << " damaged surfaces intersect themselves" << std::endl;
+  SWEEP_CHECK(intersecting >= cases / 5 && intersecting <= cases - cases / 5);
+
+  // Large enough for the parallel paths (more than 2000 clusters of 16 triangles), whole and
+  // with one vertex pushed through the opposite wall.
+  Mesh large = grid_cylinder(400, 60);
+  SWEEP_CHECK(!PMP::does_self_intersect(large) && !S3::internal::surface_self_intersects(large));
+  const Mesh::Vertex_index pushed(400 * 30 + 17);
+  large.point(pushed) = Point_3(-1.2 * large.point(pushed).x(), -1.2 * large.point(pushed).y(), large.point(pushed).z());
+  SWEEP_CHECK(PMP::does_self_intersect(large) && S3::internal::surface_self_intersects(large));
+
+  // Undamaged, and the two triangles of a pillow (one triangle twice, folded onto itself).
+  SWEEP_CHECK(!S3::internal::surface_self_intersects(grid_box(7)));
+  SWEEP_CHECK(!S3::internal::surface_self_intersects(grid_cylinder(40, 10)));
+  Mesh pillow;
+  const auto a = pillow.add_vertex(Point_3(0, 0, 0)), b = pillow.add_vertex(Point_3(1, 0, 0)),
+             d = pillow.add_vertex(Point_3(0, 1, 0));
+  pillow.add_face(a, b, d);
+  pillow.add_face(a, d, b);
+  SWEEP_CHECK(PMP::does_self_intersect(pillow) && S3::internal::surface_self_intersects(pillow));
+}
+
 } // namespace
 
 int main()
@@ -883,5 +1031,7 @@ int main()
   test_soup_function();
   std::cout << "bundled solids" << std::endl;
   test_bundled_solids();
+  std::cout << "self-intersection test" << std::endl;
+  test_self_intersection_family();
   return sweep_test::finish("test_solid_input");
 }

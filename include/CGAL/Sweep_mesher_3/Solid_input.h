@@ -17,6 +17,7 @@
 // and vertices by duplicating them (what PMP::IO::read_polygon_mesh() silently does in 5.5.1).
 
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Self_intersection_test.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Read_OBJ.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Read_OFF.h>
 #include <CGAL/Sweep_mesher_3/IO/internal/Read_PLY.h>
@@ -272,6 +273,23 @@ bool check_soup_topology(const std::vector<Point_3>& points,
 
 namespace internal {
 
+// False when no two faces are triangles with the same three vertices and every face is a
+// triangle: then PMP::merge_duplicate_polygons_in_polygon_soup() would find nothing to remove.
+inline bool may_have_repeated_faces(const std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::vector<std::array<std::size_t, 3>> triangles;
+  triangles.reserve(polygons.size());
+  for(const std::vector<std::size_t>& polygon : polygons)
+  {
+    if(polygon.size() != 3) return true;
+    std::array<std::size_t, 3> t = {polygon[0], polygon[1], polygon[2]};
+    std::sort(t.begin(), t.end());
+    triangles.push_back(t);
+  }
+  std::sort(triangles.begin(), triangles.end());
+  return std::adjacent_find(triangles.begin(), triangles.end()) != triangles.end();
+}
+
 // Every face index names a point of the soup.
 inline void check_soup_indices(std::size_t points_size, const std::vector<std::vector<std::size_t>>& polygons)
 {
@@ -404,7 +422,7 @@ void check_no_self_intersection(const Surface_mesh<Point_3>& solid)
   typedef typename Surface_mesh<Point_3>::Face_index Face_index;
   // The yes-or-no test runs in parallel (with TBB); the pairs for the message are searched for
   // only when there are some, in one thread, so that the message does not depend on the threads.
-  if(!PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(faces(solid), solid)) return;
+  if(!surface_self_intersects(solid)) return;
   std::vector<std::pair<Face_index, Face_index>> pairs;
   PMP::self_intersections(faces(solid), solid, std::back_inserter(pairs),
                           parameters::maximum_number(maximum_reported_self_intersections));
@@ -452,6 +470,55 @@ void measure_solid(const Surface_mesh<Point_3>& solid, Solid_input_report& repor
   report.volume = six_volumes / 6;
 }
 
+// solid_from_polygon_soup(); `points_distinct` when no two points are equal (an STL reader's
+// soup), which spares the search for equal points.
+template <class Point_3>
+Solid_input_report solid_from_soup(std::vector<Point_3> points, std::vector<std::vector<std::size_t>> polygons,
+                                   Surface_mesh<Point_3>& mesh, bool points_distinct)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef Surface_mesh<Point_3> Mesh;
+
+  mesh.clear();
+  Solid_input_report report;
+  report.number_of_input_vertices = points.size();
+  report.number_of_input_faces = polygons.size();
+  if(polygons.empty())
+    throw Sweep_error(Error_code::EMPTY_MESH, "the surface is empty: " +
+                      internal::plural(points.size(), "vertex", "vertices") + " and no face");
+  check_soup_indices(points.size(), polygons);
+  check_finite_points(points, polygons);
+  if(!points_distinct) report.merged_duplicate_vertices = PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+  internal::check_degenerate_polygons(points, polygons);
+  // PMP's search for repeated faces took a tenth of reading 10^6 triangles that had none.
+  if(internal::may_have_repeated_faces(polygons))
+    report.removed_duplicate_faces = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
+  report.removed_isolated_vertices = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
+  const bool oriented = internal::check_soup_topology(points, polygons);
+  // On a closed 2-manifold soup (just checked), a consistent orientation is all that
+  // polygon_soup_to_polygon_mesh() still needs, and orient_polygon_soup() reports whether it
+  // found one; PMP::is_polygon_soup_a_polygon_mesh() would check it all again (a sixth of the
+  // reading of 10^5 triangles).
+  if(!oriented && !PMP::orient_polygon_soup(points, polygons))
+    throw Sweep_error(Error_code::NON_ORIENTABLE,
+                      "the surface is not orientable (like a Klein bottle): no choice of face orientations "
+                      "makes every edge be traversed once in each direction, so it bounds no solid");
+
+  Mesh solid;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, solid);
+  internal::triangulate_polygonal_faces(solid, report);
+  internal::check_single_component(solid);
+  internal::check_no_self_intersection(solid);
+  if(!PMP::is_outward_oriented(solid))
+  {
+    PMP::reverse_face_orientations(solid);
+    report.reoriented = true;
+  }
+  internal::measure_solid(solid, report);
+  mesh = std::move(solid);
+  return report;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSweepMesher3Solid
@@ -494,46 +561,9 @@ Solid_input_report solid_from_polygon_soup(std::vector<Point_3> points,
                                            std::vector<std::vector<std::size_t>> polygons,
                                            Surface_mesh<Point_3>& mesh)
 {
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  typedef Surface_mesh<Point_3> Mesh;
-
-  mesh.clear();
-  Solid_input_report report;
-  report.number_of_input_vertices = points.size();
-  report.number_of_input_faces = polygons.size();
-  if(polygons.empty())
-    throw Sweep_error(Error_code::EMPTY_MESH, "the surface is empty: " +
-                      internal::plural(points.size(), "vertex", "vertices") + " and no face");
-  internal::check_soup_indices(points.size(), polygons);
-  internal::check_finite_points(points, polygons);
-  report.merged_duplicate_vertices = PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
-  internal::check_degenerate_polygons(points, polygons);
-  report.removed_duplicate_faces = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
-  report.removed_isolated_vertices = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
-  const bool oriented = internal::check_soup_topology(points, polygons);
-  // On a closed 2-manifold soup (just checked), a consistent orientation is all that
-  // polygon_soup_to_polygon_mesh() still needs, and orient_polygon_soup() reports whether it
-  // found one; PMP::is_polygon_soup_a_polygon_mesh() would check it all again (a sixth of the
-  // reading of 10^5 triangles).
-  if(!oriented && !PMP::orient_polygon_soup(points, polygons))
-    throw Sweep_error(Error_code::NON_ORIENTABLE,
-                      "the surface is not orientable (like a Klein bottle): no choice of face orientations "
-                      "makes every edge be traversed once in each direction, so it bounds no solid");
-
-  Mesh solid;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, solid);
-  internal::triangulate_polygonal_faces(solid, report);
-  internal::check_single_component(solid);
-  internal::check_no_self_intersection(solid);
-  if(!PMP::is_outward_oriented(solid))
-  {
-    PMP::reverse_face_orientations(solid);
-    report.reoriented = true;
-  }
-  internal::measure_solid(solid, report);
-  mesh = std::move(solid);
-  return report;
+  return internal::solid_from_soup(std::move(points), std::move(polygons), mesh, false);
 }
+
 
 /// \ingroup PkgSweepMesher3Solid
 /// Reads a solid from its boundary surface: OFF, OBJ, STL (ASCII or binary) or PLY, chosen by
@@ -617,6 +647,7 @@ Solid_input_report read_solid(const std::string& filename, Surface_mesh<Point_3>
   std::vector<Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   std::string format;
+  bool points_distinct = false;
   try
   {
     IO::internal::Polygon_soup_data soup;
@@ -627,6 +658,7 @@ Solid_input_report read_solid(const std::string& filename, Surface_mesh<Point_3>
     else if(IO::internal::is_binary_STL(filename, size)) IO::internal::read_binary_STL(file, soup);
     else IO::internal::read_ASCII_STL(file, soup);
     format = soup.format;
+    points_distinct = soup.points_distinct;
     points.reserve(soup.points.size());
     for(const std::array<double, 3>& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
     soup.points = std::vector<std::array<double, 3>>();
@@ -641,7 +673,7 @@ Solid_input_report read_solid(const std::string& filename, Surface_mesh<Point_3>
   Solid_input_report report;
   try
   {
-    report = solid_from_polygon_soup(std::move(points), std::move(polygons), mesh);
+    report = internal::solid_from_soup(std::move(points), std::move(polygons), mesh, points_distinct);
   }
   catch(const Sweep_error& e)
   {

@@ -38,6 +38,7 @@ struct Polygon_soup_data
   std::vector<std::array<double, 3>> points;
   std::vector<std::vector<std::size_t>> polygons;
   std::string format; ///< "OFF", "OBJ", "STL (ASCII)", "STL (binary)" or "PLY"
+  bool points_distinct = false; ///< no two points are equal (the STL readers merge them as they read)
 };
 
 /// `token` as a message shows it: quoted, at most 40 characters, control and non-ASCII bytes as

@@ -105,6 +105,7 @@ inline void read_binary_STL(Input_file& file, Polygon_soup_data& soup)
                       std::to_string(file.size()) + " (" + why + ")");
   }
   Point_merger merge(soup);
+  soup.points_distinct = true;
   merge.reserve(std::size_t(n) / 2 + 16); // a closed triangulation has about half as many points as facets
   soup.polygons.reserve(n); // checked against the size above
   char record[50];
@@ -157,6 +158,7 @@ inline void read_ASCII_STL(Input_file& file, Polygon_soup_data& soup)
   };
   expect_line("solid", "at the start");
   Point_merger merge(soup);
+  soup.points_distinct = true;
   for(;;)
   {
     const std::string after = "after " + counted(soup.polygons.size(), "facet", "facets");
