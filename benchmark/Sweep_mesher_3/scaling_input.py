@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """How sweep_mesh's input stages grow with the triangle count: 10^4 to 10^6 triangles.
 
-    /usr/bin/python3 benchmark/Sweep_mesher_3/scaling_input.py [--build DIR] [--targets 1e4,1e5,1e6]
-        [--threads 1,2] [--repeat N]
+    /usr/bin/python3 benchmark/Sweep_mesher_3/scaling_input.py [--build DIR | --sweep-mesh EXE]
+        [--baseline EXE] [--targets 1e4,1e5,1e6] [--threads 1,2] [--repeat N] [--no-results]
 
 Two solids, each triangulated by Gmsh's OpenCASCADE kernel at a uniform size chosen for about
 --targets triangles and written as binary and as ASCII STL (what a CAD export gives): a cylinder
@@ -11,8 +11,10 @@ tangent to the flat sides). sweep_mesh meshes each at its default element size (
 hexahedra: the mesh is not what is measured), with each --threads count. Times are the stages
 of sweep_mesh's JSON report (best of --repeat runs): "read and validate" (parse, weld, orient,
 the self-intersection test), "find sweep" (faces, caps), "parameterize" (the harmonic maps of the
-faces); peak RSS from GNU time. The table replaces the "input scaling" section of
-benchmark/Sweep_mesher_3/RESULTS.md.
+faces); peak RSS from GNU time. With --baseline, another sweep_mesh (an older build) runs each
+input too, alternately with this one, and the table gives its input total and the ratio, so that a
+change is measured against its baseline in the same run on a machine whose speed drifts. The table
+replaces the "input scaling" section of benchmark/Sweep_mesher_3/RESULTS.md (not with --no-results).
 """
 
 import argparse
@@ -68,11 +70,17 @@ def main():
     parser.add_argument("--targets", default="1e4,1e5,1e6", help="triangle counts aimed at, comma separated")
     parser.add_argument("--threads", default="1,2", help="thread counts, comma separated")
     parser.add_argument("--repeat", type=int, default=1, help="runs per input (best time, largest memory)")
+    parser.add_argument("--sweep-mesh", help="a Release sweep_mesh to use instead of building one in --build")
+    parser.add_argument("--baseline", help="a sweep_mesh to compare with, run on every input alternately")
+    parser.add_argument("--no-results", action="store_true", help="print the table, leave RESULTS.md alone")
     args = parser.parse_args()
     targets = [float(t) for t in args.targets.split(",")]
     thread_counts = [int(t) for t in args.threads.split(",")]
-    build_release_target(ROOT, args.build, "sweep_mesh")
-    sweep_mesh = os.path.join(args.build, "examples", "Sweep_mesher_3", "sweep_mesh")
+    sweep_mesh = args.sweep_mesh
+    if not sweep_mesh:
+        build_release_target(ROOT, args.build, "sweep_mesh")
+        sweep_mesh = os.path.join(args.build, "examples", "Sweep_mesher_3", "sweep_mesh")
+    total_of = lambda r: sum(r["stage_seconds"][s] for s in INPUT_STAGES)
 
     # Mesh sizes giving about 10^4 triangles (measured), scaled by the square root of the count.
     size_at_1e4 = {"cylinder": 0.067, "filleted slab": 0.078}
@@ -86,10 +94,18 @@ def main():
                                            base_size * math.sqrt(1e4 / target), path, binary)
                     file_bytes = os.path.getsize(path)
                     for threads in thread_counts:
-                        runs = [run(sweep_mesh, path, out_dir, threads) for _ in range(args.repeat)]
-                        best = min(runs, key=lambda r: sum(r["stage_seconds"][s] for s in INPUT_STAGES))
+                        runs, baseline_runs = [], []
+                        for _ in range(args.repeat):
+                            runs.append(run(sweep_mesh, path, out_dir, threads))
+                            if args.baseline:
+                                baseline_runs.append(run(args.baseline, path, out_dir, threads))
+                        best = min(runs, key=total_of)
                         best["peak_kib"] = max(r["peak_kib"] for r in runs)
                         best.update(kind=kind, triangles=triangles, binary=binary, file_bytes=file_bytes)
+                        if baseline_runs:
+                            base = min(baseline_runs, key=total_of)
+                            best["baseline_total"] = total_of(base)
+                            best["baseline_read"] = base["stage_seconds"]["read and validate"]
                         rows.append(best)
                         print("%s, %d triangles, %s, %d threads: %s" % (
                             kind, triangles, "binary" if binary else "ASCII", threads,
@@ -97,6 +113,8 @@ def main():
 
     header = ["Solid", "Triangles", "STL", "File (MB)", "Threads"] + ["%s (s)" % s for s in INPUT_STAGES] + \
              ["Input total (s)", "s per 10^5 triangles", "Peak RSS (MiB)", "Hexahedra", "Min SJ"]
+    if args.baseline:
+        header += ["Baseline read and validate (s)", "Baseline input total (s)", "Input total / baseline"]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for r in rows:
         total = sum(r["stage_seconds"][s] for s in INPUT_STAGES)
@@ -104,7 +122,9 @@ def main():
             [r["kind"], "%d" % r["triangles"], "binary" if r["binary"] else "ASCII", "%.1f" % (r["file_bytes"] / 1e6),
              "%d" % r["threads"]] + ["%.3f" % r["stage_seconds"][s] for s in INPUT_STAGES]
             + ["%.2f" % total, "%.2f" % (1e5 * total / r["triangles"]), "%.0f" % (r["peak_kib"] / 1024.0),
-               "%d" % r["hexahedra"], "%.3f" % r["min_scaled_jacobian"]]) + " |")
+               "%d" % r["hexahedra"], "%.3f" % r["min_scaled_jacobian"]]
+            + (["%.3f" % r["baseline_read"], "%.2f" % r["baseline_total"], "%.2f" % (total / r["baseline_total"])]
+               if args.baseline else [])) + " |")
     verdicts = []
     for kind in size_at_1e4:
         for binary in (True, False):
@@ -120,13 +140,17 @@ def main():
                                     1e5 * totals[-1] / mine[-1]["triangles"], mine[-1]["triangles"]))
     print("\n".join(lines))
     print("\n".join(verdicts))
+    if args.no_results:
+        return 0
     replace_results_section(os.path.join(HERE, "RESULTS.md"), MARKER, [
         MARKER, "## sweep_mesh's input stages from 10^4 to 10^6 triangles", "",
-        "`/usr/bin/python3 benchmark/Sweep_mesher_3/scaling_input.py --targets %s --threads %s --repeat %d` "
+        "`/usr/bin/python3 benchmark/Sweep_mesher_3/scaling_input.py --targets %s --threads %s --repeat %d%s` "
         "(Release build with TBB, one process per run). Inputs: Gmsh (OpenCASCADE) triangulations of a "
         "cylinder and of a slab with filleted vertical edges, written as binary and ASCII STL; each meshed "
-        "at sweep_mesh's default size. The aim (issue 14) is 1 s per 10^5 triangles and linear growth."
-        % (args.targets, args.threads, args.repeat), "", machine_line(), ""] + lines + [""]
+        "at sweep_mesh's default size. The aim (issue 14) is 1 s per 10^5 triangles and linear growth.%s"
+        % (args.targets, args.threads, args.repeat, " --sweep-mesh EXE --baseline OLD" if args.baseline else "",
+           " The baseline columns: OLD, another build, run on each input right after EXE." if args.baseline else ""),
+        "", machine_line(), ""] + lines + [""]
         + ["- " + v for v in verdicts] + [""])
     return 0
 
