@@ -129,24 +129,26 @@ private:
   }
 
   // The faces sorted by the Morton code of their boxes' centres: consecutive faces lie close.
+  // Only the grouping depends on the order, never the answer: coordinates near the double range
+  // (whose extent or centre overflows) get a clamped key instead of an undefined conversion
+  // (found by the reader's fuzzer).
   static std::vector<std::size_t> faces_along_morton_curve(const std::vector<Bbox_3>& boxes)
   {
     Bbox_3 all;
     for(const Bbox_3& b : boxes) all += b;
-    std::array<double, 3> low, scale;
-    for(int d = 0; d < 3; ++d)
-    {
-      low[d] = all.min(d);
-      const double extent = all.max(d) - all.min(d);
-      scale[d] = extent > 0 ? double((1 << 21) - 1) / extent : 0.;
-    }
+    const auto cell = [&all](const Bbox_3& b, int d) -> std::uint64_t {
+      const double centre = 0.5 * b.min(d) + 0.5 * b.max(d);
+      double t = (centre - all.min(d)) / (all.max(d) - all.min(d));
+      if(!(t >= 0)) t = 0; // NaN (a zero or infinite extent) too
+      if(t > 1) t = 1;
+      return std::uint64_t(t * double((1 << 21) - 1));
+    };
     std::vector<std::pair<std::uint64_t, std::size_t>> keyed(boxes.size());
     parallel_for_blocks(boxes.size(), 4096, [&](std::size_t begin, std::size_t end) {
       for(std::size_t f = begin; f < end; ++f)
       {
         std::uint64_t code = 0;
-        for(int d = 0; d < 3; ++d)
-          code |= spread_bits(std::uint64_t((0.5 * (boxes[f].min(d) + boxes[f].max(d)) - low[d]) * scale[d])) << d;
+        for(int d = 0; d < 3; ++d) code |= spread_bits(cell(boxes[f], d)) << d;
         keyed[f] = std::make_pair(code, f);
       }
     });
