@@ -289,16 +289,14 @@ constexpr std::size_t max_composite_alternatives = 3;
 // objection are its `composite_alternatives`, the most plausible by volume first. Nothing when
 // none qualifies; `not_one_to_one` then says why the best-scoring pair of parallel planar caps
 // is no one-to-one sweep when that is the reason (a plane at a third height). With
-// `separate_cylinders`, on the patches with cylindrical regions separated too.
+// `patches`: those with planar regions separated (and cylindrical ones too, for pass 3).
 template <class TriangleMesh>
 std::optional<Sweep_topology<TriangleMesh>>
 find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
                                        const Sweep_topology_options<typename Surface_patches<TriangleMesh>::Point_3>& options,
-                                       std::string& not_one_to_one, bool separate_cylinders = false)
+                                       const Surface_patches<TriangleMesh>& patches, std::string& not_one_to_one)
 {
   typedef Surface_patches<TriangleMesh> Patches;
-  const Patches patches = make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true,
-                                               options.feature_edges, separate_cylinders);
   const auto& P = patches.patches;
   std::optional<std::size_t> named_source, named_target;
   if(options.source_near) named_source = nearest_patch(mesh, patches, *options.source_near);
@@ -374,7 +372,7 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
     Patches composite = surface_patches_of_sharp_edges(mesh, marks, options.corner_angle, &m.merged.vertex_on_merged_chain);
     composite.sharp_edge_angle = options.sharp_edge_angle;
     composite.planar_regions_separated = true;
-    composite.cylindrical_regions_separated = separate_cylinders;
+    composite.cylindrical_regions_separated = patches.cylindrical_regions_separated;
     composite.stacked_faces_merged = true;
     // Merging side faces keeps the caps' triangles together; find their new ids.
     const std::size_t source = composite.patch_of(P[m.pair.source].faces.front());
@@ -392,7 +390,7 @@ find_sweep_topology_of_composite_sides(const TriangleMesh& mesh,
   if(!best) return best;
   const std::size_t chains = merges[chosen].merged.merged_chains;
   std::ostringstream note;
-  note << (separate_cylinders ? "; planar and cylindrical faces separated" : "; planar faces separated")
+  note << (patches.cylindrical_regions_separated ? "; planar and cylindrical faces separated" : "; planar faces separated")
        << " and side faces stacked along the sweep merged (" << chains << " chain"
        << (chains == 1 ? "" : "s") << " of edges across it)";
   best->description += note.str();
@@ -500,7 +498,10 @@ find_sweep_topology(const TriangleMesh& mesh,
   }
   std::string not_one_to_one;
   if(options.first_pass <= 2)
-    if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, not_one_to_one))
+    if(auto topology = internal::find_sweep_topology_of_composite_sides(
+          mesh, options,
+          make_surface_patches(mesh, options.sharp_edge_angle, options.corner_angle, true, options.feature_edges),
+          not_one_to_one))
     {
       topology->pass = 2;
       return *topology;
@@ -521,7 +522,7 @@ find_sweep_topology(const TriangleMesh& mesh,
       try
       {
         Sweep_topology<TriangleMesh> topology =
-          internal::find_sweep_topology_of_patches(mesh, options, std::move(*with_cylinders));
+          internal::find_sweep_topology_of_patches(mesh, options, *with_cylinders); // a copy: kept for the composite try
         topology.description += "; planar and cylindrical faces separated where no sharp edge bounds them";
         topology.pass = 3;
         return topology;
@@ -532,7 +533,7 @@ find_sweep_topology(const TriangleMesh& mesh,
       }
     }
     std::string cylinders_not_one_to_one;
-    if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, cylinders_not_one_to_one, true))
+    if(auto topology = internal::find_sweep_topology_of_composite_sides(mesh, options, *with_cylinders, cylinders_not_one_to_one))
     {
       topology->pass = 3;
       return *topology;
