@@ -108,11 +108,8 @@ public:
     const auto overlapping = [&](const Cluster_box* a, const Cluster_box* b) {
       if(!found && pairs_intersect(a->info(), b->info(), b->bbox(), order, boxes)) found = true;
     };
-#ifdef CGAL_LINKED_WITH_TBB
-    CGAL::box_self_intersection_d<CGAL::Parallel_tag>(pointers.begin(), pointers.end(), overlapping, std::ptrdiff_t(2000));
-#else
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(pointers.begin(), pointers.end(), overlapping, std::ptrdiff_t(2000));
-#endif
+    CGAL::box_self_intersection_d<CGAL::Parallel_if_available_tag>(pointers.begin(), pointers.end(), overlapping,
+                                                                   std::ptrdiff_t(2000));
     return found;
   }
 
