@@ -20,6 +20,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/make_assembly_sweep_mesh_3.h>
 #include <CGAL/make_sweep_mesh_3.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Quad_mesh_isomorphism.h>
 
 #include <iostream>
 #include <functional>
@@ -429,11 +430,89 @@ void test_assemblies()
     SWEEP_CHECK(code_of_refusal([&] { CGAL::make_assembly_sweep_mesh_3(apart); }) == SW::Error_code::ASSEMBLY_MISMATCH);
     const std::vector<Mesh> square = assembly_parts("boxes_2x2", 4);
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(square),
-                            "part 4 meets parts meshed before it on two of its faces, and each is a whole face of it");
+                            "part 4 meets parts meshed before it on two adjacent faces (part 3 on one, part 2 on the other): "
+                            "one of them would be a linking side, and a given linking side is not supported yet");
     const std::vector<Mesh> twice{square[0], square[0]};
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(twice), "parts 1 and 2 overlap");
     const std::vector<Mesh> overlapping = assembly_parts("overlapping_boxes", 2);
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(overlapping), "overlap");
+  }
+}
+
+// match_quad_meshes() (Quad_mesh_isomorphism.h): a grid against itself renumbered at random and
+// turned the other way round, seeded with two border nodes; and its refusals.
+void test_quad_mesh_isomorphism()
+{
+  typedef std::array<std::size_t, 4> Quad;
+  const std::size_t n = 5; // 5 x 4 quads on (n + 1) x 5 nodes
+  const auto node = [n](std::size_t i, std::size_t j) { return j * (n + 1) + i; };
+  std::vector<Quad> grid;
+  for(std::size_t j = 0; j < 4; ++j)
+    for(std::size_t i = 0; i < n; ++i) grid.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)});
+  const std::size_t nodes = (n + 1) * 5;
+  std::vector<std::size_t> renumbered(nodes);
+  for(std::size_t v = 0; v < nodes; ++v) renumbered[v] = v;
+  std::mt19937 random(7);
+  std::shuffle(renumbered.begin(), renumbered.end(), random);
+  std::vector<Quad> given;
+  for(const Quad& q : grid) given.push_back({renumbered[q[0]], renumbered[q[3]], renumbered[q[2]], renumbered[q[1]]});
+  std::shuffle(given.begin(), given.end(), random);
+  const std::vector<std::pair<std::size_t, std::size_t>> seeds{{node(0, 0), renumbered[node(0, 0)]},
+                                                               {node(1, 0), renumbered[node(1, 0)]}};
+  const SW::internal::Quad_mesh_isomorphism found = SW::internal::match_quad_meshes(grid, nodes, given, nodes, seeds);
+  SWEEP_CHECK(found.found() && found.image == renumbered);
+  // Seeds along the border the other way round name the mirror image: a map too, the grid being symmetric.
+  const std::vector<std::pair<std::size_t, std::size_t>> mirrored{{node(0, 0), renumbered[node(n, 0)]},
+                                                                  {node(1, 0), renumbered[node(n - 1, 0)]}};
+  SWEEP_CHECK(SW::internal::match_quad_meshes(grid, nodes, given, nodes, mirrored).found()); // a symmetric grid: also a map
+  const std::vector<std::pair<std::size_t, std::size_t>> shifted{{node(0, 0), renumbered[node(1, 0)]},
+                                                                 {node(1, 0), renumbered[node(2, 0)]}};
+  const SW::internal::Quad_mesh_isomorphism wrong = SW::internal::match_quad_meshes(grid, nodes, given, nodes, shifted);
+  SWEEP_CHECK(!wrong.found() && wrong.image.empty());
+  // One quad split into... fewer quads: another mesh.
+  std::vector<Quad> fewer(given.begin(), given.end() - 1);
+  SWEEP_CHECK(SW::internal::match_quad_meshes(grid, nodes, fewer, nodes, seeds).failure.find("19 quadrilaterals") == 0);
+  // Two quads swapping a diagonal pair of nodes: the same counts, no map.
+  std::vector<Quad> twisted = given;
+  std::swap(twisted[0][0], twisted[0][2]);
+  SWEEP_CHECK(!SW::internal::match_quad_meshes(grid, nodes, twisted, nodes, seeds).found());
+}
+
+// Rings of parts that close on a part meeting meshed parts on both caps (a target cap given
+// whole): the neighbour's quadrilaterals there must be the source cap's mesh swept round, and the
+// last part takes their nodes as they are.
+void test_closed_rings()
+{
+  // The torus' caps are round: annular bands, whose top nodes are the neighbour's evenly spaced
+  // ones, the band's lean moved to the nearest of them.
+  for(const auto& [name, parts_count, floor] : {std::make_tuple("mitred_frame", 4, 0.70), std::make_tuple("sectored_ring", 6, 0.99),
+                                                std::make_tuple("torus_in_sectors", 4, 0.72)})
+  {
+    const std::vector<Mesh> parts = assembly_parts(name, std::size_t(parts_count));
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    SWEEP_CHECK(mesh.number_of_blocks() == parts.size() && report.interfaces.size() == parts.size());
+    // Each part goes next to a meshed one: the mesh grows round the ring from part 1.
+    SWEEP_CHECK(report.meshing_order.front() == 0);
+    std::set<Point_3> distinct(mesh.points().begin(), mesh.points().end());
+    SWEEP_CHECK(distinct.size() == mesh.number_of_vertices());
+    // Every part carries part 1's cap mesh: its levels are (layers + 1) x N nodes, the shared
+    // levels counted once, the ring closed (as many levels as layers).
+    std::size_t levels = 0;
+    for(const auto& part : report.parts)
+    {
+      SWEEP_CHECK(part.source_quads == report.parts[0].source_quads);
+      levels += part.layers;
+    }
+    SWEEP_CHECK(mesh.number_of_vertices() % levels == 0);
+    for(const auto& i : report.interfaces) SWEEP_CHECK(i.role == "cap of both" && i.quadrilaterals == report.parts[0].source_quads);
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    std::cout << "  " << name << ": " << mesh.number_of_hexahedra() << " hexahedra, min " << quality.min_scaled_jacobian << std::endl;
+    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > floor); // measured 0.707, 0.998, 0.741
+    double volume = 0;
+    for(const Mesh& part : parts) volume += CGAL::Polygon_mesh_processing::volume(part);
+    SWEEP_CHECK(std::abs(enclosed_volume(mesh) / volume - 1) < 0.01);
   }
 }
 
@@ -715,6 +794,8 @@ int main()
 {
   test_entry_parameters();
   test_assemblies();
+  test_quad_mesh_isomorphism();
+  test_closed_rings();
   test_imprinting();
   test_composite_alternatives();
   test_planar_sides_parallel_to_a_cap();

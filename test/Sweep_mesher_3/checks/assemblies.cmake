@@ -4,7 +4,7 @@
 # as the report counts them, no duplicate nodes, boundary on the exterior, interfaces on the
 # shared triangles), one BlockId and one MSH physical volume per part, no inverted hexahedron,
 # min scaled Jacobian >= 0.3, volume within 1 %; the assemblies that must be refused (curved
-# contacts not imprinted, a part meeting meshed parts on two whole faces, discs that overlap across
+# contacts not imprinted, a part meeting meshed parts on two adjacent faces, discs that overlap across
 # a crank arm, overlaps) exit 1 with their
 # reason and write nothing. The "_not_imprinted" ones are the same parts triangulated one by
 # one, which sweep_mesh imprints where they touch over planes.
@@ -54,4 +54,16 @@ if(TARGET sweep_mesh)
   add_test(NAME assembly_family_beams_not_imprinted
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds beam --not-imprinted)
   set_tests_properties(assembly_family_beams assembly_family_beams_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()
+
+# assembly_family_rings: 24 random closed rings (make_assemblies.py --family 24 --kinds frame,ring:
+# mitred frames of 3 to 8 bars round a jittered ellipse, rings cut into 3 to 10 sectors of random
+# angles), where the last part meets meshed parts on both caps and takes both meshes whole;
+# imprinted, then the frames triangulated one by one (12), with the same checks.
+if(TARGET sweep_mesh)
+  add_test(NAME assembly_family_rings
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 24 --kinds frame,ring)
+  add_test(NAME assembly_family_frames_not_imprinted
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds frame --not-imprinted)
+  set_tests_properties(assembly_family_rings assembly_family_frames_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

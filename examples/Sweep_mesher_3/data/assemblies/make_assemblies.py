@@ -16,8 +16,7 @@ touching faces then have different triangles and the larger face is not split wh
 one sits; sweep_mesh imprints them where they touch over planes (`"tilt"`: the whole assembly
 turned first, so that the planes are not axis-aligned) and refuses curved contacts.
 `"supported": false` ones need what sweep_mesh does not do yet (a part that meets meshed
-neighbours on two faces that are whole faces of it, or on a cap and a linking side; a curved
-contact not imprinted);
+neighbours on a cap and a linking side; a curved contact not imprinted);
 `reason_words` are words the refusal must contain.
 """
 
@@ -140,7 +139,44 @@ def boxes_2x2():
         for y in (0, 1):
             occ.addBox(x, y, 0, 1, 1, 1)
     return dict(description="four boxes in a square: the last one meets two meshed neighbours on adjacent faces",
-                supported=False, reason_words=["on two of its faces", "a target cap given whole, or a given linking side, is not supported yet"])
+                supported=False, reason_words=["on two adjacent faces", "a given linking side is not supported yet"])
+
+
+def mitred_frame():
+    occ = gmsh.model.occ
+    # The bar along y = 0, a trapezoid with 45-degree ends, turned about the frame's centre.
+    outer, width, height = 3.0, 0.5, 0.4
+    corners = [(0, 0), (outer, 0), (outer - width, width), (width, width)]
+    points = [occ.addPoint(x, y, 0) for x, y in corners]
+    lines = [occ.addLine(points[i], points[(i + 1) % 4]) for i in range(4)]
+    face = occ.addPlaneSurface([occ.addCurveLoop(lines)])
+    bar = [e for e in occ.extrude([(2, face)], 0, 0, height) if e[0] == 3]
+    for k in range(1, 4):
+        occ.rotate(occ.copy(bar), outer / 2, outer / 2, 0, 0, 0, 1, k * math.pi / 2)
+    return dict(description="a picture frame (3 x 3, bars 0.5 wide and 0.4 high) of four bars mitred at 45 degrees: "
+                            "each mitre is a cap of both bars, and the last bar meets meshed bars on both caps")
+
+
+def sectored_ring():
+    occ = gmsh.model.occ
+    for k in range(6):
+        outer = occ.addCylinder(0, 0, 0, 0, 0, 0.5, 1.5, angle=math.pi / 3)
+        inner = occ.addCylinder(0, 0, 0, 0, 0, 0.5, 1.0, angle=math.pi / 3)
+        sector, _ = occ.cut([(3, outer)], [(3, inner)])
+        occ.rotate(sector, 0, 0, 0, 0, 0, 1, k * math.pi / 3)
+    return dict(description="a ring (radii 1 and 1.5, height 0.5) cut into six 60-degree sectors: the radial faces are "
+                            "shared whole, and the last sector meets meshed sectors on both of them")
+
+
+def torus_in_sectors():
+    occ = gmsh.model.occ
+    angles = (100, 80, 110, 70)
+    for k, angle in enumerate(angles):
+        sector = occ.addTorus(0, 0, 0, 1.5, 0.4, angle=math.radians(angle))
+        occ.rotate([(3, sector)], 0, 0, 0, 0, 0, 1, math.radians(sum(angles[:k])))
+    # Finer than the others' 24 elements per 2 pi: a torus' chords alone lose 0.8 % of its volume there.
+    return dict(description="a torus (radii 1.5 and 0.4) cut into four sectors of 100, 80, 110 and 70 degrees: round "
+                            "caps shared whole, and the last sector meets meshed sectors on both", per_2pi=48)
 
 
 def overlapping_boxes():
@@ -225,6 +261,9 @@ ASSEMBLIES = [
     ("boxes_in_a_row", boxes_in_a_row, True),
     ("boxes_around_a_corner", boxes_around_a_corner, True),
     ("boxes_2x2", boxes_2x2, True),
+    ("mitred_frame", mitred_frame, True),
+    ("sectored_ring", sectored_ring, True),
+    ("torus_in_sectors", torus_in_sectors, True),
     ("bridged_boxes", bridged_boxes, True),
     ("pillars_and_beam", pillars_and_beam, True),
     ("pillar_under_the_middle", pillar_under_the_middle, True),
@@ -245,6 +284,7 @@ ASSEMBLIES = [
     ("pillars_and_beam_not_imprinted", pillars_and_beam, False),
     ("rib_on_plate_edge_not_imprinted", rib_on_plate_edge, False),
     ("gear_not_imprinted", lambda: not_imprinted_curved(gear), False),
+    ("mitred_frame_not_imprinted", mitred_frame, False),
     ("overlapping_boxes", overlapping_boxes, False),
 ]
 
@@ -415,9 +455,77 @@ def random_beam(rng):
     return dict(description="a beam %.2f x %.2f x %.2f on %d pillars (%s)" % (length, depth, thickness, n, ", ".join(styles)))
 
 
+def random_frame(rng):
+    """A mitred frame round a convex polygon (3 to 8 sides, its corners jittered on an ellipse):
+    bar i joins outer corners i and i+1, its inner corners where the edges' offsets by the bar
+    width meet."""
+    occ = gmsh.model.occ
+    n = rng.randint(3, 8)
+    a, b = rng.uniform(1.5, 3.0), rng.uniform(1.5, 3.0)
+    width, height = rng.uniform(0.2, 0.5), rng.uniform(0.2, 0.8)
+    angles = [2 * math.pi * (i + rng.uniform(-0.2, 0.2)) / n for i in range(n)]
+    outer = [np.array([a * math.cos(t), b * math.sin(t)]) for t in angles]
+    inward = []
+    for i in range(n):
+        d = outer[(i + 1) % n] - outer[i]
+        inward.append(np.array([-d[1], d[0]]) / np.linalg.norm(d))  # the polygon turns counterclockwise
+    inner = []
+    for i in range(n):
+        # Offset lines of edges i-1 and i: p + s d; solved for their crossing.
+        p0, d0 = outer[i - 1] + width * inward[i - 1], outer[i] - outer[i - 1]
+        p1, d1 = outer[i] + width * inward[i], outer[(i + 1) % n] - outer[i]
+        s_t = np.linalg.solve(np.column_stack([d0, -d1]), p1 - p0)
+        inner.append(p0 + s_t[0] * d0)
+    for i in range(n):
+        j = (i + 1) % n
+        corners = [outer[i], outer[j], inner[j], inner[i]]
+        points = [occ.addPoint(float(c[0]), float(c[1]), 0) for c in corners]
+        lines = [occ.addLine(points[k], points[(k + 1) % 4]) for k in range(4)]
+        face = occ.addPlaneSurface([occ.addCurveLoop(lines)])
+        occ.extrude([(2, face)], 0, 0, height)
+    return dict(description="a mitred frame of %d bars round an ellipse %.3f x %.3f, bars %.3f wide and %.3f high"
+                            % (n, a, b, width, height))
+
+
+def random_ring(rng):
+    """A ring cut into 3 to 10 sectors of random angles (each at least half the mean)."""
+    occ = gmsh.model.occ
+    n = rng.randint(3, 10)
+    weights = [rng.uniform(0.5, 1.5) for _ in range(n)]
+    inner_r = rng.uniform(0.4, 1.2)
+    outer_r = inner_r + rng.uniform(0.2, 0.8)
+    height = rng.uniform(0.2, 1.0)
+    start = 0.0
+    for w in weights:
+        angle = 2 * math.pi * w / sum(weights)
+        o = occ.addCylinder(0, 0, 0, 0, 0, height, outer_r, angle=angle)
+        i = occ.addCylinder(0, 0, 0, 0, 0, height, inner_r, angle=angle)
+        sector, _ = occ.cut([(3, o)], [(3, i)])
+        occ.rotate(sector, 0, 0, 0, 0, 0, 1, start)
+        start += angle
+    return dict(description="a ring (radii %.3f, %.3f, height %.3f) cut into %d sectors" % (inner_r, outer_r, height, n))
+
+
+def random_torus(rng):
+    """A torus cut into 3 to 8 sectors of random angles (each at least half the mean)."""
+    occ = gmsh.model.occ
+    n = rng.randint(3, 8)
+    weights = [rng.uniform(0.5, 1.5) for _ in range(n)]
+    major = rng.uniform(1.0, 2.0)
+    minor = rng.uniform(0.15, 0.6) * major
+    start = 0.0
+    for w in weights:
+        angle = 2 * math.pi * w / sum(weights)
+        sector = occ.addTorus(0, 0, 0, major, minor, angle=angle)
+        occ.rotate([(3, sector)], 0, 0, 0, 0, 0, 1, start)
+        start += angle
+    return dict(description="a torus (radii %.3f, %.3f) cut into %d sectors" % (major, minor, n), per_2pi=48)
+
+
 FAMILY_KINDS = [("stack", random_stack), ("pins", random_pins), ("tube", random_tube), ("gear", random_gear),
                 ("row", random_row), ("crank", random_crank),
-                ("beam", random_beam)]
+                ("beam", random_beam), ("frame", random_frame), ("ring", random_ring),
+                ("torus", random_torus)]
 DEFAULT_FAMILY_KINDS = ["stack", "pins", "tube", "gear", "row"]
 
 
@@ -447,7 +555,7 @@ def build(name, builder, imprinted):
     diag = math.dist(box[:3], box[3:])
     gmsh.option.setNumber("Mesh.MeshSizeMax", diag / 40)
     gmsh.option.setNumber("Mesh.MeshSizeMin", 0.0)
-    gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", PER_2PI)
+    gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", info.pop("per_2pi", PER_2PI))
     gmsh.option.setNumber("Mesh.MeshSizeFromPoints", 0)
     gmsh.option.setNumber("Mesh.MeshSizeExtendFromBoundary", 1)
     gmsh.option.setNumber("Mesh.Algorithm", 6)
@@ -496,7 +604,7 @@ def main():
     ap.add_argument("--family", type=int, default=0, metavar="N",
                     help="write N random assemblies instead (case k: kind k modulo the number of kinds, random.Random(k))")
     ap.add_argument("--kinds", default=",".join(DEFAULT_FAMILY_KINDS),
-                    help="with --family: the kinds, in turn (default %(default)s; also: crank, beam)")
+                    help="with --family: the kinds, in turn (default %(default)s; also: crank, beam, frame, ring, torus)")
     ap.add_argument("--not-imprinted", action="store_true",
                     help="with --family: each part triangulated on its own (the gears, whose teeth touch the hub "
                          "along its curved wall, are then to be refused)")

@@ -180,8 +180,10 @@ private:
   }
 
   // A part goes after every part whose whole face lies inside one of its faces; of the parts
-  // that may go, the one that shares the most surfaces goes first (a hub before its teeth, which
-  // then start from the hub's faces). A cycle of imprints cannot be ordered.
+  // that may go, one that touches a meshed part goes first (the mesh grows from part to part, so
+  // that a ring of parts closes on meshes that came round from one start), and among those the
+  // one that shares the most surfaces (a hub before its teeth, which then start from the hub's
+  // faces). A cycle of imprints cannot be ordered.
   void order_parts()
   {
     const std::size_t n = parts_.size();
@@ -199,13 +201,22 @@ private:
       before[earlier].push_back(later);
       ++waiting_for[later];
     }
-    std::vector<bool> done(n, false);
+    std::vector<bool> done(n, false), touched(n, false);
+    std::vector<std::vector<std::size_t>> neighbours(n);
+    for(const Shared_surface& s : surfaces_)
+    {
+      neighbours[s.first_part].push_back(s.second_part);
+      neighbours[s.second_part].push_back(s.first_part);
+    }
+    const auto goes_before = [&](std::size_t p, std::size_t q) {
+      return touched[p] != touched[q] ? bool(touched[p]) : shared_by[p] > shared_by[q];
+    };
     report_.meshing_order.clear();
     for(std::size_t round = 0; round < n; ++round)
     {
       std::size_t next = n;
       for(std::size_t p = 0; p < n; ++p)
-        if(!done[p] && waiting_for[p] == 0 && (next == n || shared_by[p] > shared_by[next])) next = p;
+        if(!done[p] && waiting_for[p] == 0 && (next == n || goes_before(p, next))) next = p;
       if(next == n)
       {
         std::string cycle;
@@ -215,9 +226,25 @@ private:
                           "the caps of parts " + cycle + " are imprinted on each other in a cycle: no part can be swept first");
       }
       done[next] = true;
+      for(std::size_t q : neighbours[next]) touched[q] = true;
       report_.meshing_order.push_back(next);
       for(std::size_t later : before[next]) --waiting_for[later];
     }
+  }
+
+  // Whether part p's faces carrying shared surfaces k and l meet along an edge.
+  bool faces_are_adjacent(std::size_t p, std::size_t k, std::size_t l) const
+  {
+    const Mesh& mesh = parts_[p];
+    const std::size_t first = patches_[p].face_patch[side_of(k, p).first.front()];
+    const std::size_t second = patches_[p].face_patch[side_of(l, p).first.front()];
+    for(Face_index f : patches_[p].patches[first].faces)
+      for(auto h : halfedges_around_face(mesh.halfedge(f), mesh))
+      {
+        const Face_index across = mesh.face(mesh.opposite(h));
+        if(across != Mesh::null_face() && patches_[p].face_patch[std::size_t(across)] == second) return true;
+      }
+    return false;
   }
 
   // A point on the part's triangles of a surface (the centroid of the largest), for the hints.
@@ -342,12 +369,23 @@ private:
     // A surface that is a whole face of this part is its whole cap: that one is the source.
     const auto whole_here = [&](std::size_t k) { return is_whole_face(p, side_of(k, p).first); };
     if(std::any_of(target_incoming.begin(), target_incoming.end(), whole_here)) std::swap(source_incoming, target_incoming);
-    for(std::size_t k : target_incoming)
-      if(whole_here(k))
+    // Both whole faces (the last bar of a mitred frame, between the first and the one before
+    // it): the neighbour's mesh on the target must then be the source cap's swept there.
+    const bool whole_target = !target_incoming.empty() && whole_here(target_incoming.front());
+    if(whole_target)
+    {
+      const std::size_t source_neighbour = side_of(source_incoming.front(), p).second;
+      const std::size_t target_neighbour = side_of(target_incoming.front(), p).second;
+      const std::string both = "(" + part_name(source_neighbour) + " on one, " + part_name(target_neighbour) + " on the other)";
+      if(target_incoming.size() > 1)
         throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                          part_name(p) + " meets parts meshed before it on two of its faces, and each is a whole face of it (" +
-                            part_name(side_of(source_incoming.front(), p).second) + " on one, " + part_name(side_of(k, p).second) +
-                            " on another): a target cap given whole, or a given linking side, is not supported yet");
+                          part_name(p) + " meets parts meshed before it on two of its faces " + both + ", the second "
+                          "shared with several parts: a target cap given whole takes one neighbour's mesh only");
+      if(faces_are_adjacent(p, source_incoming.front(), target_incoming.front()))
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                          part_name(p) + " meets parts meshed before it on two adjacent faces " + both + ": one of them would be "
+                          "a linking side, and a given linking side is not supported yet");
+    }
     // The given meshes: the meshed neighbours' quadrilaterals on the shared surfaces (on a cap or
     // a linking side of theirs), node for node. Surfaces on one cap that share nodes (the tops of
     // two boxes side by side under a third) are one given mesh, so that its border, not theirs,
@@ -404,7 +442,8 @@ private:
         }
         if(on_target)
         {
-          settings.given_target_meshes.push_back(std::move(given));
+          if(whole_target) settings.given_target_cap = std::move(given);
+          else settings.given_target_meshes.push_back(std::move(given));
           given_target_nodes.push_back(std::move(nodes));
           continue;
         }

@@ -24,6 +24,7 @@
 #include <CGAL/Sweep_mesher_3/internal/Solid/Discretized_curve.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Enclosed_volume.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Given_cap_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Quad_mesh_isomorphism.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -67,6 +68,10 @@ struct Solid_sweep_settings
   // face): brought to the source cap through the inverse of eq. 14 and meshed there too, so that
   // the projected target takes their nodes as they are.
   std::vector<Given_cap_mesh<Point_3>> given_target_meshes;
+  // Quadrilaterals that a neighbour made on the whole target cap (the last bar of a mitred frame,
+  // whose far end the first bar meshed): the projected source cap must be that mesh, node for
+  // node (Quad_mesh_isomorphism.h), and its nodes stay where the neighbour put them.
+  std::optional<Given_cap_mesh<Point_3>> given_target_cap;
   double default_size_diagonal = 0; // the default size's diagonal (an assembly's); 0: the solid's
   Feature_edges<Point_3> feature_edges; // faces split here too (an assembly's shared surfaces)
   bool swap_caps = false; // the recognized caps swapped: the target as the source
@@ -228,6 +233,7 @@ public:
     stage_done("parameterize", std::to_string(2 + topology_->number_of_linking_faces()) + " faces");
     collect_face_curves();
     match_given_source_meshes();
+    match_given_target_cap_border();
     choose_element_size();
     choose_interval_counts();
     // An annular band's nodes are paired across it by the shift that best fits an affine map of
@@ -805,7 +811,17 @@ private:
       // Sides that carry a neighbour's nodes keep them.
       const std::size_t b = counts_.size();
       for(std::size_t q = 0; q < band_counts.size(); ++q)
+      {
         if(given_bottoms_[b][q]) band_counts[q] = given_bottoms_[b][q]->size() - 1;
+        if(!given_tops_[b][q]) continue;
+        const std::size_t top_count = given_tops_[b][q]->size() - 1;
+        if(given_bottoms_[b][q] && top_count != band_counts[q])
+          throw given_target_cap_error("have " + std::to_string(top_count) + " intervals along the top of linking face " +
+                                       std::to_string(topology_->bands[b].mappable_faces[q].patch) + ", where the source cap's "
+                                       "neighbour has " + std::to_string(band_counts[q]) + " along its bottom (the two neighbours "
+                                       "meshed the curves differently; an interval assignment over the assembly is not written yet)");
+        band_counts[q] = top_count;
+      }
       counts_.push_back(band_counts);
     }
     m_ = settings_.layers > 0
@@ -826,7 +842,7 @@ private:
     thin_ring_bottom_.reset();
     if(curves_.size() != 2 || curves_[0].size() != 1 || curves_[1].size() != 1 || !curves_[0][0].annular ||
        !curves_[1][0].annular || given_bottoms_[0][0] || given_bottoms_[1][0] || !imprint_loops_.empty() ||
-       !settings_.given_source_meshes.empty() || !settings_.given_target_meshes.empty())
+       !settings_.given_source_meshes.empty() || !settings_.given_target_meshes.empty() || settings_.given_target_cap)
       return;
     const std::size_t n = std::max(counts_[0][0], counts_[1][0]);
     // Every one of n evenly spaced points of `a` is nearer to `b` than narrow_gap_width elements.
@@ -1057,6 +1073,7 @@ private:
   // The nodes of one mappable linking face with their parameters in the face and in the caps.
   typename Mesher::Linking_side mappable_side(const Face_curves& c, const Patch_surface& face, std::size_t n,
                                                const std::optional<std::vector<Polyline_position>>& given_bottom,
+                                               const std::optional<std::vector<Polyline_position>>& given_top,
                                                std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv) const
   {
     const auto size_at = [this](const Eigen::Vector3d& x) { return local_size(x); };
@@ -1068,7 +1085,8 @@ private:
     // With local sizes (or a neighbour's nodes) the target side copies the source side's
     // grading: the sweep carries the source cap's mesh to every level, so straight columns
     // need the same fractions.
-    const auto top = size_field_.is_uniform() && !given_bottom ? discretize(solid_, c.top, n) : discretize_like(solid_, c.top, bottom);
+    const auto top = given_top ? Discretized_curve<Mesh>{c.top, *given_top}
+                     : size_field_.is_uniform() && !given_bottom ? discretize(solid_, c.top, n) : discretize_like(solid_, c.top, bottom);
     // A face cut along its crease (parameterize_linking_patch_cut_along()) has two parameters for
     // each crease vertex: its left side, and the first node of its bottom and top, take the
     // copy on the left of the crease (AT_S_1), the rest the other one; other faces have one.
@@ -1089,8 +1107,12 @@ private:
   // the seam is s = 0 and s = 1. Source nodes start at the seam; target nodes at the seam shifted
   // by `lean` (annular_correspondence_shift()). Annular bands keep arc-length nodes: their
   // correspondence is searched by fractions.
+  // With `given_top` (a target cap given whole, its nodes evenly spaced) the lean moves to the
+  // nearest of those nodes, and `first_given_top` is the one that target node 0 is.
   typename Mesher::Linking_side annular_side(const Face_curves& c, const Patch_surface& face, std::size_t n,
                                               const std::optional<std::vector<Polyline_position>>& given_bottom,
+                                              const std::optional<std::vector<Polyline_position>>& given_top,
+                                              std::size_t& first_given_top,
                                               std::vector<Point_2>& source_uv, std::vector<Point_2>& target_uv)
   {
     typename Mesher::Linking_side side{Side_surface(face, true), {}, {}, {}, {}, Level_spacing::ARC_LENGTH_CLOSED_BAND};
@@ -1130,8 +1152,17 @@ private:
     // (The shortest lean for the closest pairing; the affine one within half a turn of it.
     // With s_0 = 0 these are the shifts as found.)
     const double closest_lean = given_bottom ? closest - s0 - std::round(closest - s0) : closest;
-    const double lean = correspondence_ != Band_correspondence::AFFINE_CAPS ? closest_lean
-                        : given_bottom ? (affine - s0) - std::round(affine - s0 - closest_lean) : affine;
+    double lean = correspondence_ != Band_correspondence::AFFINE_CAPS ? closest_lean
+                  : given_bottom ? (affine - s0) - std::round(affine - s0 - closest_lean) : affine;
+    first_given_top = 0;
+    if(given_top)
+    {
+      const double g0 = arc_length_at(top_length, given_top->front()) / top_length.back();
+      const double j = std::round((s0 + lean - g0) * double(n));
+      lean = g0 + j / double(n) - s0;
+      const long long count = static_cast<long long>(n);
+      first_given_top = std::size_t(((static_cast<long long>(j) % count) + count) % count);
+    }
     target_uv.clear();
     for(std::size_t k = 0; k <= n; ++k)
     {
@@ -1158,12 +1189,14 @@ private:
     source_loops_uv_.clear();
     target_loops_uv_.clear();
     source_loop_given_nodes_.clear();
+    target_loop_given_nodes_.clear();
     for(std::size_t b = 0; b < curves_.size(); ++b)
     {
       std::vector<typename Mesher::Linking_side> sides;
       source_loops_uv_.emplace_back();
       target_loops_uv_.emplace_back();
       source_loop_given_nodes_.emplace_back();
+      target_loop_given_nodes_.emplace_back();
       for(std::size_t q = 0; q < curves_[b].size(); ++q)
       {
         const Face_curves& c = curves_[b][q];
@@ -1172,8 +1205,10 @@ private:
         const std::optional<std::vector<Polyline_position>> own_start =
           thin_ring_bottom_ && thin_ring_bottom_->first == b ? std::optional<std::vector<Polyline_position>>(thin_ring_bottom_->second)
                                                              : std::nullopt;
-        sides.push_back(c.annular ? annular_side(c, face_surfaces_[b][q], counts_[b][q], given ? given : own_start, source_uv, target_uv)
-                                  : mappable_side(c, face_surfaces_[b][q], counts_[b][q], given, source_uv, target_uv));
+        std::size_t first_given_top = 0;
+        sides.push_back(c.annular ? annular_side(c, face_surfaces_[b][q], counts_[b][q], given ? given : own_start, given_tops_[b][q],
+                                                 first_given_top, source_uv, target_uv)
+                                  : mappable_side(c, face_surfaces_[b][q], counts_[b][q], given, given_tops_[b][q], source_uv, target_uv));
         // Each side's bottom (top) but its last node, which starts the next side.
         source_loops_uv_.back().insert(source_loops_uv_.back().end(), source_uv.begin(), source_uv.end() - 1);
         target_loops_uv_.back().insert(target_loops_uv_.back().end(), target_uv.begin(), target_uv.end() - 1);
@@ -1181,6 +1216,12 @@ private:
         for(std::size_t i = 0; i + 1 < source_uv.size(); ++i)
           source_loop_given_nodes_.back().push_back(i < identities.size() ? identities[i]
                                                                           : std::make_pair(std::size_t(-1), std::size_t(-1)));
+        if(given_tops_[b][q])
+        {
+          const std::vector<std::size_t>& ids = given_top_nodes_[b][q];
+          const std::size_t count = ids.size() - 1;
+          for(std::size_t k = 0; k < count; ++k) target_loop_given_nodes_.back().push_back(ids[(first_given_top + k) % count]);
+        }
       }
       mesher_.add_linking_band(sides);
     }
@@ -1239,6 +1280,7 @@ private:
       mesh_source_cap_around_given_meshes(size_at, target_angles);
     given_node_of_source_node_.resize(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
     given_node_of_target_node_.resize(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
+    match_source_cap_to_given_target_cap();
     report_.source_quads = source_mesh_.number_of_faces();
     double worst = 1, sum = 0;
     for(auto f : source_mesh_.faces())
@@ -1593,6 +1635,165 @@ private:
     return at.first;
   }
 
+  static Sweep_error given_target_cap_error(const std::string& what)
+  {
+    return Sweep_error(Error_code::ASSEMBLY_MISMATCH, "the neighbour's quadrilaterals on the whole target cap " + what);
+  }
+
+  // The index of the whole given target cap among the given target meshes, in
+  // given_node_of_target_node() (after those inside the target cap, of which it has none).
+  std::size_t whole_target_cap_mesh() const { return settings_.given_target_meshes.size(); }
+
+  // A target cap given whole: its border nodes on the linking faces' top curves, which then keep
+  // them (mappable_side()), as the bottoms keep a neighbour's nodes on the source cap; the
+  // intervals along each face follow (choose_interval_counts()).
+  void match_given_target_cap_border()
+  {
+    given_tops_.assign(curves_.size(), {});
+    given_top_nodes_.assign(curves_.size(), {});
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+    {
+      given_tops_[b].assign(curves_[b].size(), std::nullopt);
+      given_top_nodes_[b].assign(curves_[b].size(), {});
+    }
+    given_target_cap_uv_.clear();
+    if(!settings_.given_target_cap) return;
+    const Given_cap_mesh<Point_3>& given = *settings_.given_target_cap;
+    if(!settings_.given_target_meshes.empty())
+      throw given_target_cap_error("come with other neighbours' quadrilaterals inside it: not supported");
+    const std::vector<std::vector<std::size_t>> loops = border_loops_of_quads(given.quads);
+    if(loops.empty()) throw given_target_cap_error("have no simple border");
+    if(loops.size() != curves_.size())
+      throw given_target_cap_error("have " + std::to_string(loops.size()) + " border loops where the target cap has " +
+                                   std::to_string(curves_.size()));
+    for(const Point_3& p : given.points) given_target_cap_uv_.push_back(uv_of_given_node(*target_cap_, p, given_target_cap_error));
+    const double tolerance = 1e-7 * solid_diagonal();
+    struct On_top
+    {
+      double s;
+      Polyline_position x;
+      std::size_t node;
+    };
+    std::vector<std::vector<std::vector<Eigen::Vector3d>>> top(curves_.size());
+    std::vector<std::vector<std::vector<double>>> length(curves_.size());
+    std::vector<std::vector<std::vector<On_top>>> on_top(curves_.size());
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+      for(const Face_curves& c : curves_[b])
+      {
+        top[b].push_back(polyline_of(solid_, c.top));
+        length[b].push_back(cumulative_arc_lengths(top[b].back()));
+        on_top[b].emplace_back();
+      }
+    for(const std::vector<std::size_t>& loop : loops)
+      for(std::size_t node : loop)
+      {
+        const Eigen::Vector3d p = to_vector(given.points[node]);
+        bool found = false;
+        for(std::size_t b = 0; b < curves_.size(); ++b)
+          for(std::size_t q = 0; q < curves_[b].size(); ++q)
+          {
+            const auto at = nearest_position_on_polyline(top[b][q], p);
+            if(at.second > tolerance) continue;
+            on_top[b][q].push_back({arc_length_at(length[b][q], at.first), at.first, node});
+            found = true;
+          }
+        if(!found) throw given_target_cap_error("have a border node off the target cap's border (they are not the whole cap)");
+      }
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+      for(std::size_t q = 0; q < curves_[b].size(); ++q)
+      {
+        auto nodes = on_top[b][q];
+        const double total = length[b][q].back();
+        const bool annular = curves_[b][q].annular;
+        if(annular)
+          for(On_top& n : nodes)
+            if(n.s > total - tolerance) n.s = 0, n.x = Polyline_position{0, 0.}; // the seam vertex at s = 1 is s = 0
+        std::sort(nodes.begin(), nodes.end(), [](const On_top& x, const On_top& y) { return x.s < y.s; });
+        std::vector<Polyline_position> positions;
+        std::vector<std::size_t> ids;
+        double last_s = 0;
+        for(const On_top& n : nodes)
+        {
+          if(!positions.empty() && n.s - last_s <= tolerance) continue; // a corner met from both faces
+          positions.push_back(n.x);
+          ids.push_back(n.node);
+          last_s = n.s;
+        }
+        if(annular)
+        {
+          // Evenly spaced, as every annular band's nodes are: the band's lean then moves to the
+          // nearest of them (annular_side()).
+          const std::size_t n = positions.size();
+          if(n < 3) throw given_target_cap_error("have fewer than 3 nodes on a closed boundary loop of the target cap");
+          for(std::size_t k = 0; k < n; ++k)
+            if(std::abs((arc_length_at(length[b][q], positions[k]) - arc_length_at(length[b][q], positions[0])) / total -
+                        double(k) / double(n)) > 1e-6)
+              throw given_target_cap_error("are not evenly spaced along a closed boundary loop of the target cap (not supported yet)");
+          positions.push_back(positions.front());
+          ids.push_back(ids.front());
+          given_tops_[b][q] = positions;
+          given_top_nodes_[b][q] = ids;
+          continue;
+        }
+        if(positions.size() < 2 || nodes.front().s > tolerance || nodes.back().s < total - tolerance)
+          throw given_target_cap_error("have no node at a corner of the linking face " +
+                                       std::to_string(topology_->bands[b].mappable_faces[q].patch) +
+                                       " (the neighbour's face is split elsewhere than this solid's)");
+        positions.front() = Polyline_position{0, 0.};
+        positions.back() = Polyline_position{top[b][q].size() - 2, 1.};
+        given_tops_[b][q] = positions;
+        given_top_nodes_[b][q] = ids;
+      }
+  }
+
+  // The source cap's mesh against the neighbour's on the target cap: each border node's
+  // counterpart is the given node at its linking column's top, the rest follows from the
+  // quadrilaterals (match_quad_meshes()); the projection then keeps every inner node at its
+  // counterpart (project_and_sweep()).
+  void match_source_cap_to_given_target_cap()
+  {
+    if(!settings_.given_target_cap) return;
+    const Given_cap_mesh<Point_3>& given = *settings_.given_target_cap;
+    // The source cap's border vertices by x, to find each loop node's among them.
+    std::vector<std::pair<double, std::size_t>> border;
+    for(Vertex_index v : source_mesh_.vertices())
+      if(source_mesh_.is_border(v, false)) border.emplace_back(CGAL::to_double(source_mesh_.point(v).x()), std::size_t(v));
+    std::sort(border.begin(), border.end());
+    const double tolerance = 1e-6 * solid_diagonal();
+    std::vector<std::pair<std::size_t, std::size_t>> seeds;
+    for(std::size_t b = 0; b < source_loops_uv_.size(); ++b)
+    {
+      CGAL_assertion(target_loop_given_nodes_[b].size() == source_loops_uv_[b].size());
+      for(std::size_t j = 0; j < source_loops_uv_[b].size(); ++j)
+      {
+        const Point_3 p = source_cap_->point(source_loops_uv_[b][j]);
+        const double x = CGAL::to_double(p.x());
+        auto it = std::lower_bound(border.begin(), border.end(), std::make_pair(x - tolerance, std::size_t(0)));
+        for(; it != border.end() && it->first <= x + tolerance; ++it)
+          if(CGAL::to_double(CGAL::squared_distance(source_mesh_.point(Vertex_index(typename Mesh::size_type(it->second))), p)) <=
+             tolerance * tolerance)
+            break;
+        if(it == border.end() || it->first > x + tolerance)
+          throw given_target_cap_error("cannot be matched: a node of the source cap's border is not in its mesh");
+        seeds.emplace_back(it->second, target_loop_given_nodes_[b][j]);
+      }
+    }
+    std::vector<std::array<std::size_t, 4>> quads;
+    for(auto f : source_mesh_.faces())
+    {
+      std::array<std::size_t, 4> q;
+      std::size_t i = 0;
+      for(auto v : vertices_around_face(source_mesh_.halfedge(f), source_mesh_)) q[i++ % 4] = std::size_t(v);
+      quads.push_back(q);
+    }
+    const Quad_mesh_isomorphism match =
+      match_quad_meshes(quads, source_mesh_.number_of_vertices(), given.quads, given.points.size(), seeds);
+    if(!match.found())
+      throw given_target_cap_error("are not the source cap's mesh: they have " + match.failure +
+                                   " (the neighbours on the two caps meshed them differently)");
+    for(std::size_t v = 0; v < match.image.size(); ++v) given_node_of_target_node_[v] = {whole_target_cap_mesh(), match.image[v]};
+  }
+
   static Sweep_error given_target_mesh_error(const std::string& what)
   {
     return Sweep_error(Error_code::ASSEMBLY_MISMATCH, "the neighbour's quadrilaterals on the target cap " + what);
@@ -1700,6 +1901,13 @@ private:
     {
       const auto& at = given_node_of_target_node_[v];
       if(at.first == std::size_t(-1)) continue;
+      if(at.first == whole_target_cap_mesh())
+      {
+        // The border nodes are the linking sides' tops, at the given nodes already.
+        if(!source_mesh_.is_border(Vertex_index(typename Mesh::size_type(v)), false))
+          mesher_.fix_target_node(v, given_target_cap_uv_[at.second], settings_.given_target_cap->points[at.second]);
+        continue;
+      }
       mesher_.fix_target_node(v, target_meshes_target_uv_[at.first][at.second], settings_.given_target_meshes[at.first].points[at.second]);
     }
     mesher_.set_target_cap(*target_cap_, target_loops_uv_);
@@ -1757,6 +1965,12 @@ private:
   std::vector<std::vector<Point_2>> source_loops_uv_, target_loops_uv_;
   Mesh source_mesh_;
   std::vector<std::vector<std::optional<std::vector<Polyline_position>>>> given_bottoms_; // by band and face
+  // A target cap given whole: its nodes on each face's top curve, which node each is, and each
+  // given node's target parameter.
+  std::vector<std::vector<std::optional<std::vector<Polyline_position>>>> given_tops_;
+  std::vector<std::vector<std::vector<std::size_t>>> given_top_nodes_;
+  std::vector<std::vector<std::size_t>> target_loop_given_nodes_; // by band: the given node of each target loop node
+  std::vector<Point_2> given_target_cap_uv_;
   std::vector<Given_loop> imprint_loops_;
   // Given meshes that reach part of the cap's border: their nodes on each face's bottom curve
   // (arc length, position, mesh, node), their border edges, and the given node of each bottom
@@ -1851,7 +2065,7 @@ Hexahedral_mesh_3<Point_3> sweep_solid_either_way(const Surface_mesh<Point_3>& s
                                                   std::vector<std::pair<std::size_t, std::size_t>>* composite_alternatives = nullptr)
 {
   const bool may_swap = !settings.source_near && !settings.target_near && settings.given_source_meshes.empty() &&
-                        settings.given_target_meshes.empty() && !settings.swap_caps;
+                        settings.given_target_meshes.empty() && !settings.given_target_cap && !settings.swap_caps;
   const Solid_sweep_report before = report;
   Solid_sweep<Point_3, Visitor> first_sweep(solid, settings, report, visitor);
   std::optional<Hexahedral_mesh_3<Point_3>> first;
@@ -1965,7 +2179,7 @@ Hexahedral_mesh_3<Point_3> sweep_solid(const Surface_mesh<Point_3>& solid, const
 {
   typedef std::pair<std::size_t, std::size_t> Caps;
   const Solid_sweep_report before = report;
-  const bool may_retry = settings.given_source_meshes.empty() && settings.given_target_meshes.empty();
+  const bool may_retry = settings.given_source_meshes.empty() && settings.given_target_meshes.empty() && !settings.given_target_cap;
   std::optional<Hexahedral_mesh_3<Point_3>> mesh;
   std::optional<Sweep_error> first_error;
   std::vector<Caps> alternatives; // of the first sweep that reached the composite pass
