@@ -94,6 +94,26 @@ void check_smallest_default_size()
                    massive_H / 4, 1e-15);
 }
 
+// layers_for_bend(): at most sqrt(6 * budget) radians per layer, never fewer layers than from the
+// size, never more than 4 times those; and the volume a layer's chord keeps, sin(a) / a, within the
+// budget there.
+void check_layers_for_bend()
+{
+  const double pi = 3.14159265358979323846, budget = 0.004, per_layer = std::sqrt(6 * budget);
+  SWEEP_CHECK(SM::layers_for_bend(0., 5, budget) == 5);
+  SWEEP_CHECK(SM::layers_for_bend(pi / 2, 5, budget) == 11); // ceil(1.5708 / 0.1549)
+  SWEEP_CHECK(SM::layers_for_bend(pi / 2, 5, SM::default_bend_volume_budget) == 15); // ceil(1.5708 / 0.1095)
+  SWEEP_CHECK(SM::layers_for_bend(pi / 2, 20, budget) == 20);
+  SWEEP_CHECK(SM::layers_for_bend(pi, 2, budget) == 8); // 21 wanted, 4 x 2 at most
+  for(double bend : {0.3, 1.0, 1.7453, 3.0})
+  {
+    const std::size_t layers = SM::layers_for_bend(bend, 10, budget); // the cap (40) not reached
+    const double alpha = bend / double(layers);
+    SWEEP_CHECK(layers >= 10 && alpha <= per_layer && 1 - std::sin(alpha) / alpha <= budget);
+    SWEEP_CHECK(layers == 10 || bend / double(layers - 1) > per_layer); // the fewest
+  }
+}
+
 } // namespace
 
 int main()
@@ -101,5 +121,6 @@ int main()
   check_thin_circle();
   check_large_square_with_fillets();
   check_smallest_default_size();
+  check_layers_for_bend();
   return sweep_test::finish("test_curvature_element_sizes");
 }

@@ -58,12 +58,15 @@ endif()
 
 # assembly_family_rings: 24 random closed rings (make_assemblies.py --family 24 --kinds frame,ring:
 # mitred frames of 3 to 8 bars round a jittered ellipse, rings cut into 3 to 10 sectors of random
-# angles), where the last part meets meshed parts on both caps and takes both meshes whole;
-# imprinted, then the frames triangulated one by one (12), with the same checks.
+# angles) and 12 tori cut into 3 to 8 sectors (--kinds torus: round caps, annular bands), where the
+# last part meets meshed parts on both caps and takes both meshes whole; imprinted, then the
+# frames triangulated one by one (12), with the same checks.
 if(TARGET sweep_mesh)
   add_test(NAME assembly_family_rings
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 24 --kinds frame,ring)
+  add_test(NAME assembly_family_tori
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds torus)
   add_test(NAME assembly_family_frames_not_imprinted
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds frame --not-imprinted)
-  set_tests_properties(assembly_family_rings assembly_family_frames_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+  set_tests_properties(assembly_family_rings assembly_family_tori assembly_family_frames_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace CGAL {
@@ -28,6 +29,13 @@ namespace Sweep_3 {
 /// fraction (predicted, `curvature_element_size()`): 0.4 %, so that the mesh's volume is within
 /// 1 % of the solid's with room for the other approximations (curved caps, bent sweeps).
 constexpr double default_volume_budget = 0.004;
+
+/// \ingroup PkgSweepMesher3CapMeshing
+/// The volume the default layers may lose to the chords of a bent sweep (`layers_for_bend()`):
+/// 0.2 %, so that with the caps' 0.4 % and an input triangulation's own few tenths the mesh stays
+/// within 1 % of the solid (tori cut into sectors at twice this came to 0.99 % short of the CAD
+/// volume).
+constexpr double default_bend_volume_budget = 0.002;
 
 /// \ingroup PkgSweepMesher3CapMeshing
 /// A boundary curve of a cap, as a polyline of the solid's vertices, and whether it is closed
@@ -120,6 +128,21 @@ inline double curvature_element_size(const std::vector<std::pair<std::vector<Cap
     if(cap.second > 0 && total_turn > 0) size = (std::min)(size, std::sqrt(12 * volume_budget * cap.second / total_turn));
   }
   return (std::max)(size, (std::min)(smallest_size, uniform_size));
+}
+
+/// \ingroup PkgSweepMesher3CapMeshing
+/// The fewest layers, at least `layers` and at most `max_default_refinement` times it, whose
+/// chords along a sweep that bends by `bend` radians lose at most `volume_budget` of the volume.
+/// A layer that turns by alpha replaces an arc by its chord: a swept section at distance r from
+/// the axis of the bend keeps r sin(alpha) of r alpha, a loss of about alpha^2 / 6 (a torus cut
+/// into sectors at the default size lost 0.5 to 0.8 % this way, measured on make_assemblies.py's
+/// tori), so alpha stays within sqrt(6 budget).
+inline std::size_t layers_for_bend(double bend, std::size_t layers, double volume_budget)
+{
+  const double largest_turn_per_layer = std::sqrt(6 * volume_budget);
+  const double wanted = std::ceil((std::max)(bend, 0.) / largest_turn_per_layer);
+  const double most = max_default_refinement * double(layers);
+  return (std::max)(layers, std::size_t((std::min)(wanted, most)));
 }
 
 } // namespace Sweep_3

@@ -827,6 +827,13 @@ private:
     m_ = settings_.layers > 0
            ? settings_.layers
            : std::max<std::size_t>(1, std::size_t(std::llround(linking_length / double(linking_edges) / h_)));
+    // At the default size a bent sweep (a torus sector) also gets the layers its bend needs. The
+    // bend is the angle between the caps, not the linking edges' turn: fillets that round every
+    // side into a cap turn every linking edge (a shell swept through its thickness, whose outer
+    // face is filleted all round, was refined for nothing, down to a minimum of 0.12), and an
+    // annular face's seam may zigzag.
+    if(settings_.layers == 0 && !(settings_.element_size > 0))
+      m_ = layers_for_bend(angle_between_caps(), m_, default_bend_volume_budget);
     report_.layers = m_;
     choose_ring_strip();
     equalize_thin_ring_counts();
@@ -1054,6 +1061,26 @@ private:
       normal = std::array<double, 3>{source.x(), source.y(), source.z()};
     parallel_caps_normal_ = normal;
     return normal;
+  }
+
+  // The angle between the source cap's inward and the target cap's outward mean normal: 0 for
+  // an extrusion, the sector's angle for a torus sector of up to half a turn.
+  double angle_between_caps() const
+  {
+    const auto mean_normal = [&](std::size_t patch) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for(auto f : topology_->patches.patches[patch].faces)
+      {
+        std::array<Eigen::Vector3d, 3> x;
+        std::size_t i = 0;
+        for(auto v : vertices_around_face(solid_.halfedge(f), solid_)) x[i++ % 3] = to_vector(solid_.point(v));
+        sum += (x[1] - x[0]).cross(x[2] - x[0]);
+      }
+      return sum;
+    };
+    const Eigen::Vector3d source = mean_normal(topology_->source_patch), target = mean_normal(topology_->target_patch);
+    if(!(source.norm() > 0) || !(target.norm() > 0)) return 0.;
+    return std::acos(std::max(-1., std::min(1., -source.normalized().dot(target.normalized()))));
   }
 
   // The direction the levels are spaced along when they are spaced by height.
