@@ -1064,19 +1064,24 @@ private:
   }
 
   // The angle between the source cap's inward and the target cap's outward mean normal: 0 for
-  // an extrusion, the sector's angle for a torus sector of up to half a turn.
+  // an extrusion, the sector's angle for a torus sector of up to half a turn. A cap whose
+  // normals mostly cancel (a cylinder's wall as the cap of a ring swept through its thickness)
+  // has no direction: 0.
   double angle_between_caps() const
   {
     const auto mean_normal = [&](std::size_t patch) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      double area = 0;
       for(auto f : topology_->patches.patches[patch].faces)
       {
         std::array<Eigen::Vector3d, 3> x;
         std::size_t i = 0;
         for(auto v : vertices_around_face(solid_.halfedge(f), solid_)) x[i++ % 3] = to_vector(solid_.point(v));
-        sum += (x[1] - x[0]).cross(x[2] - x[0]);
+        const Eigen::Vector3d n = (x[1] - x[0]).cross(x[2] - x[0]);
+        sum += n;
+        area += n.norm();
       }
-      return sum;
+      return sum.norm() > 0.5 * area ? sum : Eigen::Vector3d::Zero();
     };
     const Eigen::Vector3d source = mean_normal(topology_->source_patch), target = mean_normal(topology_->target_patch);
     if(!(source.norm() > 0) || !(target.norm() > 0)) return 0.;
