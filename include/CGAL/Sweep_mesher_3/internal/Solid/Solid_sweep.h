@@ -634,6 +634,59 @@ private:
   // loop of a given mesh lies all on them (the shared face reaches the cap's border) or all
   // inside the cap (an imprint, around which the cap is meshed). A band's bottom curves that
   // carry given nodes take them as their nodes.
+  // The patch of linking face q of band b when it is mappable (for messages), else 0.
+  std::size_t mappable_patch(std::size_t b, std::size_t q) const
+  {
+    return curves_[b][q].annular ? 0 : topology_->bands[b].mappable_faces[q].patch;
+  }
+
+  // A given mesh's node on a curve of a cap's border: its arc length, position and index.
+  struct Given_node_at
+  {
+    double s;
+    Polyline_position x;
+    std::size_t node;
+  };
+
+  // The given nodes found on one curve of a cap's border (`nodes`, returned sorted and distinct:
+  // a corner is met from both of its faces), as the curve's discretization: on a closed loop
+  // evenly spaced, as every annular band's nodes are (its node k is at s_0 + k / n,
+  // annular_side()), and closed again at the first; on an open curve from corner to corner of the
+  // linking face `patch`.
+  template <class MakeError>
+  static std::vector<Polyline_position> ordered_given_nodes_on_curve(std::vector<Given_node_at>& nodes, double total,
+                                                                     std::size_t segments, bool annular, std::size_t patch,
+                                                                     double tolerance, const std::string& cap,
+                                                                     const MakeError& error)
+  {
+    if(annular)
+      for(Given_node_at& n : nodes)
+        if(n.s > total - tolerance) n = {0., Polyline_position{0, 0.}, n.node}; // the seam vertex at s = 1 is s = 0
+    std::stable_sort(nodes.begin(), nodes.end(), [](const Given_node_at& x, const Given_node_at& y) { return x.s < y.s; });
+    std::vector<Given_node_at> distinct;
+    for(const Given_node_at& n : nodes)
+      if(distinct.empty() || n.s - distinct.back().s > tolerance) distinct.push_back(n);
+    nodes.swap(distinct);
+    std::vector<Polyline_position> positions;
+    for(const Given_node_at& n : nodes) positions.push_back(n.x);
+    if(annular)
+    {
+      const std::size_t n = nodes.size();
+      if(n < 3) throw error("have fewer than 3 nodes on a boundary loop of " + cap);
+      for(std::size_t k = 0; k < n; ++k)
+        if(std::abs((nodes[k].s - nodes[0].s) / total - double(k) / double(n)) > 1e-6)
+          throw error("are not evenly spaced along a closed boundary loop of " + cap + " (not supported yet)");
+      positions.push_back(positions.front());
+      return positions;
+    }
+    if(nodes.size() < 2 || nodes.front().s > tolerance || nodes.back().s < total - tolerance)
+      throw error("have no node at a corner of the linking face " + std::to_string(patch) +
+                  " (the neighbour's face is split elsewhere than this solid's)");
+    positions.front() = Polyline_position{0, 0.};
+    positions.back() = Polyline_position{segments - 1, 1.};
+    return positions;
+  }
+
   void match_given_source_meshes()
   {
     given_bottoms_.assign(curves_.size(), {});
@@ -719,38 +772,11 @@ private:
         throw given_mesh_error("cover part of a boundary loop of the cap only");
       for(std::size_t q = 0; q < curves_[b].size(); ++q)
       {
-        auto nodes = on_curve[b][q];
-        const double total = polyline_length(bottom[b][q]);
-        const bool annular = curves_[b][q].annular;
-        if(annular)
-          for(auto& node : nodes)
-            if(node.first > total - tolerance) node = {0., Polyline_position{0, 0.}}; // the seam vertex at s = 1 is s = 0
-        std::sort(nodes.begin(), nodes.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-        std::vector<std::pair<double, Polyline_position>> distinct;
-        for(const auto& node : nodes)
-          if(distinct.empty() || node.first - distinct.back().first > tolerance) distinct.push_back(node);
-        std::vector<Polyline_position> positions;
-        for(const auto& node : distinct) positions.push_back(node.second);
-        if(annular)
-        {
-          const std::size_t n = distinct.size();
-          if(n < 3) throw given_mesh_error("have fewer than 3 nodes on a boundary loop of the cap");
-          // The band's node k is at s_0 + k / n (annular_side()): a uniform loop, as every
-          // annular band's nodes are.
-          for(std::size_t k = 0; k < n; ++k)
-            if(std::abs((distinct[k].first - distinct[0].first) / total - double(k) / double(n)) > 1e-6)
-              throw given_mesh_error("are not evenly spaced along a closed boundary loop of the cap (not supported yet)");
-          positions.push_back(positions.front());
-        }
-        else
-        {
-          if(distinct.size() < 2 || distinct.front().first > tolerance || distinct.back().first < total - tolerance)
-            throw given_mesh_error("have no node at a corner of the linking face " +
-                                   std::to_string(topology_->bands[b].mappable_faces[q].patch) +
-                                   " (the neighbour's face is split elsewhere than this solid's)");
-          positions.front() = Polyline_position{0, 0.};
-          positions.back() = Polyline_position{bottom[b][q].size() - 2, 1.};
-        }
+        std::vector<Given_node_at> nodes;
+        for(const auto& node : on_curve[b][q]) nodes.push_back({node.first, node.second, 0});
+        const std::vector<Polyline_position> positions =
+          ordered_given_nodes_on_curve(nodes, polyline_length(bottom[b][q]), bottom[b][q].size() - 1, curves_[b][q].annular,
+                                       mappable_patch(b, q), tolerance, "the cap", given_mesh_error);
         given_bottoms_[b][q] = positions;
       }
     }
@@ -816,8 +842,10 @@ private:
         if(!given_tops_[b][q]) continue;
         const std::size_t top_count = given_tops_[b][q]->size() - 1;
         if(given_bottoms_[b][q] && top_count != band_counts[q])
-          throw given_target_cap_error("have " + std::to_string(top_count) + " intervals along the top of linking face " +
-                                       std::to_string(topology_->bands[b].mappable_faces[q].patch) + ", where the source cap's "
+          throw given_target_cap_error("have " + std::to_string(top_count) + " intervals along the top of " +
+                                       (curves_[b][q].annular ? std::string("an annular linking face")
+                                                              : "linking face " + std::to_string(mappable_patch(b, q))) +
+                                       ", where the source cap's "
                                        "neighbour has " + std::to_string(band_counts[q]) + " along its bottom (the two neighbours "
                                        "meshed the curves differently; an interval assignment over the assembly is not written yet)");
         band_counts[q] = top_count;
@@ -1700,15 +1728,9 @@ private:
                                    std::to_string(curves_.size()));
     for(const Point_3& p : given.points) given_target_cap_uv_.push_back(uv_of_given_node(*target_cap_, p, given_target_cap_error));
     const double tolerance = 1e-7 * solid_diagonal();
-    struct On_top
-    {
-      double s;
-      Polyline_position x;
-      std::size_t node;
-    };
     std::vector<std::vector<std::vector<Eigen::Vector3d>>> top(curves_.size());
     std::vector<std::vector<std::vector<double>>> length(curves_.size());
-    std::vector<std::vector<std::vector<On_top>>> on_top(curves_.size());
+    std::vector<std::vector<std::vector<Given_node_at>>> on_top(curves_.size());
     for(std::size_t b = 0; b < curves_.size(); ++b)
       for(const Face_curves& c : curves_[b])
       {
@@ -1734,46 +1756,12 @@ private:
     for(std::size_t b = 0; b < curves_.size(); ++b)
       for(std::size_t q = 0; q < curves_[b].size(); ++q)
       {
-        auto nodes = on_top[b][q];
-        const double total = length[b][q].back();
-        const bool annular = curves_[b][q].annular;
-        if(annular)
-          for(On_top& n : nodes)
-            if(n.s > total - tolerance) n.s = 0, n.x = Polyline_position{0, 0.}; // the seam vertex at s = 1 is s = 0
-        std::sort(nodes.begin(), nodes.end(), [](const On_top& x, const On_top& y) { return x.s < y.s; });
-        std::vector<Polyline_position> positions;
+        std::vector<Given_node_at>& nodes = on_top[b][q];
+        given_tops_[b][q] = ordered_given_nodes_on_curve(nodes, length[b][q].back(), top[b][q].size() - 1, curves_[b][q].annular,
+                                                         mappable_patch(b, q), tolerance, "the target cap", given_target_cap_error);
         std::vector<std::size_t> ids;
-        double last_s = 0;
-        for(const On_top& n : nodes)
-        {
-          if(!positions.empty() && n.s - last_s <= tolerance) continue; // a corner met from both faces
-          positions.push_back(n.x);
-          ids.push_back(n.node);
-          last_s = n.s;
-        }
-        if(annular)
-        {
-          // Evenly spaced, as every annular band's nodes are: the band's lean then moves to the
-          // nearest of them (annular_side()).
-          const std::size_t n = positions.size();
-          if(n < 3) throw given_target_cap_error("have fewer than 3 nodes on a closed boundary loop of the target cap");
-          for(std::size_t k = 0; k < n; ++k)
-            if(std::abs((arc_length_at(length[b][q], positions[k]) - arc_length_at(length[b][q], positions[0])) / total -
-                        double(k) / double(n)) > 1e-6)
-              throw given_target_cap_error("are not evenly spaced along a closed boundary loop of the target cap (not supported yet)");
-          positions.push_back(positions.front());
-          ids.push_back(ids.front());
-          given_tops_[b][q] = positions;
-          given_top_nodes_[b][q] = ids;
-          continue;
-        }
-        if(positions.size() < 2 || nodes.front().s > tolerance || nodes.back().s < total - tolerance)
-          throw given_target_cap_error("have no node at a corner of the linking face " +
-                                       std::to_string(topology_->bands[b].mappable_faces[q].patch) +
-                                       " (the neighbour's face is split elsewhere than this solid's)");
-        positions.front() = Polyline_position{0, 0.};
-        positions.back() = Polyline_position{top[b][q].size() - 2, 1.};
-        given_tops_[b][q] = positions;
+        for(const Given_node_at& n : nodes) ids.push_back(n.node);
+        if(curves_[b][q].annular) ids.push_back(ids.front());
         given_top_nodes_[b][q] = ids;
       }
   }
