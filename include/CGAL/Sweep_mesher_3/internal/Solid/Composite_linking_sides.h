@@ -52,21 +52,26 @@ constexpr double stacked_chain_max_turn = 40.;
 constexpr double planar_face_max_angle = 2.;
 constexpr double parallel_planes_max_angle = 10.;
 
-// The unit normal of a patch (its faces) when it is planar: every triangle normal within
-// planar_face_max_angle of their area-weighted mean; zero otherwise.
-template <class TriangleMesh, class FaceRange>
-Eigen::Vector3d planar_patch_normal(const TriangleMesh& mesh, const FaceRange& faces)
+// A triangle's normal, of length twice its area (the patches' mean normals sum these).
+template <class TriangleMesh>
+Eigen::Vector3d doubled_area_normal(const TriangleMesh& mesh, typename boost::graph_traits<TriangleMesh>::face_descriptor f)
 {
   const auto vpm = get(CGAL::vertex_point, mesh);
   const auto at = [&](auto v) {
     const auto& p = get(vpm, v);
     return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   };
-  const auto normal = [&](auto f) {
-    const auto h = halfedge(f, mesh);
-    const Eigen::Vector3d a = at(source(h, mesh)), b = at(target(h, mesh)), c = at(target(next(h, mesh), mesh));
-    return Eigen::Vector3d((b - a).cross(c - a));
-  };
+  const auto h = halfedge(f, mesh);
+  const Eigen::Vector3d a = at(source(h, mesh)), b = at(target(h, mesh)), c = at(target(next(h, mesh), mesh));
+  return (b - a).cross(c - a);
+}
+
+// The unit normal of a patch (its faces) when it is planar: every triangle normal within
+// planar_face_max_angle of their area-weighted mean; zero otherwise.
+template <class TriangleMesh, class FaceRange>
+Eigen::Vector3d planar_patch_normal(const TriangleMesh& mesh, const FaceRange& faces)
+{
+  const auto normal = [&](auto f) { return doubled_area_normal(mesh, f); };
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for(auto f : faces) mean += normal(f);
   if(mean.norm() == 0) return mean;

@@ -630,22 +630,18 @@ private:
     return Sweep_error(Error_code::ASSEMBLY_MISMATCH, "the neighbour's quadrilaterals on the source cap " + what);
   }
 
-  // Where the given meshes' border nodes lie on the source cap's boundary loops: each border
-  // loop of a given mesh lies all on them (the shared face reaches the cap's border) or all
-  // inside the cap (an imprint, around which the cap is meshed). A band's bottom curves that
-  // carry given nodes take them as their nodes.
   // The patch of linking face q of band b when it is mappable (for messages), else 0.
   std::size_t mappable_patch(std::size_t b, std::size_t q) const
   {
     return curves_[b][q].annular ? 0 : topology_->bands[b].mappable_faces[q].patch;
   }
 
-  // A given mesh's node on a curve of a cap's border: its arc length, position and index.
-  struct Given_node_at
+  // A given mesh's node on a curve of a cap's border: its arc length, position, mesh and node.
+  struct Given_node_on_curve
   {
     double s;
     Polyline_position x;
-    std::size_t node;
+    std::size_t mesh, node;
   };
 
   // The given nodes found on one curve of a cap's border (`nodes`, returned sorted and distinct:
@@ -654,21 +650,21 @@ private:
   // annular_side()), and closed again at the first; on an open curve from corner to corner of the
   // linking face `patch`.
   template <class MakeError>
-  static std::vector<Polyline_position> ordered_given_nodes_on_curve(std::vector<Given_node_at>& nodes, double total,
+  static std::vector<Polyline_position> ordered_given_nodes_on_curve(std::vector<Given_node_on_curve>& nodes, double total,
                                                                      std::size_t segments, bool annular, std::size_t patch,
                                                                      double tolerance, const std::string& cap,
                                                                      const MakeError& error)
   {
     if(annular)
-      for(Given_node_at& n : nodes)
-        if(n.s > total - tolerance) n = {0., Polyline_position{0, 0.}, n.node}; // the seam vertex at s = 1 is s = 0
-    std::stable_sort(nodes.begin(), nodes.end(), [](const Given_node_at& x, const Given_node_at& y) { return x.s < y.s; });
-    std::vector<Given_node_at> distinct;
-    for(const Given_node_at& n : nodes)
+      for(Given_node_on_curve& n : nodes)
+        if(n.s > total - tolerance) n = {0., Polyline_position{0, 0.}, n.mesh, n.node}; // the seam vertex at s = 1 is s = 0
+    std::stable_sort(nodes.begin(), nodes.end(), [](const Given_node_on_curve& x, const Given_node_on_curve& y) { return x.s < y.s; });
+    std::vector<Given_node_on_curve> distinct;
+    for(const Given_node_on_curve& n : nodes)
       if(distinct.empty() || n.s - distinct.back().s > tolerance) distinct.push_back(n);
     nodes.swap(distinct);
     std::vector<Polyline_position> positions;
-    for(const Given_node_at& n : nodes) positions.push_back(n.x);
+    for(const Given_node_on_curve& n : nodes) positions.push_back(n.x);
     if(annular)
     {
       const std::size_t n = nodes.size();
@@ -687,6 +683,10 @@ private:
     return positions;
   }
 
+  // Where the given meshes' border nodes lie on the source cap's boundary loops: each border
+  // loop of a given mesh lies all on them (the shared face reaches the cap's border) or all
+  // inside the cap (an imprint, around which the cap is meshed). A band's bottom curves that
+  // carry given nodes take them as their nodes.
   void match_given_source_meshes()
   {
     given_bottoms_.assign(curves_.size(), {});
@@ -701,13 +701,13 @@ private:
     if(given.empty()) return;
     const double tolerance = 1e-7 * solid_diagonal();
     std::vector<std::vector<std::vector<Eigen::Vector3d>>> bottom(curves_.size());
-    std::vector<std::vector<std::vector<std::pair<double, Polyline_position>>>> on_curve(curves_.size());
+    std::vector<std::vector<std::vector<double>>> length(curves_.size());
     std::vector<std::vector<std::vector<Given_node_on_curve>>> identified(curves_.size());
     for(std::size_t b = 0; b < curves_.size(); ++b)
       for(const Face_curves& c : curves_[b])
       {
         bottom[b].push_back(polyline_of(solid_, c.bottom));
-        on_curve[b].emplace_back();
+        length[b].push_back(cumulative_arc_lengths(bottom[b].back()));
         identified[b].emplace_back();
       }
     for(std::size_t g = 0; g < given.size(); ++g)
@@ -726,10 +726,7 @@ private:
             {
               const auto at = nearest_position_on_polyline(bottom[b][q], p);
               if(at.second > tolerance) continue;
-              const std::vector<double> length = cumulative_arc_lengths(bottom[b][q]);
-              const Polyline_position& x = at.first;
-              on_curve[b][q].emplace_back(arc_length_at(length, x), x);
-              identified[b][q].push_back({on_curve[b][q].back().first, x, g, node});
+              identified[b][q].push_back({arc_length_at(length[b][q], at.first), at.first, g, node});
               found = true;
             }
           on_border += found ? 1 : 0;
@@ -766,18 +763,15 @@ private:
     for(std::size_t b = 0; b < curves_.size(); ++b)
     {
       std::size_t carrying = 0;
-      for(const auto& nodes : on_curve[b]) carrying += nodes.empty() ? 0 : 1;
+      for(const auto& nodes : identified[b]) carrying += nodes.empty() ? 0 : 1;
       if(carrying == 0) continue;
       if(carrying != curves_[b].size())
         throw given_mesh_error("cover part of a boundary loop of the cap only");
       for(std::size_t q = 0; q < curves_[b].size(); ++q)
       {
-        std::vector<Given_node_at> nodes;
-        for(const auto& node : on_curve[b][q]) nodes.push_back({node.first, node.second, 0});
-        const std::vector<Polyline_position> positions =
-          ordered_given_nodes_on_curve(nodes, polyline_length(bottom[b][q]), bottom[b][q].size() - 1, curves_[b][q].annular,
+        given_bottoms_[b][q] =
+          ordered_given_nodes_on_curve(identified[b][q], length[b][q].back(), bottom[b][q].size() - 1, curves_[b][q].annular,
                                        mappable_patch(b, q), tolerance, "the cap", given_mesh_error);
-        given_bottoms_[b][q] = positions;
       }
     }
   }
@@ -1102,10 +1096,7 @@ private:
       double area = 0;
       for(auto f : topology_->patches.patches[patch].faces)
       {
-        std::array<Eigen::Vector3d, 3> x;
-        std::size_t i = 0;
-        for(auto v : vertices_around_face(solid_.halfedge(f), solid_)) x[i++ % 3] = to_vector(solid_.point(v));
-        const Eigen::Vector3d n = (x[1] - x[0]).cross(x[2] - x[0]);
+        const Eigen::Vector3d n = doubled_area_normal(solid_, f);
         sum += n;
         area += n.norm();
       }
@@ -1730,7 +1721,7 @@ private:
     const double tolerance = 1e-7 * solid_diagonal();
     std::vector<std::vector<std::vector<Eigen::Vector3d>>> top(curves_.size());
     std::vector<std::vector<std::vector<double>>> length(curves_.size());
-    std::vector<std::vector<std::vector<Given_node_at>>> on_top(curves_.size());
+    std::vector<std::vector<std::vector<Given_node_on_curve>>> on_top(curves_.size());
     for(std::size_t b = 0; b < curves_.size(); ++b)
       for(const Face_curves& c : curves_[b])
       {
@@ -1748,7 +1739,7 @@ private:
           {
             const auto at = nearest_position_on_polyline(top[b][q], p);
             if(at.second > tolerance) continue;
-            on_top[b][q].push_back({arc_length_at(length[b][q], at.first), at.first, node});
+            on_top[b][q].push_back({arc_length_at(length[b][q], at.first), at.first, 0, node});
             found = true;
           }
         if(!found) throw given_target_cap_error("have a border node off the target cap's border (they are not the whole cap)");
@@ -1756,11 +1747,11 @@ private:
     for(std::size_t b = 0; b < curves_.size(); ++b)
       for(std::size_t q = 0; q < curves_[b].size(); ++q)
       {
-        std::vector<Given_node_at>& nodes = on_top[b][q];
+        std::vector<Given_node_on_curve>& nodes = on_top[b][q];
         given_tops_[b][q] = ordered_given_nodes_on_curve(nodes, length[b][q].back(), top[b][q].size() - 1, curves_[b][q].annular,
                                                          mappable_patch(b, q), tolerance, "the target cap", given_target_cap_error);
         std::vector<std::size_t> ids;
-        for(const Given_node_at& n : nodes) ids.push_back(n.node);
+        for(const Given_node_on_curve& n : nodes) ids.push_back(n.node);
         if(curves_[b][q].annular) ids.push_back(ids.front());
         given_top_nodes_[b][q] = ids;
       }
@@ -1993,14 +1984,8 @@ private:
   std::vector<Point_2> given_target_cap_uv_;
   std::vector<Given_loop> imprint_loops_;
   // Given meshes that reach part of the cap's border: their nodes on each face's bottom curve
-  // (arc length, position, mesh, node), their border edges, and the given node of each bottom
-  // node and of each source loop node ((-1, -1) for the sweep's own).
-  struct Given_node_on_curve
-  {
-    double s;
-    Polyline_position x;
-    std::size_t mesh, node;
-  };
+  // (Given_node_on_curve), their border edges, and the given node of each bottom node and of
+  // each source loop node ((-1, -1) for the sweep's own).
   bool partial_given_ = false;
   std::vector<std::vector<std::vector<Given_node_on_curve>>> partial_on_face_;
   std::set<std::array<std::size_t, 3>> given_border_edges_;
