@@ -355,6 +355,7 @@ private:
         const Sweep_3::Structured_side_grid& grid = grids[b][s];
         side_of_patch.emplace_back(b, s);
         grid_node.emplace_back();
+        if(!bands_[b][s].fixed_points.empty()) continue; // a neighbour's nodes stay
         for(std::size_t k = 1; k + 1 < grid.levels; ++k)
           for(std::size_t i = 1; i + 1 < grid.columns; ++i)
           {

@@ -21,6 +21,7 @@
 #include <CGAL/make_assembly_sweep_mesh_3.h>
 #include <CGAL/make_sweep_mesh_3.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Quad_mesh_isomorphism.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Structured_quad_grid.h>
 
 #include <iostream>
 #include <functional>
@@ -429,9 +430,6 @@ void test_assemblies()
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(apart), "touch along a curved surface");
     SWEEP_CHECK(code_of_refusal([&] { CGAL::make_assembly_sweep_mesh_3(apart); }) == SW::Error_code::ASSEMBLY_MISMATCH);
     const std::vector<Mesh> square = assembly_parts("boxes_2x2", 4);
-    SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(square),
-                            "part 4 meets parts meshed before it on two adjacent faces (part 3 on one, part 2 on the other): "
-                            "one of them would be a linking side, and a given linking side is not supported yet");
     const std::vector<Mesh> twice{square[0], square[0]};
     SWEEP_CHECK_THROWS_WITH(CGAL::make_assembly_sweep_mesh_3(twice), "parts 1 and 2 overlap");
     const std::vector<Mesh> overlapping = assembly_parts("overlapping_boxes", 2);
@@ -476,6 +474,131 @@ void test_quad_mesh_isomorphism()
   std::vector<Quad> twisted = given;
   std::swap(twisted[0][0], twisted[0][2]);
   SWEEP_CHECK(!SW::internal::match_quad_meshes(grid, nodes, twisted, nodes, seeds).found());
+}
+
+// A neighbour's mesh on a linking side is read as a structured grid from one corner along one
+// border edge: rows and columns whatever the numbering and the quads' turn; a grid with a quad
+// missing, a band closed on itself and a corner inside are refused.
+void test_structured_quad_grid()
+{
+  typedef std::array<std::size_t, 4> Quad;
+  const std::size_t n = 5, rows = 3; // 5 x 3 quads on 6 x 4 nodes
+  const auto node = [n](std::size_t i, std::size_t k) { return k * (n + 1) + i; };
+  std::vector<Quad> grid;
+  for(std::size_t k = 0; k < rows; ++k)
+    for(std::size_t i = 0; i < n; ++i) grid.push_back({node(i, k), node(i + 1, k), node(i + 1, k + 1), node(i, k + 1)});
+  std::vector<std::size_t> renumbered((n + 1) * (rows + 1));
+  for(std::size_t v = 0; v < renumbered.size(); ++v) renumbered[v] = v;
+  std::mt19937 random(11);
+  std::shuffle(renumbered.begin(), renumbered.end(), random);
+  std::vector<Quad> given;
+  for(std::size_t f = 0; f < grid.size(); ++f)
+  {
+    const Quad& q = grid[f];
+    // Half of them turned the other way.
+    given.push_back(f % 2 ? Quad{renumbered[q[0]], renumbered[q[3]], renumbered[q[2]], renumbered[q[1]]}
+                          : Quad{renumbered[q[1]], renumbered[q[2]], renumbered[q[3]], renumbered[q[0]]});
+  }
+  std::shuffle(given.begin(), given.end(), random);
+  const SW::internal::Structured_quad_grid along =
+    SW::internal::structured_grid_of_quads(given, renumbered[node(0, 0)], renumbered[node(1, 0)]);
+  SWEEP_CHECK(along.found() && along.columns == n && along.rows == rows);
+  for(std::size_t k = 0; k <= rows; ++k)
+    for(std::size_t i = 0; i <= n; ++i) SWEEP_CHECK(along.node(i, k) == renumbered[node(i, k)]);
+  // From the far corner up its right edge: the grid transposed.
+  const SW::internal::Structured_quad_grid up =
+    SW::internal::structured_grid_of_quads(given, renumbered[node(n, 0)], renumbered[node(n, 1)]);
+  SWEEP_CHECK(up.found() && up.columns == rows && up.rows == n && up.node(rows, n) == renumbered[node(0, rows)]);
+  std::vector<Quad> missing = given;
+  missing.erase(missing.begin() + 4);
+  SWEEP_CHECK(!SW::internal::structured_grid_of_quads(missing, renumbered[node(0, 0)], renumbered[node(1, 0)]).found());
+  // Not a corner: its edge (node(2, 0), node(2, 1)) is shared by two quads.
+  SWEEP_CHECK(SW::internal::structured_grid_of_quads(given, renumbered[node(2, 0)], renumbered[node(2, 1)]).failure ==
+              "no border edge at the corner");
+  // A band closed on itself: the last column is the first.
+  std::vector<Quad> band;
+  for(std::size_t i = 0; i < n; ++i) band.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+  SWEEP_CHECK(!SW::internal::structured_grid_of_quads(band, 0, 1).found());
+}
+
+// Boxes in arrays: a box meets meshed boxes on up to three faces round a corner; the first is
+// its source cap and the others linking sides taken as the neighbours made them (rows = its
+// layers). Random arrays of grid-triangulated boxes (imprinted by construction: shared faces have
+// the same grid and diagonals), seeds fixed, in random input order: conformal, no node twice,
+// cuboids, the volume kept.
+Mesh grid_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi, const std::array<int, 3>& divisions);
+
+// The distance between the two closest points (sorted by x, each compared with those within
+// `at_most` of it in x): no two nodes of a conformal mesh are closer than its edges.
+double closest_points_distance(std::vector<Point_3> points, double at_most)
+{
+  std::sort(points.begin(), points.end());
+  double closest = at_most;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    for(std::size_t j = i + 1; j < points.size() && points[j].x() - points[i].x() < closest; ++j)
+      closest = std::min(closest, std::sqrt(CGAL::squared_distance(points[i], points[j])));
+  return closest;
+}
+
+void test_given_linking_sides()
+{
+  {
+    const std::vector<Mesh> square = assembly_parts("boxes_2x2", 4);
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(square, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    // Four boxes of 10 x 10 x 10: one grid of 20 x 20 x 10 intervals, each node once.
+    SWEEP_CHECK(mesh.number_of_hexahedra() == 4000 && mesh.number_of_vertices() == 21 * 21 * 11);
+    std::size_t given_sides = 0;
+    for(const auto& i : report.interfaces) given_sides += i.role == "a linking side of part 4, given" ? 1 : 0;
+    SWEEP_CHECK(given_sides == 1 && report.parts[3].layers == 10);
+  }
+  std::mt19937 random(20261218);
+  std::size_t meshed = 0, with_three = 0, made_twice = 0;
+  for(int trial = 0; trial < 12; ++trial)
+  {
+    std::array<std::vector<double>, 3> lines;
+    std::array<std::vector<int>, 3> divisions;
+    std::array<int, 3> count;
+    for(int axis = 0; axis < 3; ++axis)
+    {
+      count[axis] = 1 + int(random() % 3);
+      lines[axis] = {0.};
+      for(int k = 0; k < count[axis]; ++k)
+      {
+        const double width = 0.3 + 0.9 * double(random() % 1000) / 1000.;
+        lines[axis].push_back(lines[axis].back() + width);
+        divisions[axis].push_back(1 + int(width * 4));
+      }
+    }
+    if(count[0] * count[1] * count[2] < 4 || (count[0] == 1) + (count[1] == 1) + (count[2] == 1) > 1) continue;
+    with_three += count[0] > 1 && count[1] > 1 && count[2] > 1 ? 1 : 0;
+    std::vector<Mesh> parts;
+    double volume = 0;
+    for(int x = 0; x < count[0]; ++x)
+      for(int y = 0; y < count[1]; ++y)
+        for(int z = 0; z < count[2]; ++z)
+        {
+          parts.push_back(grid_box({lines[0][x], lines[1][y], lines[2][z]}, {lines[0][x + 1], lines[1][y + 1], lines[2][z + 1]},
+                                   {divisions[0][x], divisions[1][y], divisions[2][z]}));
+          volume += (lines[0][x + 1] - lines[0][x]) * (lines[1][y + 1] - lines[1][y]) * (lines[2][z + 1] - lines[2][z]);
+        }
+    std::shuffle(parts.begin(), parts.end(), random);
+    SW::Assembly_sweep_report report;
+    const SW::Hexahedral_mesh_3<Point_3> mesh = CGAL::make_assembly_sweep_mesh_3(parts, CGAL::parameters::sweep_report(report));
+    sweep_test::check_conformity(mesh);
+    // Boxes diagonal to each other, meshed apart, each made the nodes of their common edge; the
+    // box between them that took both meshes made them one (measured: 11 nodes in the 8 arrays).
+    made_twice += report.nodes_made_twice;
+    SWEEP_CHECK(closest_points_distance(mesh.points(), 1e-6) >= 1e-6 && mesh.number_of_blocks() == parts.size());
+    const SW::Quality_summary quality = SW::compute_quality_summary(mesh);
+    SWEEP_CHECK(quality.number_of_inverted == 0 && quality.min_scaled_jacobian > 0.999);
+    SWEEP_CHECK(std::abs(enclosed_volume(mesh) / volume - 1) < 1e-9);
+    ++meshed;
+  }
+  std::cout << "  " << meshed << " random block arrays meshed, " << with_three << " of them with boxes that meet three; "
+            << made_twice << " nodes made twice taken as one" << std::endl;
+  SWEEP_CHECK(meshed >= 6 && with_three >= 1 && made_twice > 0);
 }
 
 // Rings of parts that close on a part meeting meshed parts on both caps (a target cap given
@@ -795,6 +918,8 @@ int main()
   test_entry_parameters();
   test_assemblies();
   test_quad_mesh_isomorphism();
+  test_structured_quad_grid();
+  test_given_linking_sides();
   test_closed_rings();
   test_imprinting();
   test_composite_alternatives();

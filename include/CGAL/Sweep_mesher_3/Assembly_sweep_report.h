@@ -37,6 +37,10 @@ struct Assembly_sweep_report
   std::vector<std::size_t> meshing_order;      ///< the parts (0-based) in the order they were meshed
   std::vector<Assembly_interface_report> interfaces; ///< the shared surfaces
   std::vector<std::size_t> hexahedra_of_part;  ///< hexahedra of each part (block id = position + 1)
+  /// nodes that two parts meshed apart made each on a curve they share without sharing a face
+  /// (boxes diagonal to each other in an array), found to be one when a part between them took
+  /// both neighbours' meshes: each counted once, and one node kept
+  std::size_t nodes_made_twice = 0;
 };
 
 } // namespace Sweep_3

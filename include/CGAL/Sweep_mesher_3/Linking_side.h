@@ -62,6 +62,10 @@ struct Linking_side
   /// planes: a column that rounds a fillet at a cap then keeps its levels as high as its
   /// neighbours' instead of crowding them into the fillet)
   std::optional<std::array<double, 3>> height_direction;
+  /// when not empty, the side's nodes as a neighbour in an assembly made them, level-major
+  /// (`bottom.size()` per level, `left.size()` levels): the grid keeps them exactly instead of
+  /// interpolating its own, and the optimization does not move them
+  std::vector<typename ParametricSurface::Point_3> fixed_points;
 };
 
 } // namespace Sweep_3

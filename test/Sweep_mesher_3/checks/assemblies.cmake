@@ -4,7 +4,7 @@
 # as the report counts them, no duplicate nodes, boundary on the exterior, interfaces on the
 # shared triangles), one BlockId and one MSH physical volume per part, no inverted hexahedron,
 # min scaled Jacobian >= 0.3, volume within 1 %; the assemblies that must be refused (curved
-# contacts not imprinted, a part meeting meshed parts on two adjacent faces, discs that overlap across
+# contacts not imprinted, discs that overlap across
 # a crank arm, overlaps) exit 1 with their
 # reason and write nothing. The "_not_imprinted" ones are the same parts triangulated one by
 # one, which sweep_mesh imprints where they touch over planes.
@@ -69,4 +69,17 @@ if(TARGET sweep_mesh)
   add_test(NAME assembly_family_frames_not_imprinted
     COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 12 --kinds frame --not-imprinted)
   set_tests_properties(assembly_family_rings assembly_family_tori assembly_family_frames_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
+endif()
+
+# assembly_family_arrays: 24 random arrays of 1 to 4 x 1 to 4 x 1 to 4 boxes between grid lines of
+# random spacing (make_assemblies.py --family 24 --kinds array, at least four boxes round a corner
+# in two directions), where a box meets meshed boxes on up to three faces round a corner: the
+# first its source cap, the others linking sides taken as the neighbours meshed them; imprinted,
+# then triangulated one by one, with the same checks.
+if(TARGET sweep_mesh)
+  add_test(NAME assembly_family_arrays
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 24 --kinds array)
+  add_test(NAME assembly_family_arrays_not_imprinted
+    COMMAND ${SWEEP_MESHER_3_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/checks/assemblies.py --sweep-mesh $<TARGET_FILE:sweep_mesh> --family 24 --kinds array --not-imprinted)
+  set_tests_properties(assembly_family_arrays assembly_family_arrays_not_imprinted PROPERTIES DEPENDS compilation_of__sweep_mesh LABELS "${PROJECT_NAME}")
 endif()

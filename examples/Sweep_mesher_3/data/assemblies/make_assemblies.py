@@ -138,8 +138,23 @@ def boxes_2x2():
     for x in (0, 1):
         for y in (0, 1):
             occ.addBox(x, y, 0, 1, 1, 1)
-    return dict(description="four boxes in a square: the last one meets two meshed neighbours on adjacent faces",
-                supported=False, reason_words=["on two adjacent faces", "a given linking side is not supported yet"])
+    return dict(description="four boxes in a square: the last one meets two meshed neighbours on adjacent faces, "
+                            "one its source cap, the other a linking side given")
+
+
+def add_block_array(xs, ys, zs):
+    """Boxes between consecutive grid lines xs, ys, zs, all touching their neighbours."""
+    occ = gmsh.model.occ
+    for z0, z1 in zip(zs, zs[1:]):
+        for y0, y1 in zip(ys, ys[1:]):
+            for x0, x1 in zip(xs, xs[1:]):
+                occ.addBox(x0, y0, z0, x1 - x0, y1 - y0, z1 - z0)
+
+
+def block_array():
+    add_block_array([0, 0.6, 1.0, 1.8], [0, 0.5, 1.3], [0, 0.7, 1.2])
+    return dict(description="an array of 3 x 2 x 2 boxes of unequal widths: a box meets meshed boxes on up to three "
+                            "faces round a corner, one its source cap and the others linking sides given")
 
 
 def mitred_frame():
@@ -261,6 +276,7 @@ ASSEMBLIES = [
     ("boxes_in_a_row", boxes_in_a_row, True),
     ("boxes_around_a_corner", boxes_around_a_corner, True),
     ("boxes_2x2", boxes_2x2, True),
+    ("block_array", block_array, True),
     ("mitred_frame", mitred_frame, True),
     ("sectored_ring", sectored_ring, True),
     ("torus_in_sectors", torus_in_sectors, True),
@@ -280,6 +296,8 @@ ASSEMBLIES = [
     ("box_tower_not_imprinted", box_tower, False),
     ("boxes_in_a_row_not_imprinted", boxes_in_a_row, False),
     ("boxes_around_a_corner_not_imprinted", boxes_around_a_corner, False),
+    ("boxes_2x2_not_imprinted", boxes_2x2, False),
+    ("block_array_not_imprinted", block_array, False),
     ("bridged_boxes_not_imprinted", bridged_boxes, False),
     ("pillars_and_beam_not_imprinted", pillars_and_beam, False),
     ("rib_on_plate_edge_not_imprinted", rib_on_plate_edge, False),
@@ -366,6 +384,23 @@ def random_row(rng):
         occ.addBox(x, 0, 0, w, depth, height)
         x += w
     return dict(description="%d boxes in a row" % n)
+
+
+def random_array(rng):
+    """nx x ny x nz boxes (at least four, round a corner in two directions at least) between grid
+    lines of random spacing."""
+    while True:
+        n = [rng.randint(1, 4) for _ in range(3)]
+        if sorted(n)[1] >= 2 and n[0] * n[1] * n[2] <= 27:
+            break
+    lines = []
+    for k in range(3):
+        x = [0.0]
+        for _ in range(n[k]):
+            x.append(x[-1] + rng.uniform(0.3, 1.2))
+        lines.append(x)
+    add_block_array(*lines)
+    return dict(description="%d x %d x %d boxes" % tuple(n))
 
 
 def random_crank(rng):
@@ -525,7 +560,7 @@ def random_torus(rng):
 FAMILY_KINDS = [("stack", random_stack), ("pins", random_pins), ("tube", random_tube), ("gear", random_gear),
                 ("row", random_row), ("crank", random_crank),
                 ("beam", random_beam), ("frame", random_frame), ("ring", random_ring),
-                ("torus", random_torus)]
+                ("torus", random_torus), ("array", random_array)]
 DEFAULT_FAMILY_KINDS = ["stack", "pins", "tube", "gear", "row"]
 
 
@@ -604,7 +639,7 @@ def main():
     ap.add_argument("--family", type=int, default=0, metavar="N",
                     help="write N random assemblies instead (case k: kind k modulo the number of kinds, random.Random(k))")
     ap.add_argument("--kinds", default=",".join(DEFAULT_FAMILY_KINDS),
-                    help="with --family: the kinds, in turn (default %(default)s; also: crank, beam, frame, ring, torus)")
+                    help="with --family: the kinds, in turn (default %(default)s; also: crank, beam, frame, ring, torus, array)")
     ap.add_argument("--not-imprinted", action="store_true",
                     help="with --family: each part triangulated on its own (the gears, whose teeth touch the hub "
                          "along its curved wall, are then to be refused)")

@@ -342,50 +342,66 @@ private:
       if(s.first_part != p && s.second_part != p) continue;
       if(meshed_[side_of(k, p).second]) incoming.push_back(k);
     }
-    // They lie on one face, the source cap to be, or on two: the second must then be the target
-    // cap, and carry them inside it (a crank arm between its journal and its pin).
-    std::vector<std::size_t> source_incoming, target_incoming;
-    std::size_t source_patch = 0, target_patch = 0;
+    // They lie on faces of this part: the first that carries a whole face of it (else the
+    // first) is the source cap; a face beside it is a linking side, which the neighbour's mesh
+    // must cover whole (the last box of four in a square); a face apart from it is the target
+    // cap, given whole (the last bar of a mitred frame) or carrying them inside it (a crank arm
+    // between its journal and its pin).
+    std::vector<std::vector<std::size_t>> on_face; // the incoming surfaces by face, in order
+    std::vector<std::size_t> face_patch;
     for(std::size_t k : incoming)
     {
       const std::size_t patch = patches_[p].face_patch[side_of(k, p).first.front()];
-      if(source_incoming.empty() || patch == source_patch)
+      const std::size_t f = std::find(face_patch.begin(), face_patch.end(), patch) - face_patch.begin();
+      if(f == face_patch.size())
       {
-        source_patch = patch;
-        source_incoming.push_back(k);
+        face_patch.push_back(patch);
+        on_face.emplace_back();
       }
-      else if(target_incoming.empty() || patch == target_patch)
-      {
-        target_patch = patch;
-        target_incoming.push_back(k);
-      }
-      else
-        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                          part_name(p) + " meets parts meshed before it on three of its faces (" +
-                            part_name(side_of(source_incoming.front(), p).second) + ", " +
-                            part_name(side_of(target_incoming.front(), p).second) + " and " + part_name(side_of(k, p).second) +
-                            "): a part takes its neighbours' meshes on its two caps only");
+      on_face[f].push_back(k);
     }
-    // A surface that is a whole face of this part is its whole cap: that one is the source.
     const auto whole_here = [&](std::size_t k) { return is_whole_face(p, side_of(k, p).first); };
-    if(std::any_of(target_incoming.begin(), target_incoming.end(), whole_here)) std::swap(source_incoming, target_incoming);
-    // Both whole faces (the last bar of a mitred frame, between the first and the one before
-    // it): the neighbour's mesh on the target must then be the source cap's swept there.
-    const bool whole_target = !target_incoming.empty() && whole_here(target_incoming.front());
-    if(whole_target)
+    std::size_t source_face = 0;
+    for(std::size_t f = 0; f < on_face.size(); ++f)
+      if(std::any_of(on_face[f].begin(), on_face[f].end(), whole_here))
+      {
+        source_face = f;
+        break;
+      }
+    std::vector<std::size_t> source_incoming, target_incoming, side_incoming;
+    if(!on_face.empty()) source_incoming = on_face[source_face];
+    for(std::size_t f = 0; f < on_face.size(); ++f)
     {
-      const std::size_t source_neighbour = side_of(source_incoming.front(), p).second;
-      const std::size_t target_neighbour = side_of(target_incoming.front(), p).second;
-      const std::string both = "(" + part_name(source_neighbour) + " on one, " + part_name(target_neighbour) + " on the other)";
-      if(target_incoming.size() > 1)
+      if(f == source_face) continue;
+      const std::size_t k = on_face[f].front();
+      const std::string faces = "(" + part_name(side_of(source_incoming.front(), p).second) + " on one, " +
+                                part_name(side_of(k, p).second) + " on the other)";
+      if(!faces_are_adjacent(p, source_incoming.front(), k))
+      {
+        if(!target_incoming.empty())
+          throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                            part_name(p) + " meets parts meshed before it on three faces apart (" +
+                              part_name(side_of(source_incoming.front(), p).second) + ", " +
+                              part_name(side_of(target_incoming.front(), p).second) + " and " + part_name(side_of(k, p).second) +
+                              "): a sweep has two caps only");
+        target_incoming = on_face[f];
+        continue;
+      }
+      if(on_face[f].size() > 1 || !whole_here(k))
         throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                          part_name(p) + " meets parts meshed before it on two of its faces " + both + ", the second "
-                          "shared with several parts: a target cap given whole takes one neighbour's mesh only");
-      if(faces_are_adjacent(p, source_incoming.front(), target_incoming.front()))
-        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
-                          part_name(p) + " meets parts meshed before it on two adjacent faces " + both + ": one of them would be "
-                          "a linking side, and a given linking side is not supported yet");
+                          part_name(p) + " meets parts meshed before it on two adjacent faces " + faces + ", the second " +
+                            (on_face[f].size() > 1 ? "shared with several parts" : "shared on part of it only") +
+                            ": a linking side is taken from a neighbour only when its mesh covers the whole face");
+      side_incoming.push_back(k);
     }
+    // The target given whole: the neighbour's mesh on it must then be the source cap's swept there.
+    const bool whole_target = !target_incoming.empty() && whole_here(target_incoming.front());
+    if(whole_target && target_incoming.size() > 1)
+      throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
+                        part_name(p) + " meets parts meshed before it on two of its faces (" +
+                          part_name(side_of(source_incoming.front(), p).second) + " on one, " +
+                          part_name(side_of(target_incoming.front(), p).second) + " on the other), the second "
+                          "shared with several parts: a target cap given whole takes one neighbour's mesh only");
     // The given meshes: the meshed neighbours' quadrilaterals on the shared surfaces (on a cap or
     // a linking side of theirs), node for node. Surfaces on one cap that share nodes (the tops of
     // two boxes side by side under a third) are one given mesh, so that its border, not theirs,
@@ -454,6 +470,34 @@ private:
         given_nodes.push_back(std::move(nodes));
       }
     }
+    // A linking side's given mesh: the neighbour's quadrilaterals on the face, as they are.
+    std::vector<std::vector<std::size_t>> given_side_nodes;
+    for(std::size_t k : side_incoming)
+    {
+      const std::size_t other = side_of(k, p).second;
+      const std::vector<Quad> quads = quads_on_surface(other, side_of(k, other).first, p);
+      report_.interfaces[k].quadrilaterals = quads.size();
+      report_.interfaces[k].role = "a linking side of " + part_name(p) + ", given";
+      Given_cap_mesh<Point_3> given;
+      std::map<std::size_t, std::size_t> local;
+      given_side_nodes.emplace_back();
+      for(const Quad& q : quads)
+      {
+        Quad l;
+        for(int i = 0; i < 4; ++i)
+        {
+          const auto inserted = local.emplace(q[i], given.points.size());
+          if(inserted.second)
+          {
+            given.points.push_back(points_[q[i]]);
+            given_side_nodes.back().push_back(q[i]);
+          }
+          l[i] = inserted.first->second;
+        }
+        given.quads.push_back(l);
+      }
+      settings.given_side_meshes.push_back(std::move(given));
+    }
     if(!source_incoming.empty()) settings.source_near = point_on(p, side_of(source_incoming.front(), p).first);
     if(!target_incoming.empty()) settings.target_near = point_on(p, side_of(target_incoming.front(), p).first);
 
@@ -492,22 +536,56 @@ private:
     const auto& given_on_target = sweep.given_node_of_target_node();
     const std::size_t cap_nodes = given_of.size(), target_level = hexahedra.number_of_vertices() - cap_nodes;
     CGAL_assertion(target_level % cap_nodes == 0);
-    std::vector<std::size_t> node(hexahedra.number_of_vertices());
+    std::vector<std::size_t> node(hexahedra.number_of_vertices(), std::size_t(-1));
+    // A node given twice (by a cap's neighbour and a side's, or by two sides') is one node that
+    // two parts meshed apart both made on the curve they share without sharing a face.
+    std::size_t made_twice = 0;
+    Bbox_3 box;
+    for(auto v : parts_[p].vertices()) box += parts_[p].point(v).bbox();
+    const double tolerance = 1e-6 * diagonal_of(box);
+    const auto take = [&](std::size_t i, std::size_t given) {
+      given = kept_node(given);
+      if(node[i] == std::size_t(-1)) node[i] = given;
+      else if(node[i] != given)
+      {
+        if(!(CGAL::squared_distance(points_[node[i]], points_[given]) <= tolerance * tolerance))
+          throw Sweep_error(Error_code::ASSEMBLY_MISMATCH, part_name(p) + ": two neighbours give it different nodes at one place "
+                                                           "(their meshes do not meet on the curve they share)");
+        const std::size_t keep = std::min(node[i], given), drop = std::max(node[i], given);
+        kept_node_of_.resize(points_.size(), std::size_t(-1));
+        kept_node_of_[drop] = keep;
+        node[i] = keep;
+        ++made_twice;
+      }
+    };
+    // The given linking sides' nodes: they are the neighbours' at every level.
+    for(const std::array<std::size_t, 3>& at : sweep.given_side_nodes())
+    {
+      const std::size_t given = given_side_nodes[at[1]][at[2]];
+      if(!(CGAL::squared_distance(hexahedra.point(at[0]), points_[given]) <= tolerance * tolerance))
+        throw Sweep_error(Error_code::ASSEMBLY_MISMATCH, part_name(p) + ": internal error: a node of its given linking side is "
+                                                         "not where the neighbour made it");
+      take(at[0], given);
+    }
     for(std::size_t i = 0; i < node.size(); ++i)
     {
-      if(i < cap_nodes && given_of[i].first != std::size_t(-1))
-      {
-        node[i] = given_nodes[given_of[i].first][given_of[i].second];
-        continue;
-      }
+      if(i < cap_nodes && given_of[i].first != std::size_t(-1)) take(i, given_nodes[given_of[i].first][given_of[i].second]);
       if(i >= target_level && given_on_target[i - target_level].first != std::size_t(-1))
       {
         const auto& at = given_on_target[i - target_level];
-        node[i] = given_target_nodes[at.first][at.second];
-        continue;
+        take(i, given_target_nodes[at.first][at.second]);
       }
+      if(node[i] != std::size_t(-1)) continue;
       node[i] = points_.size();
       points_.push_back(hexahedra.point(i));
+    }
+    if(made_twice > 0)
+    {
+      for(std::size_t& n : node) n = kept_node(n);
+      forget_dropped_nodes();
+      report_.nodes_made_twice += made_twice;
+      stage(part_name(p), std::to_string(made_twice) + " nodes that parts meshed apart made each on a curve they share "
+                                                       "(touching along it only) taken as one");
     }
     check_number_of_vertices_fits<Hexahedral_mesh_3<Point_3>>(points_.size());
     typedef typename Hexahedral_mesh_3<Point_3>::Index Index;
@@ -529,6 +607,26 @@ private:
     }
     report_.hexahedra_of_part[p] = hexahedra.number_of_hexahedra();
     meshed_[p] = true;
+  }
+
+  // The node kept for `n`, where two parts made one node each (n itself otherwise).
+  std::size_t kept_node(std::size_t n) const
+  {
+    while(n < kept_node_of_.size() && kept_node_of_[n] != std::size_t(-1)) n = kept_node_of_[n];
+    return n;
+  }
+
+  // The meshed parts' hexahedra and quadrilaterals name the kept nodes only; the dropped points
+  // stay in points_ until merged_mesh() leaves them out.
+  void forget_dropped_nodes()
+  {
+    for(auto& h : hexahedra_)
+      for(auto& v : h) v = typename Hexahedral_mesh_3<Point_3>::Index(kept_node(std::size_t(v)));
+    for(auto& q : boundary_quads_)
+      for(auto& v : q.vertices) v = typename Hexahedral_mesh_3<Point_3>::Index(kept_node(std::size_t(v)));
+    for(auto& quads : quads_of_part_)
+      for(Quad& q : quads)
+        for(std::size_t& v : q) v = kept_node(v);
   }
 
   // The parts' meshes as one: the quadrilaterals met twice (one from each side of a shared
@@ -553,6 +651,23 @@ private:
       for(std::size_t q : entry.second) inside[q] = true;
     }
     Hexahedral_mesh_3<Point_3> mesh;
+    if(report_.nodes_made_twice > 0)
+    {
+      // Without the nodes dropped: the others renumbered in order.
+      std::vector<std::size_t> renumbered(points_.size(), std::size_t(-1));
+      std::vector<Point_3> kept;
+      for(std::size_t n = 0; n < points_.size(); ++n)
+        if(kept_node(n) == n)
+        {
+          renumbered[n] = kept.size();
+          kept.push_back(points_[n]);
+        }
+      points_.swap(kept);
+      for(auto& h : hexahedra_)
+        for(auto& v : h) v = typename Hexahedral_mesh_3<Point_3>::Index(renumbered[std::size_t(v)]);
+      for(std::size_t q = 0; q < boundary_quads_.size(); ++q)
+        for(auto& v : boundary_quads_[q].vertices) v = typename Hexahedral_mesh_3<Point_3>::Index(renumbered[std::size_t(v)]);
+    }
     mesh.points() = std::move(points_);
     mesh.hexahedra() = std::move(hexahedra_);
     mesh.block_ids() = std::move(blocks_);
@@ -572,6 +687,7 @@ private:
   std::vector<bool> meshed_; // by part: swept already
   std::vector<std::vector<Quad>> quads_of_part_; // each meshed part's boundary quadrilaterals
   std::vector<Point_3> points_;
+  std::vector<std::size_t> kept_node_of_; // by node: the node kept for it where two were made, or -1
   std::vector<typename Hexahedral_mesh_3<Point_3>::Hexahedron> hexahedra_;
   std::vector<std::size_t> blocks_;
   std::vector<typename Hexahedral_mesh_3<Point_3>::Boundary_quad> boundary_quads_;

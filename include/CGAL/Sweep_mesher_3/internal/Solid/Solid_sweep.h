@@ -24,6 +24,7 @@
 #include <CGAL/Sweep_mesher_3/internal/Solid/Discretized_curve.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Enclosed_volume.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Given_cap_mesh.h>
+#include <CGAL/Sweep_mesher_3/internal/Solid/Given_side_mesh.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Quad_mesh_isomorphism.h>
 
 #include <CGAL/Bbox_3.h>
@@ -72,6 +73,10 @@ struct Solid_sweep_settings
   // whose far end the first bar meshed): the projected source cap must be that mesh, node for
   // node (Quad_mesh_isomorphism.h), and its nodes stay where the neighbour put them.
   std::optional<Given_cap_mesh<Point_3>> given_target_cap;
+  // Quadrilaterals that neighbours made on whole linking faces (the last box of four in a square,
+  // whose side the box beside it meshed): each a structured grid (Given_side_mesh.h), kept node
+  // for node; its rows are the layers, its columns the face's intervals.
+  std::vector<Given_cap_mesh<Point_3>> given_side_meshes;
   double default_size_diagonal = 0; // the default size's diagonal (an assembly's); 0: the solid's
   Feature_edges<Point_3> feature_edges; // faces split here too (an assembly's shared surfaces)
   bool swap_caps = false; // the recognized caps swapped: the target as the source
@@ -234,6 +239,7 @@ public:
     collect_face_curves();
     match_given_source_meshes();
     match_given_target_cap_border();
+    match_given_side_meshes();
     choose_element_size();
     choose_interval_counts();
     // An annular band's nodes are paired across it by the shift that best fits an affine map of
@@ -397,6 +403,27 @@ public:
   // For each node of the source cap, the given target mesh and its node that the node's image on
   // the target cap (level m of the mesh) is, or (-1, -1).
   const std::vector<std::pair<std::size_t, std::size_t>>& given_node_of_target_node() const { return given_node_of_target_node_; }
+  // The mesh nodes on the linking faces that neighbours meshed (valid after run()): for each,
+  // the node of the mesh `run()` returned, the given side mesh and its node. Node (i, k) of a
+  // side is level k of loop node i of its bottom: mesh node k N + the source cap's vertex.
+  std::vector<std::array<std::size_t, 3>> given_side_nodes() const
+  {
+    std::vector<std::array<std::size_t, 3>> nodes;
+    if(given_sides_.empty()) return nodes;
+    const std::vector<std::vector<std::size_t>> vertex_of = source_vertices_of_loop_nodes(given_side_error);
+    const std::size_t N = source_mesh_.number_of_vertices();
+    for(const Given_side_on_face& side : given_sides_)
+    {
+      std::size_t first = 0; // the side's first bottom node on its loop
+      for(std::size_t q = 0; q < side.face; ++q) first += counts_[side.band][q];
+      const std::vector<std::size_t>& loop = vertex_of[side.band];
+      for(std::size_t i = 0; i <= side.grid.columns; ++i)
+        for(std::size_t k = 0; k <= side.grid.rows; ++k)
+          nodes.push_back({k * N + loop[(first + i) % loop.size()], side.mesh, side.grid.node(i, k)});
+    }
+    return nodes;
+  }
+
 
 private:
   // Band_correspondence::BETTER_OF_BOTH: the affine pairing first, the closest one when the
@@ -844,6 +871,9 @@ private:
                                        "meshed the curves differently; an interval assignment over the assembly is not written yet)");
         band_counts[q] = top_count;
       }
+      for(std::size_t q = 0; q < band_counts.size(); ++q)
+        if(given_side_of_face_[b][q]) band_counts[q] = given_sides_[*given_side_of_face_[b][q]].grid.columns;
+      make_loop_even_beside_given_sides(b, lengths, band_counts);
       counts_.push_back(band_counts);
     }
     m_ = settings_.layers > 0
@@ -854,7 +884,16 @@ private:
     // side into a cap turn every linking edge (a shell swept through its thickness, whose outer
     // face is filleted all round, was refined for nothing, down to a minimum of 0.12), and an
     // annular face's seam may zigzag.
-    if(settings_.layers == 0 && !(settings_.element_size > 0))
+    if(!given_sides_.empty())
+    {
+      // The neighbours' sides have the layers already.
+      const std::size_t rows = given_sides_.front().grid.rows;
+      if(settings_.layers > 0 && settings_.layers != rows)
+        throw given_side_error("have " + std::to_string(rows) + " rows across the sweep, where " +
+                               std::to_string(settings_.layers) + " layers were asked");
+      m_ = rows;
+    }
+    else if(settings_.layers == 0 && !(settings_.element_size > 0))
       m_ = layers_for_bend(angle_between_caps(), m_, default_bend_volume_budget);
     report_.layers = m_;
     choose_ring_strip();
@@ -1116,6 +1155,8 @@ private:
   // A linking edge's m_ + 1 nodes: by height between parallel planar caps, else by arc length.
   Discretized_curve<Mesh> linking_edge(const std::vector<Vertex_index>& vertices) const
   {
+    const auto given = given_linking_edges_.find({vertices.front(), vertices.back()});
+    if(given != given_linking_edges_.end()) return Discretized_curve<Mesh>{vertices, given->second};
     const std::optional<std::array<double, 3>> d = height_direction();
     if(!d) return discretize(solid_, vertices, m_);
     return discretize_by_height(solid_, vertices, m_, Eigen::Vector3d((*d)[0], (*d)[1], (*d)[2]));
@@ -1257,9 +1298,16 @@ private:
           thin_ring_bottom_ && thin_ring_bottom_->first == b ? std::optional<std::vector<Polyline_position>>(thin_ring_bottom_->second)
                                                              : std::nullopt;
         std::size_t first_given_top = 0;
+        const Given_side_on_face* on_side = given_side_of_face_[b][q] ? &given_sides_[*given_side_of_face_[b][q]] : nullptr;
+        const auto bottom = given ? given : on_side ? std::optional<std::vector<Polyline_position>>(on_side->bottom) : std::nullopt;
+        const auto top = given_tops_[b][q] ? given_tops_[b][q]
+                         : on_side         ? std::optional<std::vector<Polyline_position>>(on_side->top)
+                                           : std::nullopt;
         sides.push_back(c.annular ? annular_side(c, face_surfaces_[b][q], counts_[b][q], given ? given : own_start, given_tops_[b][q],
                                                  first_given_top, source_uv, target_uv)
-                                  : mappable_side(c, face_surfaces_[b][q], counts_[b][q], given, given_tops_[b][q], source_uv, target_uv));
+                                  : mappable_side(c, face_surfaces_[b][q], counts_[b][q], bottom, top, source_uv, target_uv));
+        if(on_side)
+          for(std::size_t node : on_side->grid.nodes) sides.back().fixed_points.push_back(settings_.given_side_meshes[on_side->mesh].points[node]);
         // Each side's bottom (top) but its last node, which starts the next side.
         source_loops_uv_.back().insert(source_loops_uv_.back().end(), source_uv.begin(), source_uv.end() - 1);
         target_loops_uv_.back().insert(target_loops_uv_.back().end(), target_uv.begin(), target_uv.end() - 1);
@@ -1765,29 +1813,12 @@ private:
   {
     if(!settings_.given_target_cap) return;
     const Given_cap_mesh<Point_3>& given = *settings_.given_target_cap;
-    // The source cap's border vertices by x, to find each loop node's among them.
-    std::vector<std::pair<double, std::size_t>> border;
-    for(Vertex_index v : source_mesh_.vertices())
-      if(source_mesh_.is_border(v, false)) border.emplace_back(CGAL::to_double(source_mesh_.point(v).x()), std::size_t(v));
-    std::sort(border.begin(), border.end());
-    const double tolerance = 1e-6 * solid_diagonal();
+    const std::vector<std::vector<std::size_t>> vertex_of = source_vertices_of_loop_nodes(given_target_cap_error);
     std::vector<std::pair<std::size_t, std::size_t>> seeds;
     for(std::size_t b = 0; b < source_loops_uv_.size(); ++b)
     {
       CGAL_assertion(target_loop_given_nodes_[b].size() == source_loops_uv_[b].size());
-      for(std::size_t j = 0; j < source_loops_uv_[b].size(); ++j)
-      {
-        const Point_3 p = source_cap_->point(source_loops_uv_[b][j]);
-        const double x = CGAL::to_double(p.x());
-        auto it = std::lower_bound(border.begin(), border.end(), std::make_pair(x - tolerance, std::size_t(0)));
-        for(; it != border.end() && it->first <= x + tolerance; ++it)
-          if(CGAL::to_double(CGAL::squared_distance(source_mesh_.point(Vertex_index(typename Mesh::size_type(it->second))), p)) <=
-             tolerance * tolerance)
-            break;
-        if(it == border.end() || it->first > x + tolerance)
-          throw given_target_cap_error("cannot be matched: a node of the source cap's border is not in its mesh");
-        seeds.emplace_back(it->second, target_loop_given_nodes_[b][j]);
-      }
+      for(std::size_t j = 0; j < source_loops_uv_[b].size(); ++j) seeds.emplace_back(vertex_of[b][j], target_loop_given_nodes_[b][j]);
     }
     std::vector<std::array<std::size_t, 4>> quads;
     for(auto f : source_mesh_.faces())
@@ -1803,6 +1834,105 @@ private:
       throw given_target_cap_error("are not the source cap's mesh: they have " + match.failure +
                                    " (the neighbours on the two caps meshed them differently)");
     for(std::size_t v = 0; v < match.image.size(); ++v) given_node_of_target_node_[v] = {whole_target_cap_mesh(), match.image[v]};
+  }
+
+  // The source cap mesh's vertex that each loop node is (by band, node), found by position among
+  // its border vertices: the cap mesher numbers them its own way, and given meshes bring theirs.
+  template <class MakeError>
+  std::vector<std::vector<std::size_t>> source_vertices_of_loop_nodes(const MakeError& error) const
+  {
+    std::vector<std::pair<double, std::size_t>> border; // by x
+    for(Vertex_index v : source_mesh_.vertices())
+      if(source_mesh_.is_border(v, false)) border.emplace_back(CGAL::to_double(source_mesh_.point(v).x()), std::size_t(v));
+    std::sort(border.begin(), border.end());
+    const double tolerance = 1e-6 * solid_diagonal();
+    std::vector<std::vector<std::size_t>> vertex_of(source_loops_uv_.size());
+    for(std::size_t b = 0; b < source_loops_uv_.size(); ++b)
+      for(const Point_2& uv : source_loops_uv_[b])
+      {
+        const Point_3 p = source_cap_->point(uv);
+        const double x = CGAL::to_double(p.x());
+        auto it = std::lower_bound(border.begin(), border.end(), std::make_pair(x - tolerance, std::size_t(0)));
+        for(; it != border.end() && it->first <= x + tolerance; ++it)
+          if(CGAL::to_double(CGAL::squared_distance(source_mesh_.point(Vertex_index(typename Mesh::size_type(it->second))), p)) <=
+             tolerance * tolerance)
+            break;
+        if(it == border.end() || it->first > x + tolerance)
+          throw error("cannot be matched: a node of the source cap's border is not in its mesh");
+        vertex_of[b].push_back(it->second);
+      }
+    return vertex_of;
+  }
+
+  static Sweep_error given_side_error(const std::string& what)
+  {
+    return Sweep_error(Error_code::ASSEMBLY_MISMATCH, "the neighbour's quadrilaterals on a linking side " + what);
+  }
+
+  // Neighbours' meshes on whole linking faces: each a structured grid whose rows are this
+  // sweep's layers and whose columns are the face's intervals along the caps; its border columns
+  // are the nodes of the linking edges, for the faces beside it too (linking_edge()), and its
+  // bottom and top rows the face's nodes on the caps' borders.
+  void match_given_side_meshes()
+  {
+    given_sides_.clear();
+    given_linking_edges_.clear();
+    given_side_of_face_.assign(curves_.size(), {});
+    for(std::size_t b = 0; b < curves_.size(); ++b) given_side_of_face_[b].assign(curves_[b].size(), std::nullopt);
+    const auto& given = settings_.given_side_meshes;
+    if(given.empty()) return;
+    if(partial_given_)
+      throw given_side_error("come with a neighbour's mesh on part of the source cap's border: not supported yet");
+    std::vector<std::vector<Face_polylines>> faces(curves_.size());
+    for(std::size_t b = 0; b < curves_.size(); ++b)
+      for(std::size_t q = 0; q < curves_[b].size(); ++q)
+      {
+        const Face_curves& c = curves_[b][q];
+        faces[b].push_back({polyline_of(solid_, c.bottom), polyline_of(solid_, c.top), polyline_of(solid_, c.left),
+                            polyline_of(solid_, c.right), c.annular, mappable_patch(b, q)});
+      }
+    const double tolerance = 1e-7 * solid_diagonal();
+    for(std::size_t g = 0; g < given.size(); ++g)
+    {
+      Given_side_on_face side = find_given_side_face(given[g], g, faces, tolerance, given_side_error);
+      const std::size_t b = side.band, q = side.face;
+      const std::string face = "linking face " + std::to_string(mappable_patch(b, q));
+      if(given_side_of_face_[b][q]) throw given_side_error("of two neighbours lie on one " + face);
+      if(!given_sides_.empty() && given_sides_.front().grid.rows != side.grid.rows)
+        throw given_side_error("have " + std::to_string(side.grid.rows) + " rows across the sweep on " + face + " and " +
+                               std::to_string(given_sides_.front().grid.rows) + " on linking face " +
+                               std::to_string(mappable_patch(given_sides_.front().band, given_sides_.front().face)) +
+                               ": the neighbours swept different layers (an interval assignment over the assembly is not written yet)");
+      for(const bool top : {false, true})
+      {
+        const auto& cap_nodes = top ? given_tops_[b][q] : given_bottoms_[b][q];
+        if(cap_nodes && cap_nodes->size() != side.grid.columns + 1)
+          throw given_side_error("have " + std::to_string(side.grid.columns) + " intervals along " + face + ", where the " +
+                                 (top ? "target" : "source") + " cap's neighbour has " + std::to_string(cap_nodes->size() - 1));
+      }
+      given_linking_edges_[{curves_[b][q].left.front(), curves_[b][q].left.back()}] = side.left;
+      given_linking_edges_[{curves_[b][q].right.front(), curves_[b][q].right.back()}] = side.right;
+      given_side_of_face_[b][q] = given_sides_.size();
+      given_sides_.push_back(std::move(side));
+    }
+  }
+
+  // A band whose given sides leave its loop odd gets one more interval on its longest face that
+  // carries no given node (a quadrilateral mesh of the cap needs an even boundary).
+  void make_loop_even_beside_given_sides(std::size_t b, const std::vector<double>& lengths, std::vector<std::size_t>& counts) const
+  {
+    std::size_t total = 0;
+    for(std::size_t c : counts) total += c;
+    if(total % 2 == 0) return;
+    std::optional<std::size_t> longest;
+    for(std::size_t q = 0; q < counts.size(); ++q)
+      if(!given_bottoms_[b][q] && !given_tops_[b][q] && !given_side_of_face_[b][q] &&
+         (!longest || lengths[q] / double(counts[q]) > lengths[*longest] / double(counts[*longest])))
+        longest = q;
+    if(!longest)
+      throw given_side_error("leave " + std::to_string(total) + " intervals round a boundary loop of the caps, an odd number, "
+                             "and no face of it is free to take one more");
+    ++counts[*longest];
   }
 
   static Sweep_error given_target_mesh_error(const std::string& what)
@@ -1996,6 +2126,11 @@ private:
   // (equalize_thin_ring_counts()).
   std::optional<std::pair<std::size_t, std::vector<Polyline_position>>> thin_ring_bottom_;
   std::vector<std::pair<std::size_t, std::size_t>> given_node_of_source_node_, given_node_of_target_node_;
+  // The neighbours' meshes on linking faces (match_given_side_meshes()), the one on each face,
+  // and the nodes of their border columns on the linking edges (by the edge's end vertices).
+  std::vector<Given_side_on_face> given_sides_;
+  std::vector<std::vector<std::optional<std::size_t>>> given_side_of_face_;
+  std::map<std::pair<Vertex_index, Vertex_index>, std::vector<Polyline_position>> given_linking_edges_;
   // The source cap's given meshes: the neighbours' on it, then the images of those on the target.
   std::vector<Given_cap_mesh<Point_3>> source_given_;
   std::vector<Given_loop> target_imprint_loops_; // the images' border loops, as imprints

@@ -409,6 +409,17 @@ Structured_side_grid mesh_linking_side(const Linking_side<ParametricSurface>& si
       side.height_direction ? std::optional<Eigen::Vector3d>(Eigen::Vector3d((*side.height_direction)[0], (*side.height_direction)[1],
                                                                              (*side.height_direction)[2]))
                             : std::nullopt);
+  if(!side.fixed_points.empty())
+  {
+    if(side.fixed_points.size() != grid.points.size())
+    {
+      std::ostringstream msg;
+      msg << "the side's fixed points are " << side.fixed_points.size() << " where its grid has " << grid.columns << " x "
+          << grid.levels << " nodes";
+      throw Sweep_error(Error_code::UNEQUAL_OPPOSITE_SIDES, msg.str());
+    }
+    for(std::size_t n = 0; n < grid.points.size(); ++n) grid.points[n] = internal::to_eigen(side.fixed_points[n], traits);
+  }
   return grid;
 }
 
