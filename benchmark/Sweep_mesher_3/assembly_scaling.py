@@ -2,12 +2,14 @@
 """Assemblies of 10 to 1000 volumes through sweep_mesh's assembly mode: time per volume, and the
 share of the stages (reading, imprinting, ordering, the sweeps, writing), imprinted and not.
 
-    /usr/bin/python3 assembly_scaling.py --sweep-mesh PATH [--counts 10,100,1000] [--repeat 1]
+    /usr/bin/python3 assembly_scaling.py --sweep-mesh PATH [--counts 10,100,1000] [--shape row|array]
 
-The assembly is a row of N unit boxes along x, each a closed triangulation whose faces are grids
-of d x d squares split in two (the same d for all: touching faces have the same triangles, as an
-imprinted export; or d = 4 and 5 alternately: each box triangulated on its own, which sweep_mesh
-imprints first), meshed at --size 0.25 (64 hexahedra per box). Prints one line per run: volumes,
+The assembly is a row of N unit boxes along x (--shape row), or an n x n x n array of them (--shape
+array, N = n^3: each inner box touches six, and meets meshed boxes on up to three faces round a
+corner, which it takes as its source cap and linking sides given), each a closed triangulation
+whose faces are grids of d x d squares split in two (the same d for all: touching faces have the
+same triangles, as an imprinted export; or d = 4 and 5 alternately: each box triangulated on its
+own, which sweep_mesh imprints first), meshed at --size 0.25 (64 hexahedra per box). Prints one line per run: volumes,
 hexahedra, wall time, per volume, and the stage times that sweep_mesh's JSON report gives (summed
 over parts for the per-part stages). The ratios against N = 10 show whether a stage grows faster
 than the count. Writes nothing but temporary files.
@@ -21,14 +23,14 @@ import tempfile
 import time
 
 
-def grid_box(x0, d):
-    """OFF text of the box [x0, x0 + 1] x [0, 1] x [0, 1], faces as d x d grids."""
+def grid_box(origin, d):
+    """OFF text of the unit box at `origin`, faces as d x d grids."""
     index, points, triangles = {}, [], []
 
     def point(g):
         if g not in index:
             index[g] = len(points)
-            points.append((x0 + g[0] / d, g[1] / d, g[2] / d))
+            points.append(tuple(origin[k] + g[k] / d for k in range(3)))
         return index[g]
 
     for axis in range(3):
@@ -51,12 +53,21 @@ def grid_box(x0, d):
     return "\n".join(lines) + "\n"
 
 
-def run(sweep_mesh, count, imprinted, work):
+def box_origins(count, shape):
+    if shape == "row":
+        return [(k, 0, 0) for k in range(count)]
+    n = round(count ** (1 / 3))
+    if n ** 3 != count:
+        raise SystemExit("--shape array needs cubes as counts (8, 125, 1000), not %d" % count)
+    return [(i, j, k) for k in range(n) for j in range(n) for i in range(n)]
+
+
+def run(sweep_mesh, count, imprinted, work, shape):
     files = []
-    for k in range(count):
-        path = os.path.join(work, "box%04d.off" % k)
+    for origin in box_origins(count, shape):
+        path = os.path.join(work, "box%04d.off" % len(files))
         with open(path, "w") as f:
-            f.write(grid_box(k, 4 if imprinted or k % 2 == 0 else 5))
+            f.write(grid_box(origin, 4 if imprinted or sum(origin) % 2 == 0 else 5))
         files.append(path)
     report = os.path.join(work, "report.json")
     start = time.perf_counter()
@@ -78,14 +89,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sweep-mesh", required=True)
     ap.add_argument("--counts", default="10,100,1000")
+    ap.add_argument("--shape", choices=("row", "array"), default="row")
     args = ap.parse_args()
     counts = [int(c) for c in args.counts.split(",")]
     for imprinted in (True, False):
         base = None
-        print("%s boxes in a row:" % ("imprinted" if imprinted else "triangulated one by one (imprinted by sweep_mesh)"))
+        print("%s boxes in %s:" % ("imprinted" if imprinted else "triangulated one by one (imprinted by sweep_mesh)",
+                                   "a row" if args.shape == "row" else "an array"))
         for count in counts:
             with tempfile.TemporaryDirectory() as work:
-                wall, hexahedra, stages = run(args.sweep_mesh, count, imprinted, work)
+                wall, hexahedra, stages = run(args.sweep_mesh, count, imprinted, work, args.shape)
             per = wall / count
             base = base or per
             shown = ", ".join("%s %.3f s" % (k, v) for k, v in sorted(stages.items(), key=lambda kv: -kv[1])[:6])

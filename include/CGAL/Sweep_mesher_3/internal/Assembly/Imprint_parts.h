@@ -117,6 +117,17 @@ private:
     return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
 
+  // Whether the triangle x, grown by `margin`, reaches into part j's box: the tests below skip
+  // the others, which cannot touch j, face it closely or lie in it (most of a part's triangles,
+  // in an array of parts with many neighbours).
+  bool near_box_of(const std::array<Point_3, 3>& x, std::size_t j, double margin) const
+  {
+    const Bbox_3 b = x[0].bbox() + x[1].bbox() + x[2].bbox();
+    return CGAL::do_overlap(Bbox_3(b.xmin() - margin, b.ymin() - margin, b.zmin() - margin, b.xmax() + margin,
+                                   b.ymax() + margin, b.zmax() + margin),
+                            boxes_[j]);
+  }
+
   std::array<Point_3, 3> corners(const Mesh& mesh, Face_index f) const
   {
     std::array<Point_3, 3> x;
@@ -169,6 +180,7 @@ private:
     for(Face_index f : parts_[i].faces())
     {
       const std::array<Point_3, 3> x = corners(parts_[i], f);
+      if(!near_box_of(x, j, tolerance_)) continue;
       if(on_surface(CGAL::centroid(x[0], x[1], x[2])) && on_surface(x[0]) && on_surface(x[1]) && on_surface(x[2]))
         on.emplace_back(f, theirs.count(shared_surfaces::key_of(x[0], x[1], x[2]).first) > 0);
     }
@@ -349,7 +361,7 @@ private:
       const std::array<Eigen::Vector3d, 3> p{vector_of(x[0]), vector_of(x[1]), vector_of(x[2])};
       const Eigen::Vector3d normal = (p[1] - p[0]).cross(p[2] - p[0]);
       const double longest = (std::max)({(p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm()});
-      if(normal.norm() == 0) continue;
+      if(normal.norm() == 0 || !near_box_of(x, j, 0.1 * longest)) continue;
       bool facing = true;
       for(const Point_3& q : {x[0], x[1], x[2], CGAL::centroid(x[0], x[1], x[2])})
       {
@@ -385,6 +397,7 @@ private:
     for(Face_index f : parts_[i].faces())
     {
       const std::array<Point_3, 3> x = corners(parts_[i], f);
+      if(!near_box_of(x, j, 0)) continue;
       for(const Point_3& q : {x[0], CGAL::centroid(x[0], x[1], x[2])})
         if(inside(q) == CGAL::ON_BOUNDED_SIDE) ++in;
     }
