@@ -440,7 +440,7 @@ void write_assembly_report(const std::string& filename, const Options& options, 
          << ", \"imprinted\": " << (i.imprinted ? "true" : "false") << "}"
          << (k + 1 < assembly.interfaces.size() ? "," : "") << "\n";
   }
-  json << "  ],\n";
+  json << "  ],\n  \"nodes_made_twice\": " << assembly.nodes_made_twice << ",\n";
   finish_report(filename, json, quality, vertices, stage_seconds);
 }
 
