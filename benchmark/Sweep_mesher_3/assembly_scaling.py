@@ -3,6 +3,7 @@
 share of the stages (reading, imprinting, ordering, the sweeps, writing), imprinted and not.
 
     /usr/bin/python3 assembly_scaling.py --sweep-mesh PATH [--counts 10,100,1000] [--shape row|array]
+                                         [--threads 1,2]
 
 The assembly is a row of N unit boxes along x (--shape row), or an n x n x n array of them (--shape
 array, N = n^3: each inner box touches six, and meets meshed boxes on up to three faces round a
@@ -12,7 +13,8 @@ same triangles, as an imprinted export; or d = 4 and 5 alternately: each box tri
 own, which sweep_mesh imprints first), meshed at --size 0.25 (64 hexahedra per box). Prints one line per run: volumes,
 hexahedra, wall time, per volume, and the stage times that sweep_mesh's JSON report gives (summed
 over parts for the per-part stages). The ratios against N = 10 show whether a stage grows faster
-than the count. Writes nothing but temporary files.
+than the count. With --threads, each count runs once per thread count (sweep_mesh --threads) and
+the line says how much faster than the first thread count. Writes nothing but temporary files.
 """
 
 import argparse
@@ -62,7 +64,7 @@ def box_origins(count, shape):
     return [(i, j, k) for k in range(n) for j in range(n) for i in range(n)]
 
 
-def run(sweep_mesh, count, imprinted, work, shape):
+def run(sweep_mesh, count, imprinted, work, shape, threads):
     files = []
     for origin in box_origins(count, shape):
         path = os.path.join(work, "box%04d.off" % len(files))
@@ -72,7 +74,8 @@ def run(sweep_mesh, count, imprinted, work, shape):
     report = os.path.join(work, "report.json")
     start = time.perf_counter()
     done = subprocess.run([sweep_mesh] + files + ["-o", os.path.join(work, "row.vtu"), "--size", "0.25",
-                                                  "--report", report, "--quiet"], capture_output=True, text=True)
+                                                  "--report", report, "--quiet"] + (["--threads", str(threads)] if threads else []),
+                          capture_output=True, text=True)
     wall = time.perf_counter() - start
     if done.returncode != 0:
         raise SystemExit("sweep_mesh failed on %d boxes: %s" % (count, done.stderr.strip()))
@@ -90,20 +93,27 @@ def main():
     ap.add_argument("--sweep-mesh", required=True)
     ap.add_argument("--counts", default="10,100,1000")
     ap.add_argument("--shape", choices=("row", "array"), default="row")
+    ap.add_argument("--threads", default="", help="thread counts to run each assembly with, e.g. 1,2 (default: sweep_mesh's)")
     args = ap.parse_args()
     counts = [int(c) for c in args.counts.split(",")]
     for imprinted in (True, False):
-        base = None
+        base = {}
         print("%s boxes in %s:" % ("imprinted" if imprinted else "triangulated one by one (imprinted by sweep_mesh)",
                                    "a row" if args.shape == "row" else "an array"))
+        thread_counts = [int(t) for t in args.threads.split(",")] if args.threads else [0]
         for count in counts:
-            with tempfile.TemporaryDirectory() as work:
-                wall, hexahedra, stages = run(args.sweep_mesh, count, imprinted, work, args.shape)
-            per = wall / count
-            base = base or per
-            shown = ", ".join("%s %.3f s" % (k, v) for k, v in sorted(stages.items(), key=lambda kv: -kv[1])[:6])
-            print("  %5d volumes, %7d hexahedra: %7.2f s, %6.2f ms per volume (x%.2f of the first); %s"
-                  % (count, hexahedra, wall, 1000 * per, per / base, shown))
+            first_threads = None
+            for threads in thread_counts:
+                with tempfile.TemporaryDirectory() as work:
+                    wall, hexahedra, stages = run(args.sweep_mesh, count, imprinted, work, args.shape, threads)
+                per = wall / count
+                base.setdefault(threads, per)
+                first_threads = first_threads or wall
+                shown = ", ".join("%s %.3f s" % (k, v) for k, v in sorted(stages.items(), key=lambda kv: -kv[1])[:6])
+                on = " on %d thread%s (x%.2f faster than the first)" % (threads, "s" if threads > 1 else "", first_threads / wall) \
+                    if threads else ""
+                print("  %5d volumes, %7d hexahedra%s: %7.2f s, %6.2f ms per volume (x%.2f of the first); %s"
+                      % (count, hexahedra, on, wall, 1000 * per, per / base[threads], shown))
 
 
 if __name__ == "__main__":

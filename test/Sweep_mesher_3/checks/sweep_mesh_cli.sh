@@ -175,9 +175,13 @@ PY
 
 # --threads: the parallel stages give the same mesh, byte for byte, on one thread and on two
 # (the spring: inner layers, closed-band turns, quality; the bent block with --optimize always:
-# the optimizer's passes), and the same report but for the times and the thread count.
+# the optimizer's passes; the gear: its twelve teeth swept at once after the hub; the block array
+# triangulated one by one: the imprint's contact checks), and the same report but for the times
+# and the thread count.
 paper="$data/../../../../examples/Sweep_mesher_3/data/paper"
-for case in "spring:$paper/spring.off --size 0.04" "bent:$data/bent_block_two_holes.off --optimize always"; do
+assemblies="$data/../../../../examples/Sweep_mesher_3/data/assemblies"
+for case in "spring:$paper/spring.off --size 0.04" "bent:$data/bent_block_two_holes.off --optimize always" \
+            "gear:$assemblies/gear/part*.off --size 0.07" "array:$assemblies/block_array_not_imprinted/part*.off"; do
   name=${case%%:*}; arguments=${case#*:}
   for threads in 1 2; do
     # shellcheck disable=SC2086

@@ -10,6 +10,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #endif
 
 namespace CGAL {
@@ -34,6 +35,16 @@ void parallel_for_blocks(std::size_t n, std::size_t grain, const Body& body)
   (void)grain;
 #endif
   if(n > 0) body(std::size_t(0), n);
+}
+
+// The threads that parallel_for_blocks() may use: 1 without TBB.
+inline std::size_t parallel_threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return std::size_t(tbb::this_task_arena::max_concurrency());
+#else
+  return 1;
+#endif
 }
 
 } // namespace internal

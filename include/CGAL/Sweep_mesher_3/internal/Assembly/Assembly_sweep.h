@@ -24,9 +24,13 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <CGAL/Sweep_mesher_3/internal/Parallel_for.h>
+
 #include <algorithm>
 #include <array>
+#include <exception>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -37,15 +41,30 @@ namespace CGAL {
 namespace Sweep_3 {
 namespace internal {
 
-// A visitor that names the part before each stage of its sweep.
+// A visitor that names the part before each stage of its sweep; parts swept at once on several
+// threads call the assembly's visitor one at a time (`lock`).
 template <class Visitor>
 struct Part_visitor
 {
   Visitor& visitor;
   std::string part;
-  void after_stage(const std::string& stage, const std::string& summary) { visitor.after_stage(part + ": " + stage, summary); }
-  bool stop_requested() const { return visitor.stop_requested(); }
-  void progress(const std::string& stage, double fraction) { report_progress(visitor, part + ": " + stage, fraction); }
+  std::mutex* lock = nullptr;
+  void after_stage(const std::string& stage, const std::string& summary)
+  {
+    std::unique_lock<std::mutex> one_at_a_time = locked();
+    visitor.after_stage(part + ": " + stage, summary);
+  }
+  bool stop_requested() const
+  {
+    std::unique_lock<std::mutex> one_at_a_time = locked();
+    return visitor.stop_requested();
+  }
+  void progress(const std::string& stage, double fraction)
+  {
+    std::unique_lock<std::mutex> one_at_a_time = locked();
+    report_progress(visitor, part + ": " + stage, fraction);
+  }
+  std::unique_lock<std::mutex> locked() const { return lock ? std::unique_lock<std::mutex>(*lock) : std::unique_lock<std::mutex>(); }
 };
 
 template <class Point_3, class Visitor>
@@ -73,15 +92,39 @@ public:
     classify_surfaces();
     for(Assembly_interface_report& r : report_.interfaces) r.imprinted = imprinted.count({r.first_part, r.second_part}) > 0;
     order_parts();
+    const std::vector<std::vector<std::size_t>> levels = meshing_levels();
+    report_.meshing_order.clear();
+    for(const std::vector<std::size_t>& level : levels)
+      report_.meshing_order.insert(report_.meshing_order.end(), level.begin(), level.end());
     std::ostringstream line;
     line << parts_.size() << " parts, " << surfaces_.size() << " shared surfaces; meshing order";
     for(std::size_t p : report_.meshing_order) line << ' ' << p + 1;
+    line << " (" << levels.size() << (levels.size() == 1 ? " level" : " levels") << ")";
     stage("assembly", line.str());
     quads_of_part_.assign(parts_.size(), {});
     meshed_.assign(parts_.size(), false);
     report_.parts.assign(parts_.size(), Solid_sweep_report());
     report_.hexahedra_of_part.assign(parts_.size(), 0);
-    for(std::size_t p : report_.meshing_order) sweep_part(p);
+    for(const std::vector<std::size_t>& level : levels)
+    {
+      // The parts of a level on several threads (each takes meshes of lower levels only), then
+      // joined to the assembly in order: the mesh does not depend on the number of threads. A
+      // failure is the first part's of the level that failed.
+      std::vector<std::optional<Swept_part>> swept(level.size());
+      std::vector<std::exception_ptr> failure(level.size());
+      std::mutex visitor_lock;
+      const bool at_once = level.size() > 1 && parallel_threads() > 1;
+      parallel_for_blocks(level.size(), 1, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t i = begin; i < end; ++i)
+        {
+          try { swept[i] = sweep_part(level[i], at_once ? &visitor_lock : nullptr); }
+          catch(...) { failure[i] = std::current_exception(); }
+        }
+      });
+      for(const std::exception_ptr& f : failure)
+        if(f) std::rethrow_exception(f);
+      for(std::size_t i = 0; i < level.size(); ++i) add_to_assembly(level[i], *swept[i]);
+    }
     return merged_mesh();
   }
 
@@ -232,6 +275,28 @@ private:
     }
   }
 
+  // The meshing order in levels: a part's level is one more than the highest level of its
+  // neighbours that go before it (0 without one). Parts of one level share no surface, so they
+  // take meshes of lower levels only, the same as in the order; each level keeps the order.
+  std::vector<std::vector<std::size_t>> meshing_levels() const
+  {
+    std::vector<std::size_t> position(parts_.size()), level(parts_.size(), 0);
+    for(std::size_t k = 0; k < report_.meshing_order.size(); ++k) position[report_.meshing_order[k]] = k;
+    std::vector<std::vector<std::size_t>> levels;
+    for(std::size_t p : report_.meshing_order)
+    {
+      for(const Shared_surface& s : surfaces_)
+      {
+        if(s.first_part != p && s.second_part != p) continue;
+        const std::size_t other = s.first_part == p ? s.second_part : s.first_part;
+        if(position[other] < position[p]) level[p] = std::max(level[p], level[other] + 1);
+      }
+      if(level[p] >= levels.size()) levels.resize(level[p] + 1);
+      levels[level[p]].push_back(p);
+    }
+    return levels;
+  }
+
   // Whether part p's faces carrying shared surfaces k and l meet along an edge.
   bool faces_are_adjacent(std::size_t p, std::size_t k, std::size_t l) const
   {
@@ -329,7 +394,18 @@ private:
     return on;
   }
 
-  void sweep_part(std::size_t p)
+  // A part swept, before its nodes join the assembly's: its mesh, which of its nodes are given
+  // nodes (Solid_sweep's maps), and the assembly's nodes of each given mesh.
+  struct Swept_part
+  {
+    Hexahedral_mesh_3<Point_3> hexahedra;
+    std::vector<std::pair<std::size_t, std::size_t>> given_of_source, given_of_target;
+    std::vector<std::array<std::size_t, 3>> side_nodes;
+    std::vector<std::vector<std::size_t>> given_nodes, given_target_nodes, given_side_nodes;
+  };
+
+  // Sweeps part p from its meshed neighbours' meshes; reads the assembly, writes only p's reports.
+  Swept_part sweep_part(std::size_t p, std::mutex* visitor_lock)
   {
     Solid_sweep_settings<Point_3> settings = settings_;
     settings.feature_edges = feature_edges_[p];
@@ -501,7 +577,7 @@ private:
     if(!source_incoming.empty()) settings.source_near = point_on(p, side_of(source_incoming.front(), p).first);
     if(!target_incoming.empty()) settings.target_near = point_on(p, side_of(target_incoming.front(), p).first);
 
-    Part_visitor<Visitor> visitor{visitor_, part_name(p)};
+    Part_visitor<Visitor> visitor{visitor_, part_name(p), visitor_lock};
     Solid_sweep_report& report = report_.parts[p];
     Solid_sweep<Point_3, Part_visitor<Visitor>> sweep(parts_[p], settings, report, visitor);
     Hexahedral_mesh_3<Point_3> hexahedra;
@@ -524,16 +600,25 @@ private:
         if(!std::includes(cap_faces.begin(), cap_faces.end(), mine.begin(), mine.end()))
           throw Sweep_error(Error_code::ASSEMBLY_MISMATCH,
                             part_name(p) + ": its face shared with " + part_name(side_of(k, p).second) + " is not on its " +
-                              (target ? "target" : "source") + " cap (" + report.description + "); a part takes the "
-                              "surfaces it shares with parts meshed before it on its caps only: given linking sides are "
-                              "not supported yet");
+                              (target ? "target" : "source") + " cap (" + report.description + ")");
       }
     }
+    return Swept_part{std::move(hexahedra), sweep.given_node_of_source_node(), sweep.given_node_of_target_node(),
+                      sweep.given_side_nodes(), std::move(given_nodes), std::move(given_target_nodes),
+                      std::move(given_side_nodes)};
+  }
 
-    // Its nodes into the assembly's: the source cap's given nodes are the neighbours'.
-    // The target cap (the last level, cap node i at m N + i) keeps the given target nodes.
-    const auto& given_of = sweep.given_node_of_source_node();
-    const auto& given_on_target = sweep.given_node_of_target_node();
+  // Part p's nodes into the assembly's: the source cap's given nodes are the neighbours', the
+  // target cap (the last level, cap node i at m N + i) keeps the given target nodes, a given
+  // linking side its nodes at every level.
+  void add_to_assembly(std::size_t p, const Swept_part& swept)
+  {
+    const Hexahedral_mesh_3<Point_3>& hexahedra = swept.hexahedra;
+    const auto& given_of = swept.given_of_source;
+    const auto& given_on_target = swept.given_of_target;
+    const auto& given_nodes = swept.given_nodes;
+    const auto& given_target_nodes = swept.given_target_nodes;
+    const auto& given_side_nodes = swept.given_side_nodes;
     const std::size_t cap_nodes = given_of.size(), target_level = hexahedra.number_of_vertices() - cap_nodes;
     CGAL_assertion(target_level % cap_nodes == 0);
     std::vector<std::size_t> node(hexahedra.number_of_vertices(), std::size_t(-1));
@@ -559,7 +644,7 @@ private:
       }
     };
     // The given linking sides' nodes: they are the neighbours' at every level.
-    for(const std::array<std::size_t, 3>& at : sweep.given_side_nodes())
+    for(const std::array<std::size_t, 3>& at : swept.side_nodes)
     {
       const std::size_t given = given_side_nodes[at[1]][at[2]];
       if(!(CGAL::squared_distance(hexahedra.point(at[0]), points_[given]) <= tolerance * tolerance))

@@ -16,6 +16,7 @@
 #include <CGAL/Sweep_mesher_3/Sweep_error.h>
 #include <CGAL/Sweep_mesher_3/internal/Assembly/Planar_imprint.h>
 #include <CGAL/Sweep_mesher_3/internal/Assembly/Shared_surfaces.h>
+#include <CGAL/Sweep_mesher_3/internal/Parallel_for.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -88,13 +89,38 @@ public:
     std::set<std::pair<std::size_t, std::size_t>> imprinted;
     for(std::size_t round = 0; round < max_rounds; ++round)
     {
-      bool changed = false;
-      for(const auto& [i, j] : candidates_)
+      // On several threads, every pair's contact as the round starts; a pair is looked at again
+      // when an earlier pair of the round imprinted one of its parts, so that the result is one
+      // thread's, pair after pair (which one thread does directly: parts triangulated one by one
+      // are imprinted pair after pair, and most contacts found first would be found again).
+      typedef std::pair<std::vector<Face_index>, std::vector<Face_index>> Contacts;
+      const bool in_parallel = parallel_threads() > 1;
+      std::vector<Contacts> at_start(in_parallel ? candidates_.size() : 0);
+      if(in_parallel)
       {
-        const std::vector<Face_index> first = unshared_contact(i, j), second = unshared_contact(j, i);
+        prepare_queries();
+        parallel_for_blocks(candidates_.size(), 8, [&](std::size_t begin, std::size_t end) {
+          for(std::size_t k = begin; k < end; ++k)
+          {
+            const auto [i, j] = candidates_[k];
+            at_start[k] = {unshared_contact(i, j), unshared_contact(j, i)};
+          }
+        });
+      }
+      std::vector<bool> imprinted_now(parts_.size(), false);
+      bool changed = false;
+      for(std::size_t k = 0; k < candidates_.size(); ++k)
+      {
+        const auto [i, j] = candidates_[k];
+        const Contacts contacts = !in_parallel || imprinted_now[i] || imprinted_now[j]
+                                    ? Contacts(unshared_contact(i, j), unshared_contact(j, i))
+                                    : std::move(at_start[k]);
+        const std::vector<Face_index>& first = contacts.first;
+        const std::vector<Face_index>& second = contacts.second;
         if(first.empty() && second.empty()) continue;
         for(const Plane& plane : contact_planes(i, first, j, second)) imprint_on_plane(i, j, plane);
         imprinted.insert({i, j});
+        imprinted_now[i] = imprinted_now[j] = true;
         changed = true;
       }
       if(!changed) break;
@@ -148,6 +174,19 @@ private:
     if(!triangle_sets_[p]) triangle_sets_[p] = triangles_of(parts_[p]);
     return *triangle_sets_[p];
   }
+  // Every part's tree and triangles, made before queries
+  // run on several threads.
+  void prepare_queries() const
+  {
+    parallel_for_blocks(parts_.size(), 4, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t p = begin; p < end; ++p)
+      {
+        tree_of(p); // its internal structures are built on first use, under CGAL's lock
+        triangle_set_of(p);
+      }
+    });
+  }
+
   void changed(std::size_t p)
   {
     trees_[p].reset();
@@ -328,7 +367,22 @@ private:
   // surface; parts that do not touch over an area do not overlap either.
   void check_parts_fit() const
   {
-    for(const auto& [i, j] : candidates_)
+    // The pairs on several threads; the first failure in the pairs' order is the one reported.
+    prepare_queries();
+    std::vector<std::optional<Sweep_error>> failure(candidates_.size());
+    parallel_for_blocks(candidates_.size(), 8, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t k = begin; k < end; ++k)
+      {
+        try { check_pair_fits(candidates_[k].first, candidates_[k].second); }
+        catch(const Sweep_error& e) { failure[k] = e; }
+      }
+    });
+    for(const std::optional<Sweep_error>& f : failure)
+      if(f) throw *f;
+  }
+
+  void check_pair_fits(std::size_t i, std::size_t j) const
+  {
     {
       std::size_t on = 0, unshared = 0;
       for(const auto& c : contact(i, j))
@@ -342,7 +396,7 @@ private:
                             std::to_string(unshared) + " triangles of " + part_name(i) + " lie on " + part_name(j) +
                             " but are not triangles of both; export the assembly imprinted and merged (a CAD kernel's "
                             "fragment, or imprint and merge)");
-      if(on > 0) continue;
+      if(on > 0) return;
       check_no_close_contact(i, j);
       check_no_close_contact(j, i);
       check_no_overlap(i, j);
