@@ -6,6 +6,7 @@
 // Target_cap_smoothing.h is tested in test_target_cap_smoothing.cpp).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Quad_mesh_of_uv_domain.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Rectangular_cap_grid.h>
 
 #include "sweep_test_checks.h"
 
@@ -446,8 +447,51 @@ void check_smoother()
 
 } // namespace
 
+// A cap of four sides with as many intervals on opposite sides, meshed as a grid: the loop's nodes
+// first in loop order, a x b quadrilaterals counterclockwise in uv (for a loop in either turn),
+// rectangles on a rectangle; refused with different counts on opposite sides, or when a side
+// bulges so far in that the interpolated quadrilaterals fold.
+void check_rectangular_grid()
+{
+  struct Flat
+  {
+    Point_3 point(const Point_2& p) const { return Point_3(p.x(), p.y(), 0); }
+  };
+  const std::vector<Point_2> corners{Point_2(0, 0), Point_2(0.73, 0), Point_2(0.73, 0.76), Point_2(0, 0.76)};
+  for(const bool clockwise : {false, true})
+  {
+    std::vector<Point_2> loop = polygon(corners, {4, 6, 4, 6});
+    std::array<std::size_t, 4> at{0, 4, 10, 14};
+    if(clockwise)
+    {
+      // Reversed from node 0: the sides are then 6, 4, 6, 4 long.
+      std::reverse(loop.begin() + 1, loop.end());
+      at = {0, 6, 10, 16};
+    }
+    Mesh grid;
+    SWEEP_CHECK(SM::internal::make_grid_of_uv_rectangle(grid, loop, at, Flat()));
+    SWEEP_CHECK(grid.number_of_faces() == 24 && grid.number_of_vertices() == 35);
+    for(std::size_t j = 0; j < loop.size(); ++j)
+      SWEEP_CHECK(grid.point(Mesh::Vertex_index(Mesh::size_type(j))) == Point_3(loop[j].x(), loop[j].y(), 0));
+    for(auto f : grid.faces())
+    {
+      std::vector<Point_2> q;
+      for(auto v : vertices_around_face(grid.halfedge(f), grid)) q.push_back(Point_2(grid.point(v).x(), grid.point(v).y()));
+      SWEEP_CHECK(std::abs(SM::quad_scaled_jacobian_in_uv(q[0], q[1], q[2], q[3]) - 1) < 1e-12);
+    }
+  }
+  Mesh untouched;
+  SWEEP_CHECK(!SM::internal::make_grid_of_uv_rectangle(untouched, polygon(corners, {4, 6, 6, 4}), {0, 4, 10, 16}, Flat()));
+  SWEEP_CHECK(untouched.number_of_vertices() == 0);
+  // Two bottom nodes out of order: the quadrilateral between them folds.
+  std::vector<Point_2> notched = polygon(corners, {4, 6, 4, 6});
+  notched[1] = Point_2(0.5, 0.);
+  SWEEP_CHECK(!SM::internal::make_grid_of_uv_rectangle(untouched, notched, {0, 4, 10, 14}, Flat()));
+}
+
 int main()
 {
+  check_rectangular_grid();
   check_smoother();
   check_quads_per_boundary_node();
   check_narrow_gaps();

@@ -23,6 +23,7 @@
 #include <CGAL/Sweep_mesher_3/internal/Solid/Annular_correspondence.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Discretized_curve.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Enclosed_volume.h>
+#include <CGAL/Sweep_mesher_3/internal/Cap_meshing/Rectangular_cap_grid.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Given_cap_mesh.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Given_side_mesh.h>
 #include <CGAL/Sweep_mesher_3/internal/Solid/Quad_mesh_isomorphism.h>
@@ -41,6 +42,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -1374,25 +1376,60 @@ private:
     given_node_of_target_node_.clear();
     bring_given_target_meshes_to_source();
     if(source_given_.empty())
+    {
       make_quad_mesh_of_uv_domain(source_mesh_, source_loops_uv_, size_at, *source_cap_, target_angles);
+      keep_grid_of_rectangular_cap_if_better(target_angles);
+    }
     else
       mesh_source_cap_around_given_meshes(size_at, target_angles);
     given_node_of_source_node_.resize(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
     given_node_of_target_node_.resize(source_mesh_.number_of_vertices(), {std::size_t(-1), std::size_t(-1)});
     match_source_cap_to_given_target_cap();
     report_.source_quads = source_mesh_.number_of_faces();
+    std::tie(report_.source_cap_min_scaled_jacobian, report_.source_cap_mean_scaled_jacobian) = scaled_jacobians_of(source_mesh_);
+  }
+
+  // The minimum and the mean scaled Jacobian of a quadrilateral mesh.
+  static std::pair<double, double> scaled_jacobians_of(const Mesh& quads)
+  {
     double worst = 1, sum = 0;
-    for(auto f : source_mesh_.faces())
+    for(auto f : quads.faces())
     {
       std::array<Point_3, 4> corners;
       std::size_t i = 0;
-      for(auto v : vertices_around_face(source_mesh_.halfedge(f), source_mesh_)) corners[i++ % 4] = source_mesh_.point(v);
+      for(auto v : vertices_around_face(quads.halfedge(f), quads)) corners[i++ % 4] = quads.point(v);
       const double j = quadrilateral_scaled_jacobian(corners);
       worst = std::min(worst, j);
       sum += j;
     }
-    report_.source_cap_min_scaled_jacobian = worst;
-    report_.source_cap_mean_scaled_jacobian = report_.source_quads > 0 ? sum / double(report_.source_quads) : 0.;
+    return {worst, quads.number_of_faces() > 0 ? sum / double(quads.number_of_faces()) : 0.};
+  }
+
+  // A cap bounded by the bottoms of four mappable faces with as many intervals on opposite sides
+  // is meshed as a grid too (Rectangular_cap_grid.h), kept when it is better (a higher minimum,
+  // or as high and a mean at least as high), and when
+  // its single quadrilateral at each corner and two elsewhere suit the target cap's angles as
+  // the cap mesher's choice would (prefers_two_quads(): a square swept to a circle keeps the
+  // cap mesher's mesh, whose corners take two quadrilaterals each).
+  void keep_grid_of_rectangular_cap_if_better(const Paired_boundary_angles& target_angles)
+  {
+    if(curves_.size() != 1 || curves_[0].size() != 4 || curves_[0][0].annular || ring_strip_band_) return;
+    const std::vector<std::size_t>& counts = counts_[0];
+    if(counts[0] != counts[2] || counts[1] != counts[3]) return;
+    const std::array<std::size_t, 4> corners{0, counts[0], counts[0] + counts[1], 2 * counts[0] + counts[1]};
+    const std::vector<double> own = interior_angles_of_uv_loops(source_loops_uv_).front();
+    const std::vector<double>& paired = target_angles.angles.front();
+    for(std::size_t j = 0; j < own.size(); ++j)
+    {
+      const bool corner = std::find(corners.begin(), corners.end(), j) != corners.end();
+      if(uv_quad::prefers_two_quads(own[j], paired[j]) == corner) return;
+    }
+    Mesh grid;
+    if(!make_grid_of_uv_rectangle(grid, source_loops_uv_.front(), corners, *source_cap_)) return;
+    const std::pair<double, double> grid_figures = scaled_jacobians_of(grid), own_figures = scaled_jacobians_of(source_mesh_);
+    if(grid_figures.first > own_figures.first + 1e-9 ||
+       (grid_figures.first > own_figures.first - 1e-9 && grid_figures.second >= own_figures.second))
+      source_mesh_ = std::move(grid);
   }
 
   static double signed_area(const std::vector<Point_2>& loop)
