@@ -394,6 +394,30 @@ private:
     return on;
   }
 
+  // The assembly's quadrilaterals `quads` as a given mesh of their own numbering; `nodes` gets
+  // the assembly's node of each of its nodes.
+  Given_cap_mesh<Point_3> given_mesh_of(const std::vector<Quad>& quads, std::vector<std::size_t>& nodes) const
+  {
+    Given_cap_mesh<Point_3> given;
+    std::map<std::size_t, std::size_t> local;
+    for(const Quad& q : quads)
+    {
+      Quad l;
+      for(int i = 0; i < 4; ++i)
+      {
+        const auto inserted = local.emplace(q[i], given.points.size());
+        if(inserted.second)
+        {
+          given.points.push_back(points_[q[i]]);
+          nodes.push_back(q[i]);
+        }
+        l[i] = inserted.first->second;
+      }
+      given.quads.push_back(l);
+    }
+    return given;
+  }
+
   // A part swept, before its nodes join the assembly's: its mesh, which of its nodes are given
   // nodes (Solid_sweep's maps), and the assembly's nodes of each given mesh.
   struct Swept_part
@@ -510,28 +534,11 @@ private:
       for(std::size_t r = 0; r < surfaces.size(); ++r)
       {
         if(root(r) != r) continue;
-        Given_cap_mesh<Point_3> given;
-        std::vector<std::size_t> nodes;
-        std::map<std::size_t, std::size_t> local;
+        std::vector<Quad> quads;
         for(std::size_t s = 0; s < surfaces.size(); ++s)
-        {
-          if(root(s) != r) continue;
-          for(const Quad& q : quads_of[s])
-          {
-            Quad l;
-            for(int i = 0; i < 4; ++i)
-            {
-              const auto inserted = local.emplace(q[i], given.points.size());
-              if(inserted.second)
-              {
-                given.points.push_back(points_[q[i]]);
-                nodes.push_back(q[i]);
-              }
-              l[i] = inserted.first->second;
-            }
-            given.quads.push_back(l);
-          }
-        }
+          if(root(s) == r) quads.insert(quads.end(), quads_of[s].begin(), quads_of[s].end());
+        std::vector<std::size_t> nodes;
+        Given_cap_mesh<Point_3> given = given_mesh_of(quads, nodes);
         if(on_target)
         {
           if(whole_target) settings.given_target_cap = std::move(given);
@@ -554,25 +561,8 @@ private:
       const std::vector<Quad> quads = quads_on_surface(other, side_of(k, other).first, p);
       report_.interfaces[k].quadrilaterals = quads.size();
       report_.interfaces[k].role = "a linking side of " + part_name(p) + ", given";
-      Given_cap_mesh<Point_3> given;
-      std::map<std::size_t, std::size_t> local;
       given_side_nodes.emplace_back();
-      for(const Quad& q : quads)
-      {
-        Quad l;
-        for(int i = 0; i < 4; ++i)
-        {
-          const auto inserted = local.emplace(q[i], given.points.size());
-          if(inserted.second)
-          {
-            given.points.push_back(points_[q[i]]);
-            given_side_nodes.back().push_back(q[i]);
-          }
-          l[i] = inserted.first->second;
-        }
-        given.quads.push_back(l);
-      }
-      settings.given_side_meshes.push_back(std::move(given));
+      settings.given_side_meshes.push_back(given_mesh_of(quads, given_side_nodes.back()));
     }
     if(!source_incoming.empty()) settings.source_near = point_on(p, side_of(source_incoming.front(), p).first);
     if(!target_incoming.empty()) settings.target_near = point_on(p, side_of(target_incoming.front(), p).first);

@@ -74,12 +74,6 @@ inline Structured_quad_grid structured_grid_of_quads(const std::vector<std::arra
   // Row by row: `bottom` is the row's lower nodes, found from the row below.
   std::vector<std::size_t> bottom;
   std::array<std::size_t, 4> q;
-  if(!quad_on(corner, along, q))
-  {
-    grid.failure = "no quadrilateral at the corner";
-    return grid;
-  }
-  used.assign(quads.size(), false); // the walk starts again from this quad below
   std::size_t first_a = corner, first_b = along;
   for(std::size_t k = 0;; ++k)
   {
